@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.18)
+project(pfc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PFC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PFC_BUILD_TESTS "Build the Catch2 test runner" ON)
+
+find_package(OpenMesh REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PNG)
+
+add_compile_options(-Wall -Wextra -Wshadow)
+if(PFC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library every stage is a thin program over: one algorithm per common/<name>.h/.cpp.
+file(GLOB PFC_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+add_library(pfc_common STATIC ${PFC_COMMON_SOURCES})
+target_include_directories(pfc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_compile_definitions(pfc_common PUBLIC PFC_VERSION="${PROJECT_VERSION}" _USE_MATH_DEFINES)
+target_link_libraries(pfc_common PUBLIC OpenMeshCore OpenMeshTools Eigen3::Eigen
+                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+if(PNG_FOUND)
+  target_link_libraries(pfc_common PUBLIC PNG::PNG)
+  target_compile_definitions(pfc_common PUBLIC PFC_HAVE_PNG=1)
+endif()
+
+# Every stages/<name>/main.cpp becomes the executable pfc-<name>.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+file(GLOB PFC_STAGE_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages/*)
+set(PFC_STAGES "")
+foreach(dir ${PFC_STAGE_DIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/main.cpp)
+    get_filename_component(stage ${dir} NAME)
+    add_executable(pfc-${stage} ${dir}/main.cpp)
+    target_link_libraries(pfc-${stage} PRIVATE pfc_common)
+    list(APPEND PFC_STAGES pfc-${stage})
+  endif()
+endforeach()
+install(TARGETS ${PFC_STAGES} RUNTIME DESTINATION bin)
+
+# Benchmarks: programs that print figures (never timed tests).
+file(GLOB PFC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/bench_*.cpp)
+foreach(src ${PFC_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "_" "-" name ${name})
+  add_executable(pfc-${name} ${src})
+  target_link_libraries(pfc-${name} PRIVATE pfc_common)
+endforeach()
+
+if(PFC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

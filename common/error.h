@@ -1,0 +1,14 @@
+#pragma once
+// The one exception type of pfc: a data or runtime error a stage reports as
+// "pfc-<stage>: error: <message>" and exit code 1.
+#include <stdexcept>
+#include <string>
+
+namespace pfc {
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace pfc

@@ -1,0 +1,13 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+file(GLOB PFC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(pfc_tests ${PFC_TEST_SOURCES})
+target_link_libraries(pfc_tests PRIVATE pfc_common Catch2::Catch2)
+# Tests find the stage executables and the shared data through these.
+target_compile_definitions(pfc_tests PRIVATE
+  PFC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  PFC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PFC_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+add_dependencies(pfc_tests ${PFC_STAGES})
+catch_discover_tests(pfc_tests PROPERTIES TIMEOUT 900)

@@ -1,0 +1,3 @@
+// The single Catch2 runner of the test suite.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
