@@ -1,0 +1,159 @@
+#include "hungarian.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "error.h"
+
+namespace pfc {
+
+namespace {
+
+// Kuhn–Munkres with row/column potentials on a finite n x m matrix, n <= m.
+// Returns, for each row, its 0-based column.
+std::vector<int> hungarian_rows(const Eigen::MatrixXd& a) {
+  const int n = static_cast<int>(a.rows());
+  const int m = static_cast<int>(a.cols());
+  const double inf = std::numeric_limits<double>::infinity();
+  // 1-based arrays; index 0 is the virtual column / row of the augmenting search.
+  std::vector<double> u(n + 1, 0.0), v(m + 1, 0.0);
+  std::vector<int> p(m + 1, 0);    // p[j]: row (1-based) assigned to column j, 0 = none
+  std::vector<int> way(m + 1, 0);  // previous column on the alternating path
+  for (int i = 1; i <= n; ++i) {
+    p[0] = i;
+    int j0 = 0;
+    std::vector<double> minv(m + 1, inf);
+    std::vector<char> used(m + 1, 0);
+    do {
+      used[j0] = 1;
+      const int i0 = p[j0];
+      double delta = inf;
+      int j1 = 0;
+      for (int j = 1; j <= m; ++j) {
+        if (used[j]) continue;
+        const double cur = a(i0 - 1, j - 1) - u[i0] - v[j];
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
+      }
+      for (int j = 0; j <= m; ++j) {
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const int j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  std::vector<int> row_to_col(n, -1);
+  for (int j = 1; j <= m; ++j)
+    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
+  return row_to_col;
+}
+
+}  // namespace
+
+Assignment solve_assignment(const Eigen::MatrixXd& cost) {
+  const int n_rows = static_cast<int>(cost.rows());
+  const int n_cols = static_cast<int>(cost.cols());
+  Assignment result;
+  result.row_to_col.assign(n_rows, -1);
+  result.col_to_row.assign(n_cols, -1);
+  if (n_rows == 0 || n_cols == 0) return result;
+
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n_rows; ++i)
+    for (int j = 0; j < n_cols; ++j) {
+      const double c = cost(i, j);
+      if (std::isnan(c)) throw Error("assignment: cost matrix has a NaN entry");
+      if (c == -std::numeric_limits<double>::infinity())
+        throw Error("assignment: cost matrix has a -inf entry");
+      if (c == kForbidden) continue;
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
+    }
+  if (lo > hi) return result;  // everything forbidden
+
+  // Shift finite costs to [0, hi - lo] (every complete assignment uses the
+  // same number of entries, so the argmin is unchanged); a forbidden entry
+  // costs more than any k finite entries together.
+  const int k = std::min(n_rows, n_cols);
+  const double big = (hi - lo) * (k + 1) + 1.0;
+  const bool transpose = n_rows > n_cols;
+  Eigen::MatrixXd a = transpose ? Eigen::MatrixXd(cost.transpose()) : cost;
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      a(i, j) = (a(i, j) == kForbidden) ? big : a(i, j) - lo;
+
+  const std::vector<int> small_to_large = hungarian_rows(a);
+  for (int s = 0; s < static_cast<int>(small_to_large.size()); ++s) {
+    const int l = small_to_large[s];
+    const int row = transpose ? l : s;
+    const int col = transpose ? s : l;
+    if (cost(row, col) == kForbidden) continue;
+    result.row_to_col[row] = col;
+    result.col_to_row[col] = row;
+    result.cost += cost(row, col);
+  }
+  return result;
+}
+
+double dissimilarity(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size())
+    throw Error("dissimilarity: feature vectors of different lengths (" +
+                std::to_string(a.size()) + " and " + std::to_string(b.size()) + ")");
+  if (a.empty()) throw Error("dissimilarity: empty feature vectors");
+  double sum = 0;
+  for (size_t j = 0; j < a.size(); ++j) sum += std::abs(a[j] - b[j]);
+  return sum / static_cast<double>(a.size());
+}
+
+Eigen::MatrixXd dissimilarity_matrix(const std::vector<std::vector<double>>& a,
+                                     const std::vector<std::vector<double>>& b) {
+  Eigen::MatrixXd psi(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t j = 0; j < b.size(); ++j) psi(i, j) = dissimilarity(a[i], b[j]);
+  return psi;
+}
+
+std::vector<MatchPair> assign_features(const Descriptors& a, const Descriptors& b,
+                                       const AssignParams& params) {
+  const auto& fa = a.side.features;
+  const auto& fb = b.side.features;
+  if (a.vectors.size() != fa.size() || b.vectors.size() != fb.size())
+    throw Error("assign: number of feature vectors differs from number of features");
+  const Eigen::MatrixXd psi = dissimilarity_matrix(a.vectors, b.vectors);
+  Eigen::MatrixXd cost = psi;
+  if (!params.allow_mixed_types)
+    for (size_t i = 0; i < fa.size(); ++i)
+      for (size_t j = 0; j < fb.size(); ++j)
+        if (fa[i].type != fb[j].type) cost(i, j) = kForbidden;
+  const Assignment assignment = solve_assignment(cost);
+  std::vector<MatchPair> pairs;
+  for (size_t i = 0; i < fa.size(); ++i) {
+    const int j = assignment.row_to_col[i];
+    if (j < 0) continue;
+    MatchPair m;
+    m.pair = {static_cast<int>(i), j};
+    m.cost = psi(i, j);
+    m.origin = PairOrigin::Assignment;
+    pairs.push_back(m);
+  }
+  return pairs;
+}
+
+}  // namespace pfc

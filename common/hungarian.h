@@ -1,0 +1,55 @@
+#pragma once
+// The minimum-cost assignment (Hungarian algorithm, Kuhn–Munkres with
+// potentials, O(n^2 m) for n <= m) and, built on it, the initial
+// correspondences Σ1 of the paper (section 3.2): the dissimilarity Ψ of every
+// feature vector of S against every one of S̃, then the assignment.
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "matches.h"
+
+namespace pfc {
+
+// A cost that forbids an entry of an assignment problem.
+constexpr double kForbidden = std::numeric_limits<double>::infinity();
+
+// The result of an assignment problem on an n_rows x n_cols cost matrix.
+struct Assignment {
+  std::vector<int> row_to_col;  // n_rows entries: 0-based column of each row, -1 if unassigned
+  std::vector<int> col_to_row;  // n_cols entries: 0-based row of each column, -1 if unassigned
+  double cost = 0;              // sum of the costs of the assigned entries
+};
+
+// Minimum-cost assignment of the rectangular `cost` (n_rows x n_cols, finite
+// entries or kForbidden): every row of the smaller side is assigned to a
+// distinct row/column of the other. Forbidden entries are replaced internally by
+// a cost larger than any sum of finite ones, so the result first minimizes the
+// number of forbidden entries used, then the total finite cost; rows/columns
+// that could only take a forbidden entry are reported unassigned (-1).
+// Deterministic. Throws pfc::Error on NaN or -inf entries.
+Assignment solve_assignment(const Eigen::MatrixXd& cost);
+
+// Ψ of two feature vectors of equal length R: the normalized L1 distance
+// sum_j |a_j - b_j| / R (the mean absolute difference; for entries in (0, 1]
+// it lies in [0, 1)). Throws pfc::Error on different lengths or R = 0.
+double dissimilarity(const std::vector<double>& a, const std::vector<double>& b);
+
+// The |a| x |b| matrix of Ψ(a_i, b_j).
+Eigen::MatrixXd dissimilarity_matrix(const std::vector<std::vector<double>>& a,
+                                     const std::vector<std::vector<double>>& b);
+
+struct AssignParams {
+  bool allow_mixed_types = false;  // let a minimum match a maximum (else such entries are forbidden)
+};
+
+// Σ1: the minimum-Ψ assignment between the features of `a` and `b`
+// (|X| x R and |X̃| x R vectors). Pairs in increasing order of the index into X;
+// each pair's cost is its Ψ. With types forbidden to mix, min(|X|, |X̃|) pairs
+// are not guaranteed: a feature left only with partners of the other type is
+// left out.
+std::vector<MatchPair> assign_features(const Descriptors& a, const Descriptors& b,
+                                       const AssignParams& params = {});
+
+}  // namespace pfc

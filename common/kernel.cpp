@@ -1,0 +1,103 @@
+#include "kernel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "error.h"
+
+namespace pfc {
+
+double pair_consistency(double d_a, double d_b) {
+  const bool inf_a = std::isinf(d_a), inf_b = std::isinf(d_b);
+  if (inf_a || inf_b) return (inf_a && inf_b) ? 1.0 : 0.0;
+  if (d_a <= 0 || d_b <= 0) return (d_a <= 0 && d_b <= 0) ? 1.0 : 0.0;
+  return std::min(d_a / d_b, d_b / d_a);
+}
+
+KernelWeight parse_kernel_weight(const std::string& name) {
+  if (name == "ratio") return KernelWeight::Ratio;
+  if (name == "linear") return KernelWeight::Linear;
+  throw Error("unknown kernel weight '" + name + "' (expected ratio or linear)");
+}
+
+std::string to_string(KernelWeight weight) {
+  return weight == KernelWeight::Ratio ? "ratio" : "linear";
+}
+
+Eigen::MatrixXd consistency_matrix(const std::vector<FeaturePair>& pairs,
+                                   const Eigen::MatrixXd& geo_a, const Eigen::MatrixXd& geo_b) {
+  const int n = static_cast<int>(pairs.size());
+  for (const FeaturePair& p : pairs)
+    if (p.a < 0 || p.a >= geo_a.rows() || p.b < 0 || p.b >= geo_b.rows())
+      throw Error("kernel: pair index out of range of the geodesic matrices");
+  Eigen::MatrixXd c = Eigen::MatrixXd::Identity(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double d_a = geo_a(pairs[i].a, pairs[j].a);
+      const double d_b = geo_b(pairs[i].b, pairs[j].b);
+      c(i, j) = c(j, i) = pair_consistency(d_a, d_b);
+    }
+  return c;
+}
+
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                            const Eigen::MatrixXd& geo_b, const KernelParams& params) {
+  if (!(params.tau > 0 && params.tau < 1))
+    throw Error("kernel: tau must lie in (0, 1), got " + std::to_string(params.tau));
+  const int n = static_cast<int>(pairs.size());
+  KernelResult result;
+  result.eigenvector = Eigen::VectorXd::Zero(n);
+  if (n == 0) return result;
+
+  const Eigen::MatrixXd c = consistency_matrix(pairs, geo_a, geo_b);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (i == j || c(i, j) < params.tau) continue;
+      m(i, j) = params.weight == KernelWeight::Ratio ? c(i, j)
+                                                     : (c(i, j) - params.tau) / (1 - params.tau);
+    }
+
+  // Power iteration from the all-ones vector: M is non-negative with a
+  // positive diagonal, so the iterates stay non-negative and converge to the
+  // Perron vector (deterministic, no sign ambiguity).
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(n) / std::sqrt(static_cast<double>(n));
+  int it = 0;
+  for (; it < params.max_iterations; ++it) {
+    Eigen::VectorXd y = m * x;
+    y /= y.norm();
+    const double change = (y - x).norm();
+    x = y;
+    if (change < params.tolerance) {
+      ++it;
+      break;
+    }
+  }
+  result.eigenvector = x;
+  result.eigenvalue = x.dot(m * x);
+  result.iterations = it;
+
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return x[i] > x[j]; });
+  std::vector<char> used_a(geo_a.rows(), 0), used_b(geo_b.rows(), 0), kept(n, 0);
+  for (int i : order) {
+    if (used_a[pairs[i].a] || used_b[pairs[i].b]) continue;
+    bool ok = true;
+    for (int k : result.accepted)
+      if (c(i, k) < params.tau) {
+        ok = false;
+        break;
+      }
+    if (!ok) continue;
+    result.accepted.push_back(i);
+    kept[i] = 1;
+    used_a[pairs[i].a] = used_b[pairs[i].b] = 1;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!kept[i]) result.rejected.push_back(i);
+  return result;
+}
+
+}  // namespace pfc

@@ -1,0 +1,69 @@
+#pragma once
+// The near-isometric kernel Σ2 ⊆ Σ1 (paper section 3.2, "Isometric
+// Correspondences"): the spectral method of Leordeanu & Hebert (2005) as used
+// by Huang et al. (2008).
+//
+// For pairs i != j of Σ1, c_ij = min(g(c_i,c_j)/g(c̃_i,c̃_j), g(c̃_i,c̃_j)/g(c_i,c_j))
+// (in [0, 1], 1 = isometric). The consistency matrix M (n x n, symmetric,
+// non-negative) is
+//   M_ij = w(c_ij) if c_ij >= tau, else 0      (i != j)
+//   M_ii = 1
+// with w(c) = c ("ratio", default) or (c - tau)/(1 - tau) ("linear", 0 at the
+// threshold). The diagonal is a constant: adding a multiple of the identity
+// does not change the eigenvectors, it only keeps M + its shifts positive so the
+// power iteration converges (1 = the consistency of a pair with itself).
+// The principal eigenvector x (unit L2 norm, non-negative: power iteration
+// from the all-ones vector) ranks the pairs; greedy acceptance then takes the
+// pairs by decreasing x_i (ties: lower index first) and keeps a pair iff it is
+// consistent (c_ij >= tau) with every pair already kept and uses no feature
+// point already used. Hence every two pairs of Σ2 satisfy c_ij >= tau.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "matches.h"
+
+namespace pfc {
+
+// The consistency c of two pairs whose points are d_a apart on S and d_b
+// apart on S̃ (same units): min(d_a/d_b, d_b/d_a) in [0, 1]. Both 0 or both
+// unreachable (inf): 1; exactly one 0 or unreachable: 0.
+double pair_consistency(double d_a, double d_b);
+
+// How M weighs a consistent entry.
+enum class KernelWeight {
+  Ratio,  // M_ij = c_ij
+  Linear  // M_ij = (c_ij - tau) / (1 - tau)
+};
+KernelWeight parse_kernel_weight(const std::string& name);  // "ratio" | "linear"; throws pfc::Error
+std::string to_string(KernelWeight weight);
+
+struct KernelParams {
+  double tau = 0.8;                          // stretching tolerance, 0 < tau < 1 (paper: 0.72 .. 0.83)
+  KernelWeight weight = KernelWeight::Ratio;  // entry of M for a consistent pair
+  int max_iterations = 10000;                // power iteration: most iterations
+  double tolerance = 1e-12;                  // power iteration: stop when the L2 change is below
+};
+
+// The n x n matrix of c_ij for `pairs` (n entries, indices into the rows and
+// columns of the |X| x |X| `geo_a` and |X̃| x |X̃| `geo_b`, mesh units).
+// The diagonal is 1.
+Eigen::MatrixXd consistency_matrix(const std::vector<FeaturePair>& pairs,
+                                   const Eigen::MatrixXd& geo_a, const Eigen::MatrixXd& geo_b);
+
+// What the kernel found.
+struct KernelResult {
+  std::vector<int> accepted;    // indices into the input pairs, in acceptance order
+  std::vector<int> rejected;    // the other indices, increasing
+  Eigen::VectorXd eigenvector;  // n entries: principal eigenvector of M, unit norm, >= 0
+  double eigenvalue = 0;        // its eigenvalue (Rayleigh quotient)
+  int iterations = 0;           // power iterations used
+};
+
+// The greedy spectral kernel on `pairs` (see the top of the file).
+// Throws pfc::Error if tau is not in (0, 1).
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                            const Eigen::MatrixXd& geo_b, const KernelParams& params = {});
+
+}  // namespace pfc

@@ -1,0 +1,353 @@
+#include "mesh_io.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <iostream>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/IO/importer/ImporterT.hh>
+#include <OpenMesh/Core/Utils/Property.hh>
+
+#include "atomic_file.h"
+#include "error.h"
+
+namespace pfc {
+namespace {
+
+using Tri = std::array<int, 3>;
+
+// Collects the faces OpenMesh's readers deliver instead of adding them, so
+// they can be oriented before the mesh is built. Vertices (and PLY custom
+// vertex properties) go straight into the mesh, keeping the file's ids.
+class SoupImporter : public OpenMesh::IO::ImporterT<Mesh> {
+ public:
+  explicit SoupImporter(Mesh& mesh) : OpenMesh::IO::ImporterT<Mesh>(mesh), target_(mesh) {}
+
+  OpenMesh::FaceHandle add_face(const VHandles& idx) override {
+    ++n_polygons_;
+    const int nv = static_cast<int>(target_.n_vertices());
+    for (auto vh : idx) {
+      if (!vh.is_valid() || vh.idx() >= nv) {
+        if (error_.empty())
+          error_ = "face " + std::to_string(n_polygons_ - 1) + " refers to vertex " +
+                   std::to_string(vh.idx()) + " but the file has " + std::to_string(nv) +
+                   " vertices";
+        return OpenMesh::FaceHandle();
+      }
+    }
+    if (idx.size() < 3) {
+      ++n_short_;
+      return OpenMesh::FaceHandle();
+    }
+    for (size_t k = 1; k + 1 < idx.size(); ++k)  // fan triangulation of polygons
+      soup_.push_back({idx[0].idx(), idx[k].idx(), idx[k + 1].idx()});
+    return OpenMesh::FaceHandle();
+  }
+
+  std::vector<Tri> soup_;
+  std::string error_;
+  int n_polygons_ = 0;
+  int n_short_ = 0;
+
+ private:
+  Mesh& target_;
+};
+
+std::string sniff_extension(const std::string& bytes) {
+  auto starts = [&](const char* s) { return bytes.compare(0, std::strlen(s), s) == 0; };
+  size_t first = bytes.find_first_not_of(" \t\r\n");
+  std::string head = first == std::string::npos ? std::string() : bytes.substr(first, 8);
+  if (starts("ply")) return "ply";
+  if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0 ||
+      head.rfind("CNOFF", 0) == 0 || head.rfind("STOFF", 0) == 0)
+    return "off";
+  if (bytes.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (84ull + 50ull * n == bytes.size()) return "stl";
+  }
+  if (head.rfind("solid", 0) == 0) return "stl";
+  return "obj";
+}
+
+std::string extension_of(const std::string& path) {
+  size_t dot = path.find_last_of('.');
+  size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+struct EdgeKey {
+  std::uint64_t operator()(int a, int b) const {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+  }
+};
+
+// Does face t traverse the edge a->b in that direction?
+bool has_directed_edge(const Tri& t, int a, int b) {
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == a && t[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+// Drops degenerate and duplicate triangles, then flips faces so that each
+// component is consistently oriented, and outward where it encloses volume.
+void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& report,
+                      const std::string& name) {
+  std::vector<Tri> kept;
+  kept.reserve(tris.size());
+  std::set<Tri> seen;
+  for (const Tri& t : tris) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++report.n_dropped_faces;
+      continue;
+    }
+    Tri s = t;
+    std::sort(s.begin(), s.end());
+    if (!seen.insert(s).second) {
+      ++report.n_dropped_faces;
+      continue;
+    }
+    kept.push_back(t);
+  }
+  tris.swap(kept);
+  const int nf = static_cast<int>(tris.size());
+
+  // Edge -> faces.
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
+  edge_faces.reserve(static_cast<size_t>(nf) * 2);
+  EdgeKey key;
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      int a = tris[f][k], b = tris[f][(k + 1) % 3];
+      auto it = edge_faces.find(key(a, b));
+      if (it == edge_faces.end()) {
+        edge_faces.emplace(key(a, b), std::array<int, 2>{f, -1});
+      } else if (it->second[1] < 0) {
+        it->second[1] = f;
+      } else {
+        throw Error(name + " has a non-manifold edge (vertices " + std::to_string(std::min(a, b)) +
+                    " and " + std::to_string(std::max(a, b)) +
+                    " are shared by more than two faces); pfc needs a manifold surface");
+      }
+    }
+  }
+
+  // Breadth-first over faces: a neighbour must traverse the shared edge in
+  // the opposite direction; flip it when it does not.
+  std::vector<int> component(nf, -1);
+  std::vector<int> queue;
+  queue.reserve(nf);
+  int n_comp = 0;
+  for (int seed = 0; seed < nf; ++seed) {
+    if (component[seed] >= 0) continue;
+    const int c = n_comp++;
+    component[seed] = c;
+    queue.clear();
+    queue.push_back(seed);
+    std::vector<int> members;
+    for (size_t qi = 0; qi < queue.size(); ++qi) {
+      const int f = queue[qi];
+      members.push_back(f);
+      for (int k = 0; k < 3; ++k) {
+        int a = tris[f][k], b = tris[f][(k + 1) % 3];
+        const auto& ef = edge_faces[key(a, b)];
+        int g = ef[0] == f ? ef[1] : ef[0];
+        if (g < 0) continue;
+        if (component[g] < 0) {
+          component[g] = c;
+          if (has_directed_edge(tris[g], a, b)) {
+            std::swap(tris[g][1], tris[g][2]);
+            ++report.n_flipped_faces;
+          }
+          queue.push_back(g);
+        } else if (has_directed_edge(tris[g], a, b)) {
+          report.orientable = false;
+        }
+      }
+    }
+    // Outward orientation: positive signed volume.
+    double vol = 0;
+    for (int f : members) {
+      const auto& p0 = mesh.point(Mesh::VertexHandle(tris[f][0]));
+      const auto& p1 = mesh.point(Mesh::VertexHandle(tris[f][1]));
+      const auto& p2 = mesh.point(Mesh::VertexHandle(tris[f][2]));
+      vol += OpenMesh::dot(p0, OpenMesh::cross(p1, p2));
+    }
+    if (vol < 0) {
+      for (int f : members) std::swap(tris[f][1], tris[f][2]);
+    }
+  }
+  report.n_components = n_comp;
+  if (!report.orientable)
+    throw Error(name + " is not orientable (a component is Möbius-like); pfc needs an orientable surface");
+}
+
+// Copies float/double vertex properties that a PLY reader created.
+void collect_fields(const Mesh& mesh, std::map<std::string, std::vector<double>>& fields) {
+  const size_t nv = mesh.n_vertices();
+  for (auto it = mesh.vprops_begin(); it != mesh.vprops_end(); ++it) {
+    const OpenMesh::BaseProperty* bp = *it;
+    if (!bp) continue;
+    const std::string& pname = bp->name();
+    if (pname.empty() || pname[0] == '<' || pname.rfind("v:", 0) == 0) continue;
+    std::vector<double> values(nv);
+    if (auto pf = dynamic_cast<const OpenMesh::PropertyT<float>*>(bp)) {
+      if (pf->n_elements() < nv) continue;
+      for (size_t i = 0; i < nv; ++i) values[i] = (*pf)[i];
+    } else if (auto pd = dynamic_cast<const OpenMesh::PropertyT<double>*>(bp)) {
+      if (pd->n_elements() < nv) continue;
+      for (size_t i = 0; i < nv; ++i) values[i] = (*pd)[i];
+    } else {
+      continue;
+    }
+    fields[pname] = std::move(values);
+  }
+}
+
+}  // namespace
+
+MeshFile read_mesh_file(const std::string& path) {
+  const std::string name = path == "-" ? std::string("stdin") : "'" + path + "'";
+  const std::string bytes = read_file(path);
+  if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(name + " is empty");
+  std::string ext = path == "-" ? std::string() : extension_of(path);
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl") ext = sniff_extension(bytes);
+
+  MeshFile out;
+  Mesh raw;  // vertices and their properties, as the file has them
+  SoupImporter importer(raw);
+  OpenMesh::IO::Options opt;
+  opt += OpenMesh::IO::Options::Custom;
+  if (ext == "stl" && bytes.rfind("solid", 0) != 0) opt += OpenMesh::IO::Options::Binary;
+  if (ext == "ply" && bytes.find("format binary") != std::string::npos &&
+      bytes.find("format binary") < bytes.find("end_header"))
+    opt += OpenMesh::IO::Options::Binary;
+  std::istringstream in(bytes);
+  bool ok;
+  {
+    // OpenMesh's readers report to its own logger; keep stderr to one line.
+    std::ostringstream sink;
+    std::streambuf* old = std::cerr.rdbuf(sink.rdbuf());
+    std::streambuf* old_log = std::clog.rdbuf(sink.rdbuf());
+    ok = OpenMesh::IO::IOManager().read(in, ext, importer, opt);
+    std::cerr.rdbuf(old);
+    std::clog.rdbuf(old_log);
+  }
+  if (!importer.error_.empty()) throw Error(name + ": " + importer.error_);
+  if (!ok) throw Error("cannot read " + name + " as " + ext + ": malformed or truncated mesh file");
+  const int nv = static_cast<int>(raw.n_vertices());
+  if (nv == 0) throw Error(name + " has no vertices");
+  for (auto vh : raw.vertices()) {
+    const auto& p = raw.point(vh);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Error(name + ": vertex " + std::to_string(vh.idx()) + " has a non-finite coordinate");
+  }
+  std::vector<Tri> tris = std::move(importer.soup_);
+  out.report.n_dropped_faces += importer.n_short_;
+  clean_and_orient(raw, tris, out.report, name);
+  if (tris.empty()) throw Error(name + " has no (non-degenerate) faces");
+
+  collect_fields(raw, out.fields);
+  for (auto& kv : out.fields)
+    for (double v : kv.second)
+      if (!std::isfinite(v))
+        throw Error(name + ": vertex property '" + kv.first + "' has a non-finite value");
+
+  Mesh& mesh = out.mesh;
+  mesh.reserve(nv, tris.size() * 3 / 2, tris.size());
+  for (auto vh : raw.vertices()) mesh.add_vertex(raw.point(vh));
+  {
+    std::ostringstream sink;
+    std::streambuf* old = std::cerr.rdbuf(sink.rdbuf());
+    for (size_t f = 0; f < tris.size(); ++f) {
+      auto fh = mesh.add_face(Mesh::VertexHandle(tris[f][0]), Mesh::VertexHandle(tris[f][1]),
+                              Mesh::VertexHandle(tris[f][2]));
+      if (!fh.is_valid()) {
+        std::cerr.rdbuf(old);
+        throw Error(name + " has a non-manifold vertex (face " + std::to_string(f) + " with vertices " +
+                    std::to_string(tris[f][0]) + ", " + std::to_string(tris[f][1]) + ", " +
+                    std::to_string(tris[f][2]) + " cannot be added); pfc needs a manifold surface");
+      }
+    }
+    std::cerr.rdbuf(old);
+  }
+  for (auto vh : mesh.vertices())
+    if (mesh.is_isolated(vh)) ++out.report.n_unused_vertices;
+  return out;
+}
+
+Mesh read_mesh(const std::string& path) { return read_mesh_file(path).mesh; }
+
+const std::vector<double>& require_field(const MeshFile& file, const std::string& name,
+                                         const std::string& path) {
+  auto it = file.fields.find(name);
+  if (it == file.fields.end()) {
+    std::string have;
+    for (const auto& kv : file.fields) have += (have.empty() ? "" : ", ") + kv.first;
+    throw Error((path == "-" ? std::string("stdin") : "'" + path + "'") + " has no vertex field '" +
+                name + "' (fields: " + (have.empty() ? std::string("none") : have) + ")");
+  }
+  return it->second;
+}
+
+void write_mesh_ply(const std::string& path, const Mesh& mesh,
+                    const std::vector<std::pair<std::string, std::vector<double>>>& fields,
+                    const std::string& quality_field, bool ascii) {
+  Mesh copy = mesh;  // properties are attached to a copy, the input stays untouched
+  std::vector<OpenMesh::VPropHandleT<float>> handles;
+  auto attach = [&](const std::string& pname, const std::vector<double>& values) {
+    if (values.size() != copy.n_vertices())
+      throw Error("internal error: field '" + pname + "' has " + std::to_string(values.size()) +
+                  " values for " + std::to_string(copy.n_vertices()) + " vertices");
+    OpenMesh::VPropHandleT<float> h;
+    copy.add_property(h, pname);
+    copy.property(h).set_persistent(true);
+    for (auto vh : copy.vertices()) {
+      double v = values[vh.idx()];
+      if (!std::isfinite(v)) throw Error("internal error: non-finite value in field '" + pname + "'");
+      copy.property(h, vh) = static_cast<float>(v);
+    }
+    handles.push_back(h);
+  };
+  for (const auto& f : fields) attach(f.first, f.second);
+  if (!quality_field.empty()) {
+    auto it = std::find_if(fields.begin(), fields.end(),
+                           [&](const auto& f) { return f.first == quality_field; });
+    if (it == fields.end()) throw Error("internal error: no field '" + quality_field + "' for quality");
+    attach("quality", it->second);
+  }
+  OpenMesh::IO::Options opt;
+  opt += OpenMesh::IO::Options::Custom;
+  if (!ascii) opt += OpenMesh::IO::Options::Binary;
+  std::ostringstream os;
+  if (!OpenMesh::IO::write_mesh(copy, os, "ply", opt, 10))
+    throw Error("cannot encode the mesh as PLY");
+  write_file_atomic(path, os.str());
+}
+
+void write_mesh(const std::string& path, const Mesh& mesh) {
+  std::string ext = extension_of(path);
+  if (path == "-" || ext.empty()) ext = "off";
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Error("cannot write '" + path + "': unknown mesh format '." + ext + "' (use .off .obj .ply .stl)");
+  OpenMesh::IO::Options opt;
+  if (ext == "ply" || ext == "stl") opt += OpenMesh::IO::Options::Binary;
+  std::ostringstream os;
+  if (!OpenMesh::IO::write_mesh(mesh, os, ext, opt, 10))
+    throw Error("cannot encode the mesh as " + ext);
+  write_file_atomic(path, os.str());
+}
+
+}  // namespace pfc
