@@ -1,0 +1,410 @@
+#include "morse.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <string>
+
+#include "error.h"
+
+namespace pfc {
+
+namespace {
+
+// Union-find over 0-based ids with path halving.
+struct DisjointSets {
+  std::vector<int> parent;
+  explicit DisjointSets(int n) : parent(static_cast<size_t>(n)) {
+    std::iota(parent.begin(), parent.end(), 0);
+  }
+  int find(int x) {
+    while (parent[x] != x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  }
+};
+
+// Builds a CSR incidence (vertex -> cells) from per-cell vertex lists.
+template <size_t N>
+void build_incidence(int n_vertices, const std::vector<std::array<int, N>>& cells,
+                     std::vector<int>& offsets, std::vector<int>& items) {
+  offsets.assign(static_cast<size_t>(n_vertices) + 1, 0);
+  for (const auto& c : cells)
+    for (int v : c) ++offsets[v + 1];
+  for (int v = 0; v < n_vertices; ++v) offsets[v + 1] += offsets[v];
+  items.assign(static_cast<size_t>(offsets[n_vertices]), -1);
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int i = 0; i < static_cast<int>(cells.size()); ++i)
+    for (int v : cells[i]) items[fill[v]++] = i;
+}
+
+}  // namespace
+
+CellComplex build_complex(int n_vertices, const std::vector<std::array<int, 3>>& triangles) {
+  if (n_vertices < 0) throw Error("build_complex: negative vertex count");
+  CellComplex c;
+  c.n_vertices = n_vertices;
+  c.triangles = triangles;
+  const int n_tri = static_cast<int>(triangles.size());
+  const auto n64 = static_cast<std::int64_t>(n_vertices);
+
+  // Reject bad indices, degenerate and duplicate triangles.
+  std::vector<std::array<int, 3>> sorted_tris(triangles);
+  for (int t = 0; t < n_tri; ++t) {
+    auto& s = sorted_tris[t];
+    for (int v : s)
+      if (v < 0 || v >= n_vertices)
+        throw Error("triangle " + std::to_string(t) + " has an invalid vertex id " +
+                    std::to_string(v));
+    std::sort(s.begin(), s.end());
+    if (s[0] == s[1] || s[1] == s[2])
+      throw Error("triangle " + std::to_string(t) + " is degenerate (repeated vertex)");
+  }
+  std::sort(sorted_tris.begin(), sorted_tris.end());
+  if (std::adjacent_find(sorted_tris.begin(), sorted_tris.end()) != sorted_tris.end())
+    throw Error("the mesh has two triangles on the same three vertices");
+
+  // Edges: (key = lo * n + hi, triangle, local slot), sorted by key.
+  struct HalfEntry {
+    std::int64_t key;
+    int tri;
+    int slot;
+  };
+  std::vector<HalfEntry> entries;
+  entries.reserve(static_cast<size_t>(n_tri) * 3);
+  for (int t = 0; t < n_tri; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      entries.push_back({a * n64 + b, t, k});
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const HalfEntry& x, const HalfEntry& y) {
+    return x.key != y.key ? x.key < y.key : x.tri < y.tri;
+  });
+  c.triangle_edges.assign(static_cast<size_t>(n_tri), {{-1, -1, -1}});
+  for (size_t i = 0; i < entries.size();) {
+    size_t j = i;
+    while (j < entries.size() && entries[j].key == entries[i].key) ++j;
+    if (j - i > 2)
+      throw Error("non-manifold edge (" + std::to_string(entries[i].key / n64) + ", " +
+                  std::to_string(entries[i].key % n64) + ") has " + std::to_string(j - i) +
+                  " triangles");
+    const int e = c.n_edges();
+    c.edges.push_back({{static_cast<int>(entries[i].key / n64),
+                        static_cast<int>(entries[i].key % n64)}});
+    c.edge_triangles.push_back({{entries[i].tri, j - i == 2 ? entries[i + 1].tri : -1}});
+    for (size_t k = i; k < j; ++k) c.triangle_edges[entries[k].tri][entries[k].slot] = e;
+    i = j;
+  }
+  build_incidence(n_vertices, c.edges, c.vertex_edge_offsets, c.vertex_edges);
+  build_incidence(n_vertices, c.triangles, c.vertex_triangle_offsets, c.vertex_triangles);
+  return c;
+}
+
+CellComplex build_complex(const Mesh& mesh) {
+  std::vector<std::array<int, 3>> tris;
+  tris.reserve(mesh.n_faces());
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{{-1, -1, -1}};
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) {
+      if (k == 3) throw Error("face " + std::to_string(f.idx()) + " is not a triangle");
+      t[k++] = v.idx();
+    }
+    if (k != 3) throw Error("face " + std::to_string(f.idx()) + " is not a triangle");
+    tris.push_back(t);
+  }
+  return build_complex(static_cast<int>(mesh.n_vertices()), tris);
+}
+
+std::vector<int> vertex_ranks(const std::vector<double>& field) {
+  const int n = static_cast<int>(field.size());
+  std::vector<int> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return field[a] != field[b] ? field[a] < field[b] : a < b;
+  });
+  std::vector<int> rank(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) rank[order[i]] = i;
+  return rank;
+}
+
+namespace {
+
+// A cell of one lower star: an edge (v, u) or a triangle (v, u, w), u, w lower.
+struct LocalCell {
+  int k1 = 0;          // highest rank below v's (edge: rank of u; triangle: max rank)
+  int k2 = -1;         // next rank (triangle: min rank; edge: -1, so an edge precedes
+                       // the triangles it is a prefix of)
+  int id = -1;         // edge or triangle id in the complex
+  bool triangle = false;
+  bool done = false;   // paired or critical
+  std::array<int, 2> faces{{-1, -1}};  // triangles: local indices of their two edges in the star
+};
+
+bool local_less(const LocalCell& a, const LocalCell& b) {
+  return a.k1 != b.k1 ? a.k1 < b.k1 : a.k2 < b.k2;
+}
+
+// Pops the local cell with the smallest key among those not done; -1 if none.
+int pop_min(std::vector<int>& queue, const std::vector<LocalCell>& cells) {
+  int best = -1;
+  size_t best_pos = 0;
+  for (size_t i = 0; i < queue.size();) {
+    if (cells[queue[i]].done) {
+      queue[i] = queue.back();
+      queue.pop_back();
+      continue;
+    }
+    if (best < 0 || local_less(cells[queue[i]], cells[best])) {
+      best = queue[i];
+      best_pos = i;
+    }
+    ++i;
+  }
+  if (best >= 0) {
+    queue[best_pos] = queue.back();
+    queue.pop_back();
+  }
+  return best;
+}
+
+int unpaired_faces(const LocalCell& t, const std::vector<LocalCell>& cells) {
+  return (cells[t.faces[0]].done ? 0 : 1) + (cells[t.faces[1]].done ? 0 : 1);
+}
+
+}  // namespace
+
+MorseResult process_lower_stars(const CellComplex& complex, const std::vector<double>& field) {
+  const int nv = complex.n_vertices, ne = complex.n_edges(), nt = complex.n_triangles();
+  if (static_cast<int>(field.size()) != nv)
+    throw Error("the field has " + std::to_string(field.size()) + " values for " +
+                std::to_string(nv) + " vertices");
+  for (int v = 0; v < nv; ++v)
+    if (!std::isfinite(field[v]))
+      throw Error("the field is not finite at vertex " + std::to_string(v));
+
+  const std::vector<int> rank = vertex_ranks(field);
+  MorseResult r;
+  r.vertex_edge.assign(static_cast<size_t>(nv), -1);
+  r.edge_vertex.assign(static_cast<size_t>(ne), -1);
+  r.edge_triangle.assign(static_cast<size_t>(ne), -1);
+  r.triangle_edge.assign(static_cast<size_t>(nt), -1);
+
+  auto make_critical = [&](int dim, int id, std::array<int, 3> verts) {
+    CriticalCell c;
+    c.dim = dim;
+    c.id = id;
+    std::sort(verts.begin(), verts.begin() + dim + 1,
+              [&](int a, int b) { return rank[a] > rank[b]; });
+    c.cell = verts;
+    c.vertex = verts[0];
+    c.value = field[c.vertex];
+    r.critical.push_back(c);
+  };
+
+  std::vector<LocalCell> cells;
+  std::vector<int> pq_zero, pq_one;
+  for (int v = 0; v < nv; ++v) {
+    cells.clear();
+    // Lower edges first, then lower triangles.
+    for (int i = complex.vertex_edge_offsets[v]; i < complex.vertex_edge_offsets[v + 1]; ++i) {
+      const int e = complex.vertex_edges[i];
+      const int u = complex.edges[e][0] == v ? complex.edges[e][1] : complex.edges[e][0];
+      if (rank[u] < rank[v]) {
+        LocalCell c;
+        c.k1 = rank[u];
+        c.id = e;
+        cells.push_back(c);
+      }
+    }
+    if (cells.empty()) {
+      make_critical(0, v, {{v, -1, -1}});
+      continue;
+    }
+    const int n_local_edges = static_cast<int>(cells.size());
+    auto local_edge = [&](int e) {
+      for (int i = 0; i < n_local_edges; ++i)
+        if (cells[i].id == e) return i;
+      return -1;
+    };
+    for (int i = complex.vertex_triangle_offsets[v];
+         i < complex.vertex_triangle_offsets[v + 1]; ++i) {
+      const int t = complex.vertex_triangles[i];
+      int lower = 0, ra = -1, rb = -1;
+      for (int w : complex.triangles[t]) {
+        if (w == v) continue;
+        if (rank[w] < rank[v]) ++lower;
+        (ra < 0 ? ra : rb) = rank[w];
+      }
+      if (lower != 2) continue;
+      LocalCell c;
+      c.k1 = std::max(ra, rb);
+      c.k2 = std::min(ra, rb);
+      c.id = t;
+      c.triangle = true;
+      int k = 0;
+      for (int e : complex.triangle_edges[t]) {
+        const auto& ev = complex.edges[e];
+        if (ev[0] == v || ev[1] == v) c.faces[k++] = local_edge(e);
+      }
+      cells.push_back(c);
+    }
+    const int n_local = static_cast<int>(cells.size());
+    // Triangles of the star with `edge` as a face, not done, with one unpaired face.
+    auto push_cofaces = [&](int edge) {
+      for (int i = n_local_edges; i < n_local; ++i)
+        if (!cells[i].done && (cells[i].faces[0] == edge || cells[i].faces[1] == edge) &&
+            unpaired_faces(cells[i], cells) == 1)
+          pq_one.push_back(i);
+    };
+
+    // delta: the lowest edge; pair it with v.
+    int delta = 0;
+    for (int i = 1; i < n_local_edges; ++i)
+      if (local_less(cells[i], cells[delta])) delta = i;
+    cells[delta].done = true;
+    r.vertex_edge[v] = cells[delta].id;
+    r.edge_vertex[cells[delta].id] = v;
+    pq_zero.clear();
+    pq_one.clear();
+    for (int i = 0; i < n_local_edges; ++i)
+      if (i != delta) pq_zero.push_back(i);
+    push_cofaces(delta);
+
+    while (true) {
+      int alpha;
+      while ((alpha = pop_min(pq_one, cells)) >= 0) {
+        LocalCell& a = cells[alpha];
+        if (unpaired_faces(a, cells) == 0) {
+          pq_zero.push_back(alpha);
+          continue;
+        }
+        const int f = cells[a.faces[0]].done ? a.faces[1] : a.faces[0];
+        a.done = true;
+        cells[f].done = true;
+        r.edge_triangle[cells[f].id] = a.id;
+        r.triangle_edge[a.id] = cells[f].id;
+        push_cofaces(f);  // a triangle has no cofaces in a 2-complex
+      }
+      const int gamma = pop_min(pq_zero, cells);
+      if (gamma < 0) break;
+      LocalCell& g = cells[gamma];
+      g.done = true;
+      if (g.triangle) {
+        make_critical(2, g.id, complex.triangles[g.id]);
+      } else {
+        make_critical(1, g.id, {{complex.edges[g.id][0], complex.edges[g.id][1], -1}});
+        push_cofaces(gamma);
+      }
+    }
+  }
+
+  // Critical cells in increasing key order.
+  auto rank_or = [&](int w) { return w < 0 ? -1 : rank[w]; };
+  std::sort(r.critical.begin(), r.critical.end(),
+            [&](const CriticalCell& a, const CriticalCell& b) {
+              for (int k = 0; k < 3; ++k) {
+                const int ra = rank_or(a.cell[k]), rb = rank_or(b.cell[k]);
+                if (ra != rb) return ra < rb;
+              }
+              return false;
+            });
+  r.critical_index.assign(static_cast<size_t>(nv + ne + nt), -1);
+  const int base[3] = {0, nv, nv + ne};
+  for (int i = 0; i < static_cast<int>(r.critical.size()); ++i) {
+    const CriticalCell& c = r.critical[i];
+    r.critical_index[base[c.dim] + c.id] = i;
+    (c.dim == 0 ? r.n_minima : c.dim == 1 ? r.n_saddles : r.n_maxima)++;
+  }
+
+  // Gradient paths. down: vertex -> critical index of the minimum its path reaches.
+  std::vector<int> vertex_min(static_cast<size_t>(nv), -2), stack;
+  for (int v0 = 0; v0 < nv; ++v0) {
+    int v = v0;
+    stack.clear();
+    while (vertex_min[v] == -2) {
+      if (r.vertex_edge[v] < 0) {
+        vertex_min[v] = r.critical_index[v];
+        break;
+      }
+      stack.push_back(v);
+      const auto& ev = complex.edges[r.vertex_edge[v]];
+      v = ev[0] == v ? ev[1] : ev[0];
+    }
+    for (int w : stack) vertex_min[w] = vertex_min[v];
+  }
+  // up: triangle -> critical index of the maximum its path reaches, -1 = boundary.
+  std::vector<int> triangle_max(static_cast<size_t>(nt), -2);
+  for (int t0 = 0; t0 < nt; ++t0) {
+    int t = t0, result = -2;
+    stack.clear();
+    while (true) {
+      if (triangle_max[t] != -2) {
+        result = triangle_max[t];
+        break;
+      }
+      if (r.triangle_edge[t] < 0) {
+        result = triangle_max[t] = r.critical_index[base[2] + t];
+        break;
+      }
+      stack.push_back(t);
+      const auto& et = complex.edge_triangles[r.triangle_edge[t]];
+      const int next = et[0] == t ? et[1] : et[0];
+      if (next < 0) {
+        result = -1;
+        break;
+      }
+      t = next;
+    }
+    for (int s : stack) triangle_max[s] = result;
+  }
+  for (CriticalCell& c : r.critical) {
+    if (c.dim != 1) continue;
+    const auto& ev = complex.edges[c.id];
+    c.down = {{vertex_min[ev[0]], vertex_min[ev[1]]}};
+    for (int k = 0; k < 2; ++k) {
+      const int t = complex.edge_triangles[c.id][k];
+      c.up[k] = t < 0 ? -1 : triangle_max[t];
+    }
+  }
+
+  // Components and their extents.
+  DisjointSets sets(nv);
+  for (const auto& ev : complex.edges) {
+    const int a = sets.find(ev[0]), b = sets.find(ev[1]);
+    if (a != b) sets.parent[std::max(a, b)] = std::min(a, b);
+  }
+  r.component.assign(static_cast<size_t>(nv), -1);
+  std::vector<int> root_component(static_cast<size_t>(nv), -1);
+  for (int v = 0; v < nv; ++v) {
+    const int root = sets.find(v);
+    if (root_component[root] < 0) {
+      root_component[root] = static_cast<int>(r.components.size());
+      ComponentExtent ce;
+      ce.min_vertex = ce.max_vertex = v;
+      r.components.push_back(ce);
+    }
+    const int ci = r.component[v] = root_component[root];
+    ComponentExtent& ce = r.components[ci];
+    if (rank[v] < rank[ce.min_vertex]) ce.min_vertex = v;
+    if (rank[v] > rank[ce.max_vertex]) ce.max_vertex = v;
+  }
+  for (ComponentExtent& ce : r.components) {
+    ce.min_value = field[ce.min_vertex];
+    ce.max_value = field[ce.max_vertex];
+  }
+  for (int e = 0; e < ne; ++e)
+    if (complex.is_boundary_edge(e)) r.components[r.component[complex.edges[e][0]]].closed = false;
+  return r;
+}
+
+MorseResult process_lower_stars(const Mesh& mesh, const std::vector<double>& field) {
+  return process_lower_stars(build_complex(mesh), field);
+}
+
+}  // namespace pfc
