@@ -1,0 +1,356 @@
+// Geodesic distances: Dijkstra on edges, and fast marching with the exact
+// planar point-source update and the obtuse-angle fix (unfolding to a
+// non-obtuse virtual neighbour), both as one Dijkstra-ordered propagation over
+// precomputed per-vertex "stencils".
+#include "geodesic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <utility>
+
+#include "error.h"
+
+namespace pfc {
+
+GeodesicMethod parse_geodesic_method(const std::string& name) {
+  if (name == "dijkstra") return GeodesicMethod::Dijkstra;
+  if (name == "fmm") return GeodesicMethod::FastMarching;
+  throw Error("unknown geodesic method '" + name + "' (expected one of: fmm, dijkstra)");
+}
+
+std::string to_string(GeodesicMethod method) {
+  switch (method) {
+    case GeodesicMethod::Dijkstra: return "dijkstra";
+    case GeodesicMethod::FastMarching: return "fmm";
+  }
+  return "?";
+}
+
+std::vector<std::string> geodesic_method_names() { return {"fmm", "dijkstra"}; }
+
+namespace {
+
+struct Vec2 {
+  double x = 0, y = 0;
+};
+Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+
+// The point W with |W-X| = lx, |W-Y| = ly on the right of the directed line X->Y.
+Vec2 unfold_right(Vec2 X, Vec2 Y, double lx, double ly) {
+  const Vec2 d = Y - X;
+  const double len = norm(d);
+  const Vec2 e{d.x / len, d.y / len};
+  const Vec2 n{-e.y, e.x};  // left normal
+  const double t = (lx * lx - ly * ly + len * len) / (2 * len);
+  const double h = std::sqrt(std::max(0.0, lx * lx - t * t));
+  return {X.x + t * e.x - h * n.x, X.y + t * e.y - h * n.y};
+}
+
+}  // namespace
+
+// One way to update vertex `v` once vertex `u` (the owner of the entry) is
+// final: by the edge u-v (length lu), and, when `o` >= 0 is final too, by
+// the planar point source consistent with the distances at u and o. The
+// geometry is in a 2D frame with u at (0,0), o at (c,0) and v at (vx,vy),
+// vy < 0 (mesh units).
+struct Entry {
+  int v = 0;
+  int o = -1;
+  float lu = 0;  // |u v|
+  float c = 0;   // |u o|
+  float vx = 0, vy = 0;
+};
+
+struct GeodesicSolver::Impl {
+  GeodesicParams params;
+  int n = 0;
+  std::vector<int> first;      // #V+1 offsets into entries (CSR by owner u)
+  std::vector<Entry> entries;  // update entries grouped by owner vertex
+
+  // Per-thread scratch: #V tentative distances (kUnreachable when untouched)
+  // and accepted flags; restored to that state after each propagation.
+  struct Scratch {
+    std::vector<double> value;
+    std::vector<char> done;
+    std::vector<int> touched;
+  };
+
+  void build(const Mesh& mesh);
+  std::vector<int> comp_first;     // #components+1 offsets into comp_vertices
+  std::vector<int> comp_vertices;  // vertex ids grouped by connected component
+  std::vector<int> comp;           // #V component ids (0-based)
+
+  // Runs the propagation from `seeds` (distance 0) up to distance `limit`,
+  // lowering `dist` (#V values) to the new distances where smaller.
+  void propagate(const std::vector<int>& seeds, double limit, std::vector<double>& dist) const;
+  void check_source(int source) const;
+};
+
+namespace {
+
+// A stencil of vertex v: two vertices p, q with their 2D positions P, Q in a
+// frame where v is at the origin.
+struct Stencil {
+  int p, q;
+  Vec2 P, Q;
+};
+
+// Stencils of the corner at v of the face whose halfedge h leaves v:
+// the face itself, or, when its angle at v is obtuse, two virtual faces
+// through an unfolded vertex inside the angle.
+void corner_stencils(const Mesh& mesh, Mesh::HalfedgeHandle h, std::vector<Stencil>& out) {
+  const auto v = mesh.from_vertex_handle(h);
+  const auto hab = mesh.next_halfedge_handle(h);
+  const auto a = mesh.to_vertex_handle(h);
+  const auto b = mesh.to_vertex_handle(hab);
+  const auto pv = mesh.point(v);
+  const double la = (mesh.point(a) - pv).norm();
+  const double lb = (mesh.point(b) - pv).norm();
+  const double lab = (mesh.point(b) - mesh.point(a)).norm();
+  if (la <= 0 || lb <= 0 || lab <= 0) return;  // degenerate face: no update through it
+  const double cos_t = std::clamp((la * la + lb * lb - lab * lab) / (2 * la * lb), -1.0, 1.0);
+  const double sin_t = std::sqrt(std::max(0.0, 1 - cos_t * cos_t));
+  const Vec2 A{la, 0};
+  const Vec2 B{lb * cos_t, lb * sin_t};
+  if (cos_t >= 0 || sin_t <= 0) {
+    out.push_back({a.idx(), b.idx(), A, B});
+    return;
+  }
+  // Obtuse at v: unfold the faces beyond a-b until a vertex lies inside the angle.
+  auto hx = hab;
+  Vec2 X = A, Y = B;
+  constexpr int kMaxUnfold = 12;
+  for (int it = 0; it < kMaxUnfold; ++it) {
+    const auto o = mesh.opposite_halfedge_handle(hx);
+    if (mesh.is_boundary(o)) break;
+    const auto x = mesh.from_vertex_handle(hx);
+    const auto y = mesh.to_vertex_handle(hx);
+    const auto w = mesh.to_vertex_handle(mesh.next_halfedge_handle(o));
+    if (w == v) break;
+    const auto pw = mesh.point(w);
+    const Vec2 W = unfold_right(X, Y, (pw - mesh.point(x)).norm(), (pw - mesh.point(y)).norm());
+    if (!std::isfinite(W.x) || !std::isfinite(W.y)) break;
+    if (cross(A, W) > 0 && cross(W, B) > 0) {
+      out.push_back({a.idx(), w.idx(), A, W});
+      out.push_back({w.idx(), b.idx(), W, B});
+      return;
+    }
+    if (cross(A, W) <= 0) {
+      hx = mesh.next_halfedge_handle(mesh.next_halfedge_handle(o));  // w -> y
+      X = W;
+    } else {
+      hx = mesh.next_halfedge_handle(o);  // x -> w
+      Y = W;
+    }
+  }
+  out.push_back({a.idx(), b.idx(), A, B});
+}
+
+// The entry updating v (at the origin) from u at U, with o at O (or -1).
+Entry make_entry(int v, int o, Vec2 U, Vec2 O) {
+  Entry e;
+  e.v = v;
+  e.o = o;
+  e.lu = static_cast<float>(norm(U));
+  if (o < 0) return e;
+  const Vec2 d = O - U;
+  const double c = norm(d);
+  const Vec2 ex{d.x / c, d.y / c};
+  const Vec2 rel = Vec2{0, 0} - U;
+  e.c = static_cast<float>(c);
+  e.vx = static_cast<float>(dot(rel, ex));
+  e.vy = static_cast<float>(-std::abs(cross(ex, rel)));  // mirrored so that v is below the u-o line
+  return e;
+}
+
+// Distance at v from the planar point source at distances du from u = (0,0)
+// and dout from o = (c,0), on the far side of the u-o line from v; infinity
+// when no such source exists or its ray to v misses the segment u-o.
+inline double planar_update(const Entry& e, double du, double dout) {
+  const double c = e.c;
+  if (!(c > 0)) return kUnreachable;
+  const double sx = (du * du - dout * dout + c * c) / (2 * c);
+  const double h2 = du * du - sx * sx;
+  if (!(h2 >= 0)) return kUnreachable;
+  const double sy = std::sqrt(h2);
+  const double t = sy / (sy - e.vy);  // sy - vy > 0 since vy < 0
+  const double x = sx + (e.vx - sx) * t;
+  if (x < 0 || x > c) return kUnreachable;
+  const double dx = sx - e.vx, dy = sy - e.vy;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+}  // namespace
+
+void GeodesicSolver::Impl::build(const Mesh& mesh) {
+  n = static_cast<int>(mesh.n_vertices());
+  std::vector<std::pair<int, Entry>> all;  // (owner u, entry)
+  all.reserve(mesh.n_halfedges() * 2);
+  if (params.method == GeodesicMethod::Dijkstra) {
+    for (auto h : mesh.halfedges()) {
+      const int u = mesh.from_vertex_handle(h).idx();
+      const int v = mesh.to_vertex_handle(h).idx();
+      Entry e;
+      e.v = v;
+      e.lu = static_cast<float>(mesh.calc_edge_length(h));
+      all.push_back({u, e});
+    }
+  } else {
+    std::vector<Stencil> st;
+    for (auto vh : mesh.vertices()) {
+      const int v = vh.idx();
+      st.clear();
+      for (auto h : mesh.voh_range(vh)) {
+        if (!mesh.is_boundary(h)) corner_stencils(mesh, h, st);
+      }
+      for (const auto& s : st) {
+        all.push_back({s.p, make_entry(v, s.q, s.P, s.Q)});
+        all.push_back({s.q, make_entry(v, s.p, s.Q, s.P)});
+      }
+      // Edge updates for neighbours not in any stencil (e.g. only degenerate faces).
+      for (auto h : mesh.vih_range(vh)) {
+        const int u = mesh.from_vertex_handle(h).idx();
+        bool covered = false;
+        for (const auto& s : st) covered = covered || s.p == u || s.q == u;
+        if (!covered) {
+          Entry e;
+          e.v = v;
+          e.lu = static_cast<float>(mesh.calc_edge_length(h));
+          all.push_back({u, e});
+        }
+      }
+    }
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  first.assign(n + 1, 0);
+  entries.clear();
+  entries.reserve(all.size());
+  for (const auto& [u, e] : all) {
+    ++first[u + 1];
+    entries.push_back(e);
+  }
+  for (int i = 0; i < n; ++i) first[i + 1] += first[i];
+
+  // Connected components of the edge graph (an isolated vertex is its own).
+  comp.assign(n, -1);
+  comp_first.assign(1, 0);
+  comp_vertices.clear();
+  comp_vertices.reserve(n);
+  for (auto seed : mesh.vertices()) {
+    if (comp[seed.idx()] >= 0) continue;
+    const int id = static_cast<int>(comp_first.size()) - 1;
+    size_t head = comp_vertices.size();
+    comp[seed.idx()] = id;
+    comp_vertices.push_back(seed.idx());
+    while (head < comp_vertices.size()) {
+      const auto vh = Mesh::VertexHandle(comp_vertices[head++]);
+      for (auto w : mesh.vv_range(vh)) {
+        if (comp[w.idx()] < 0) {
+          comp[w.idx()] = id;
+          comp_vertices.push_back(w.idx());
+        }
+      }
+    }
+    comp_first.push_back(static_cast<int>(comp_vertices.size()));
+  }
+}
+
+void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit,
+                                     std::vector<double>& dist) const {
+  thread_local Scratch s;
+  if (static_cast<int>(s.value.size()) < n) {
+    s.value.assign(n, kUnreachable);
+    s.done.assign(n, 0);
+  }
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (int seed : seeds) {
+    if (s.value[seed] != 0) {
+      s.value[seed] = 0;
+      s.touched.push_back(seed);
+      heap.push({0.0, seed});
+    }
+  }
+  const bool fmm = params.method != GeodesicMethod::Dijkstra;
+  while (!heap.empty()) {
+    const auto [du, u] = heap.top();
+    heap.pop();
+    // Every vertex beyond `limit` is no closer to the seeds than `dist` says:
+    // stopping here leaves exactly min(dist, full field), since a vertex's
+    // value depends only on vertices accepted before it.
+    if (du > limit) break;
+    if (s.done[u] || du > s.value[u]) continue;
+    s.done[u] = 1;
+    if (du < dist[u]) dist[u] = du;
+    for (int k = first[u]; k < first[u + 1]; ++k) {
+      const Entry& e = entries[k];
+      if (s.done[e.v]) continue;
+      double cand = du + e.lu;
+      if (fmm && e.o >= 0 && s.done[e.o]) {
+        cand = std::min(cand, planar_update(e, du, s.value[e.o]));
+      }
+      if (cand < s.value[e.v]) {
+        if (s.value[e.v] == kUnreachable) s.touched.push_back(e.v);
+        s.value[e.v] = cand;
+        heap.push({cand, e.v});
+      }
+    }
+  }
+  for (int t : s.touched) {
+    s.value[t] = kUnreachable;
+    s.done[t] = 0;
+  }
+  s.touched.clear();
+}
+
+void GeodesicSolver::Impl::check_source(int source) const {
+  if (source < 0 || source >= n)
+    throw Error("geodesic source " + std::to_string(source) + " out of range [0, " +
+                std::to_string(n) + ")");
+}
+
+GeodesicSolver::GeodesicSolver(const Mesh& mesh, const GeodesicParams& params)
+    : impl_(new Impl) {
+  impl_->params = params;
+  impl_->build(mesh);
+}
+
+GeodesicSolver::~GeodesicSolver() { delete impl_; }
+
+GeodesicSolver::GeodesicSolver(GeodesicSolver&& other) noexcept : impl_(other.impl_) {
+  other.impl_ = nullptr;
+}
+
+int GeodesicSolver::n_vertices() const { return impl_->n; }
+
+const GeodesicParams& GeodesicSolver::params() const { return impl_->params; }
+
+std::vector<double> GeodesicSolver::distances(const std::vector<int>& sources) const {
+  for (int src : sources) impl_->check_source(src);
+  std::vector<double> dist(impl_->n, kUnreachable);
+  impl_->propagate(sources, kUnreachable, dist);
+  return dist;
+}
+
+void GeodesicSolver::add_source(int source, std::vector<double>& dist) const {
+  if (static_cast<int>(dist.size()) != impl_->n) {
+    throw Error("add_source: distance field has " + std::to_string(dist.size()) +
+                " values, mesh has " + std::to_string(impl_->n) + " vertices");
+  }
+  impl_->check_source(source);
+  // Only vertices of the source's component can change, and none farther
+  // than the largest distance there.
+  const int c = impl_->comp[source];
+  double limit = 0;
+  for (int k = impl_->comp_first[c]; k < impl_->comp_first[c + 1]; ++k)
+    limit = std::max(limit, dist[impl_->comp_vertices[k]]);
+  impl_->propagate({source}, limit, dist);
+}
+
+}  // namespace pfc
