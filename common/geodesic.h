@@ -13,8 +13,9 @@ namespace pfc {
 constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
 enum class GeodesicMethod {
-  Dijkstra,     // shortest paths along edges (fast, ~5% too long)
-  FastMarching  // placeholder name for the accurate default; the implementer may rename/add
+  Dijkstra,     // "dijkstra": shortest paths along edges (fast, ~5-7% too long on TOSCA)
+  FastMarching  // "fmm": fast marching, exact planar point-source update per triangle,
+                // obtuse angles split by unfolding (~0.15-0.45% mean error on TOSCA)
 };
 
 // "dijkstra", "fmm", ... ; throws pfc::Error on an unknown name.
@@ -38,11 +39,13 @@ class GeodesicSolver {
   const GeodesicParams& params() const;
 
   // Distances (mesh units, #V values) from the nearest of `sources` (0-based
-  // vertex ids) to every vertex; kUnreachable where no source reaches.
+  // vertex ids) to every vertex; kUnreachable where no source reaches. Several
+  // sources propagate together in one pass. Throws pfc::Error on a bad id.
   std::vector<double> distances(const std::vector<int>& sources) const;
 
-  // Lowers `dist` (#V values) to min(dist, distance from `source`), touching
-  // only the vertices whose distance decreases (for farthest-point sampling).
+  // Lowers `dist` (#V values, mesh units) to min(dist, distances({source})),
+  // bit for bit, visiting only the vertices of the source's component closer
+  // to it than the largest `dist` there (for farthest-point sampling).
   void add_source(int source, std::vector<double>& dist) const;
 
  private:
