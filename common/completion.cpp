@@ -1,0 +1,107 @@
+#include "completion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "error.h"
+#include "hungarian.h"
+#include "kernel.h"
+
+namespace pfc {
+
+namespace {
+
+// f(x) w.r.t. the matched points `anchors` (indices into `geo`), in their order.
+std::vector<double> anchor_vector(int x, const std::vector<int>& anchors,
+                                  const Eigen::MatrixXd& geo, double scale) {
+  std::vector<double> f(anchors.size());
+  for (size_t k = 0; k < anchors.size(); ++k) f[k] = 1.0 / (1.0 + geo(x, anchors[k]) / scale);
+  return f;
+}
+
+// For each row, the column of least finite cost (ties: lowest), -1 if none.
+std::vector<int> nearest_in_rows(const Eigen::MatrixXd& cost) {
+  std::vector<int> best(cost.rows(), -1);
+  for (Eigen::Index i = 0; i < cost.rows(); ++i) {
+    double lo = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < cost.cols(); ++j)
+      if (cost(i, j) < lo) {
+        lo = cost(i, j);
+        best[i] = static_cast<int>(j);
+      }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const std::vector<FeatureType>& types_a,
+    const std::vector<FeatureType>& types_b, double scale_a, double scale_b,
+    const CompletionParams& params) {
+  if (!(params.tau > 0 && params.tau < 1))
+    throw Error("complete: tau must lie in (0, 1), got " + std::to_string(params.tau));
+  if (!(scale_a > 0) || !(scale_b > 0)) throw Error("complete: scales must be > 0");
+  const int n_a = static_cast<int>(geo_a.rows());
+  const int n_b = static_cast<int>(geo_b.rows());
+  if (static_cast<int>(types_a.size()) != n_a || static_cast<int>(types_b.size()) != n_b)
+    throw Error("complete: feature types and geodesic matrices differ in size");
+  std::vector<CompletionPair> added;
+  if (sigma2.empty()) return added;
+
+  std::vector<char> matched_a(n_a, 0), matched_b(n_b, 0);
+  std::vector<int> anchors_a, anchors_b;
+  for (const FeaturePair& p : sigma2) {
+    if (p.a < 0 || p.a >= n_a || p.b < 0 || p.b >= n_b)
+      throw Error("complete: pair index out of range");
+    matched_a[p.a] = matched_b[p.b] = 1;
+    anchors_a.push_back(p.a);
+    anchors_b.push_back(p.b);
+  }
+  std::vector<int> rest_a, rest_b;  // X_R and X̃_R, increasing indices
+  for (int i = 0; i < n_a; ++i)
+    if (!matched_a[i]) rest_a.push_back(i);
+  for (int j = 0; j < n_b; ++j)
+    if (!matched_b[j]) rest_b.push_back(j);
+  if (rest_a.empty() || rest_b.empty()) return added;
+
+  std::vector<std::vector<double>> vec_a, vec_b;
+  for (int x : rest_a) vec_a.push_back(anchor_vector(x, anchors_a, geo_a, scale_a));
+  for (int x : rest_b) vec_b.push_back(anchor_vector(x, anchors_b, geo_b, scale_b));
+  const Eigen::MatrixXd psi = dissimilarity_matrix(vec_a, vec_b);
+  Eigen::MatrixXd cost = psi;
+  if (!params.allow_mixed_types)
+    for (size_t r = 0; r < rest_a.size(); ++r)
+      for (size_t q = 0; q < rest_b.size(); ++q)
+        if (types_a[rest_a[r]] != types_b[rest_b[q]]) cost(r, q) = kForbidden;
+
+  const std::vector<int> nn_a = nearest_in_rows(cost);
+  const std::vector<int> nn_b = nearest_in_rows(cost.transpose());
+  std::vector<CompletionPair> candidates;
+  for (size_t r = 0; r < rest_a.size(); ++r) {
+    const int q = nn_a[r];
+    if (q < 0 || nn_b[q] != static_cast<int>(r)) continue;
+    candidates.push_back({{rest_a[r], rest_b[q]}, psi(r, q)});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });
+
+  std::vector<FeaturePair> kept = sigma2;
+  for (const CompletionPair& cand : candidates) {
+    bool ok = true;
+    for (const FeaturePair& p : kept)
+      if (pair_consistency(geo_a(cand.pair.a, p.a), geo_b(cand.pair.b, p.b)) < params.tau) {
+        ok = false;
+        break;
+      }
+    if (!ok) continue;
+    kept.push_back(cand.pair);
+    added.push_back(cand);
+  }
+  return added;
+}
+
+}  // namespace pfc

@@ -1,0 +1,94 @@
+#pragma once
+// The correspondence error C of the paper (section 4, equation (1)) and the
+// counts of its Figure 1, as pure functions of distance fields on S (so they
+// are testable without a mesh), plus the geodesic-diameter estimate and the
+// vertex-map files of the ground truth.
+//
+// For the pairs (c_i on S, c̃_i on S̃), i = 1..n:
+//   c'_i  = truth[c̃_i]   (the ground-truth partner on S of c̃_i; identity if no map)
+//   c''_i = sym[c'_i]     (its left/right mirror on S; = c'_i if sym has -1 there)
+//   C = min(sum_i g(c_i, c'_i), sum_i g(c_i, c''_i)) / (n * d_g)
+// with g measured on S (mesh units) and d_g the geodesic diameter of S. Without
+// a symmetric map, C = sum_i g(c_i, c'_i) / (n * d_g). A pair is "correct" if
+// g(c_i, c'_i) < threshold * d_g, else "symmetric" if g(c_i, c''_i) <
+// threshold * d_g, else "mismatch". Pairs whose c̃_i has no ground truth
+// (truth = -1) are "no_truth": left out of n, C and the counts. An
+// unreachable distance (another component) counts as d_g. With n = 0, C = 0.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pfc {
+
+// Geodesic distances on S from `source` (0-based vertex id): #V(S) values,
+// mesh units, +inf where unreachable.
+using DistanceField = std::function<std::vector<double>(int source)>;
+
+// The estimate of d_g by repeated farthest-point sweeps.
+struct DiameterEstimate {
+  double diameter = 0;  // mesh units: the largest finite distance met (a lower bound of d_g)
+  int end_a = -1;       // 0-based vertices realizing it
+  int end_b = -1;
+  int sweeps = 0;       // distance fields computed
+};
+
+struct DiameterParams {
+  int start = 0;        // 0-based vertex of the first sweep
+  int max_sweeps = 10;  // most distance fields computed
+};
+
+// Sweep from `start`, jump to the farthest (finite) vertex, sweep again, ...,
+// until the eccentricity stops increasing or max_sweeps is reached; the result
+// is the largest eccentricity found (exact on trees/paths, typically within a
+// few percent of the true diameter on surfaces; never above it).
+DiameterEstimate estimate_geodesic_diameter(const DistanceField& field,
+                                            const DiameterParams& params = {});
+
+enum class PairClass { Correct, Symmetric, Mismatch, NoTruth };
+std::string to_string(PairClass cls);  // "correct" | "symmetric" | "mismatch" | "no_truth"
+
+// One evaluated pair.
+struct PairEvaluation {
+  int vertex_a = -1;   // c_i, 0-based vertex of S
+  int vertex_b = -1;   // c̃_i, 0-based vertex of S̃
+  int truth = -1;      // c'_i, 0-based vertex of S (-1: none)
+  int symmetric = -1;  // c''_i, 0-based vertex of S (-1: no symmetric map or no truth)
+  double g_truth = 0;      // g(c_i, c'_i), mesh units (0 if no truth)
+  double g_symmetric = 0;  // g(c_i, c''_i), mesh units (0 if none)
+  PairClass cls = PairClass::NoTruth;
+};
+
+struct EvaluationParams {
+  double threshold = 0.05;  // "close" = geodesic distance < threshold * d_g (paper: 0.05)
+};
+
+struct Evaluation {
+  double C = 0;                  // correspondence error, fraction of d_g
+  double C_truth = 0;            // sum g(c, c') / (n d_g)
+  double C_symmetric = 0;        // sum g(c, c'') / (n d_g) (= C_truth without a symmetric map)
+  bool has_symmetric = false;    // a symmetric map was given
+  int n_correspondences = 0;     // n: evaluated pairs (with ground truth)
+  int n_correct = 0;
+  int n_symmetric = 0;
+  int n_mismatch = 0;
+  int n_no_truth = 0;            // pairs left out for lack of ground truth
+  double geodesic_diameter = 0;  // d_g, mesh units
+  std::vector<PairEvaluation> pairs;  // one per input pair, same order
+};
+
+// Evaluates `pairs` ((c_i, c̃_i) 0-based vertex ids on S and S̃). `truth`:
+// #V(S̃) entries (vertex of S or -1), empty = identity; `sym`: #V(S) entries
+// (vertex of S or -1), empty = no symmetric map; `diameter` d_g > 0, mesh
+// units; `field` gives distances on S. Throws pfc::Error on out-of-range ids.
+Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
+                                    const std::vector<int>& truth, const std::vector<int>& sym,
+                                    double diameter, const DistanceField& field,
+                                    const EvaluationParams& params = {});
+
+// Reads a vertex map: a text file with one 0-based vertex index per line
+// (line i = the image of vertex i; -1 = none); blank lines and lines starting
+// with '#' are skipped. Refuses (pfc::Error) a file with other than `n_entries`
+// entries or an index outside [-1, n_targets).
+std::vector<int> read_vertex_map(const std::string& path, int n_entries, int n_targets);
+
+}  // namespace pfc
