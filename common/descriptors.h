@@ -1,0 +1,39 @@
+#pragma once
+// Feature vectors of the paper's section 3.2: for a feature point x and the
+// reference points Y, f(x, y) = 1 / (1 + g(x, y) / s) over y in Y, sorted
+// non-decreasing, with s = sqrt(surface area) making them scale-free; and the
+// geodesic distances between the feature points, which the later stages need.
+#include <vector>
+
+#include "geodesic.h"
+#include "mesh.h"
+
+namespace pfc {
+
+struct DescriptorParams {
+  int threads = 0;  // worker threads for the |X| distance fields; 0 = all cores
+};
+
+struct Descriptors {
+  double scale = 0;  // s = sqrt(total surface area), mesh units
+  // |X| rows of R values in (0, 1], non-decreasing; 0 for a sample another
+  // component holds (g = kUnreachable).
+  std::vector<std::vector<double>> vectors;
+  // |X| x |X| geodesic distances between feature points, mesh units,
+  // symmetrised: (g(x_i, x_j) + g(x_j, x_i)) / 2, zero diagonal;
+  // kUnreachable between components.
+  std::vector<std::vector<double>> geodesics;
+};
+
+// s = sqrt(sum of face areas), mesh units.
+double descriptor_scale(const Mesh& mesh);
+
+// One distance field per feature point (0-based vertex ids `features`), run on
+// `params.threads` std::threads with a fixed assignment of rows to threads,
+// so the result does not depend on the thread count. `samples` are the R
+// reference vertex ids. Throws pfc::Error on an out-of-range id.
+Descriptors compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
+                                const std::vector<int>& features, const std::vector<int>& samples,
+                                const DescriptorParams& params = {});
+
+}  // namespace pfc
