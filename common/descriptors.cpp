@@ -21,7 +21,7 @@ double descriptor_scale(const Mesh& mesh) {
   return std::sqrt(area);
 }
 
-Descriptors compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
+DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
                                 const std::vector<int>& features, const std::vector<int>& samples,
                                 const DescriptorParams& params) {
   const int n = solver.n_vertices();
@@ -31,7 +31,7 @@ Descriptors compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
     if (v < 0 || v >= n) throw Error("feature vertex " + std::to_string(v) + " out of range [0, " + std::to_string(n) + ")");
   for (int v : samples)
     if (v < 0 || v >= n) throw Error("sample vertex " + std::to_string(v) + " out of range [0, " + std::to_string(n) + ")");
-  Descriptors out;
+  DescriptorResult out;
   out.scale = descriptor_scale(mesh);
   if (!(out.scale > 0)) throw Error("mesh has zero surface area");
   const int nx = static_cast<int>(features.size());

@@ -14,7 +14,8 @@ struct DescriptorParams {
   int threads = 0;  // worker threads for the |X| distance fields; 0 = all cores
 };
 
-struct Descriptors {
+// (Named apart from pfc::Descriptors of matches.h, the reader of pfc.descriptors files.)
+struct DescriptorResult {
   double scale = 0;  // s = sqrt(total surface area), mesh units
   // |X| rows of R values in (0, 1], non-decreasing; 0 for a sample another
   // component holds (g = kUnreachable).
@@ -32,7 +33,7 @@ double descriptor_scale(const Mesh& mesh);
 // `params.threads` std::threads with a fixed assignment of rows to threads,
 // so the result does not depend on the thread count. `samples` are the R
 // reference vertex ids. Throws pfc::Error on an out-of-range id.
-Descriptors compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
+DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
                                 const std::vector<int>& features, const std::vector<int>& samples,
                                 const DescriptorParams& params = {});
 

@@ -1,0 +1,85 @@
+// pfc-features: the feature vectors of the paper's section 3.2 and the
+// geodesic distances between the feature points.
+#include <vector>
+
+#include "descriptors.h"
+#include "geodesic.h"
+#include "mesh_io.h"
+#include "stage.h"
+
+int main(int argc, char** argv) {
+  pfc::Stage stage("features",
+                   "Feature vectors: for each feature point x, f(x, y) = 1 / (1 + g(x, y) / s) over\n"
+                   "the samples y, sorted non-decreasing, with s = sqrt(surface area); and the\n"
+                   "|X| x |X| geodesic distances between the feature points (mesh units,\n"
+                   "symmetrised, null between components).\n"
+                   "Output: pfc.descriptors (\"features\" as in the input, same order; \"scale\";\n"
+                   "\"vectors\"; \"geodesics\"; \"geodesics_unit\": \"mesh\"; \"samples\").",
+                   argc, argv);
+  std::string input = "-", output = "-", mesh_path, samples_path;
+  std::string method = pfc::to_string(pfc::GeodesicParams{}.method);
+  pfc::DescriptorParams params;
+  stage.add_input(input, "pfc.persistence (feature points, from pfc-persistence)");
+  stage.add_output(output, "pfc.descriptors");
+  stage.app().add_option("--mesh", mesh_path, "FILE: the mesh the features and samples refer to")
+      ->required()->type_name("FILE");
+  stage.app().add_option("--samples", samples_path, "FILE: pfc.samples (from pfc-sample)")
+      ->required()->type_name("FILE");
+  stage.app().add_option("--geodesic", method, "geodesic distance method: fmm | dijkstra")
+      ->capture_default_str()->check(CLI::IsMember(pfc::geodesic_method_names()));
+  stage.app().add_option("--threads", params.threads,
+                         "INT >= 0: worker threads, 0 = all cores (does not change the output)")
+      ->capture_default_str()->check(CLI::Range(0, 1024));
+  return stage.run([&] {
+    if (input == "-" && (mesh_path == "-" || samples_path == "-"))
+      throw pfc::Error("only one input can be stdin");
+    pfc::GeodesicParams gp;
+    gp.method = pfc::parse_geodesic_method(method);
+    const pfc::Mesh mesh = pfc::read_mesh(mesh_path);
+    const pfc::MeshInfo info = pfc::mesh_info(mesh);
+    const pfc::json persistence = pfc::read_document(input, "pfc.persistence", 1);
+    pfc::check_mesh(persistence, info, input);
+    const pfc::json samples_doc = pfc::read_document(samples_path, "pfc.samples", 1);
+    pfc::check_mesh(samples_doc, info, samples_path);
+
+    const pfc::json& features = pfc::require(persistence, "features", input);
+    if (!features.is_array()) throw pfc::Error(input + ": \"features\" must be an array");
+    std::vector<int> feature_vertices;
+    for (const pfc::json& f : features) {
+      const pfc::json& v = pfc::require(f, "vertex", input);
+      if (!v.is_number_integer()) throw pfc::Error(input + ": a feature \"vertex\" is not an integer");
+      feature_vertices.push_back(v.get<int>());
+    }
+    const pfc::json& sj = pfc::require(samples_doc, "samples", samples_path);
+    if (!sj.is_array()) throw pfc::Error(samples_path + ": \"samples\" must be an array");
+    std::vector<int> samples;
+    for (const pfc::json& v : sj) {
+      if (!v.is_number_integer()) throw pfc::Error(samples_path + ": a sample is not an integer");
+      samples.push_back(v.get<int>());
+    }
+    if (samples.empty()) throw pfc::Error(samples_path + ": no samples");
+
+    const pfc::GeodesicSolver solver(mesh, gp);
+    const pfc::DescriptorResult d =
+        pfc::compute_descriptors(solver, mesh, feature_vertices, samples, params);
+
+    const pfc::json pj{{"geodesic", method}, {"scale", "sqrt_surface_area"}};
+    pfc::json doc = pfc::make_envelope("pfc.descriptors", 1, stage.producer(pj), &info);
+    doc["features"] = features;
+    doc["scale"] = d.scale;
+    doc["scale_definition"] = "sqrt_surface_area";
+    doc["vectors"] = d.vectors;
+    pfc::json geo = pfc::json::array();
+    for (const auto& row : d.geodesics) {
+      pfc::json r = pfc::json::array();
+      for (double g : row) r.push_back(g == pfc::kUnreachable ? pfc::json(nullptr) : pfc::json(g));
+      geo.push_back(r);
+    }
+    doc["geodesics"] = geo;
+    doc["geodesics_unit"] = "mesh";
+    doc["samples"] = samples;
+    pfc::write_document(output, doc);
+    stage.debug(std::to_string(feature_vertices.size()) + " features x " +
+                std::to_string(samples.size()) + " samples, scale " + std::to_string(d.scale));
+  });
+}
