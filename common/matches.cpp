@@ -225,6 +225,7 @@ json matches_to_json(const Matches& m, const Producer& producer) {
     if (!used_b[i]) un_b.push_back(i);
   doc["unmatched"] = json{{"a", un_a}, {"b", un_b}};
   doc["history"] = m.history;
+  doc["summary"] = m.summary;
   doc["sides"] = json{{"a", side_to_json(m.a)}, {"b", side_to_json(m.b)}};
   return doc;
 }

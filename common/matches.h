@@ -81,6 +81,7 @@ struct Matches {
   std::vector<MatchPair> pairs;     // the correspondences, in the set's order
   std::vector<MatchPair> rejected;  // sigma2: the Σ1 pairs the kernel dropped (else empty)
   json history = json::object();    // params of the stages that made it: {"assign": {...}, "kernel": {...}, ...}
+  json summary = json::object();    // what the last stage found (counts, eigenvalue, ...), informative
 };
 
 // Writes a pfc.matches document (format "pfc.matches", version 1.0):
@@ -94,6 +95,7 @@ struct Matches {
 //     "rejected": [...same shape..., sigma2 only],
 //     "unmatched": {"a": [feature indices], "b": [...]},
 //     "history": {"assign": params, "kernel": params, "complete": params},
+//     "summary": {...what the producing stage found, informative...},
 //     "sides": {"a": {"source": "A.desc.json", "scale": s,
 //                     "features": [{"vertex", "type", "value", "persistence"}],
 //                     "geodesics": |X| x |X| mesh units (null: unreachable)},

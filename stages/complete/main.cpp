@@ -1,0 +1,73 @@
+// pfc-complete: the final correspondences Σ3 = Σ2 plus symmetric nearest
+// neighbours among the rejected feature points, by feature vectors with
+// respect to the matched points of Σ2 (see common/completion.h).
+// Output: pfc.matches with stage "sigma3"; added pairs have origin "completion".
+#include "completion.h"
+#include "matches.h"
+#include "stage.h"
+
+int main(int argc, char** argv) {
+  pfc::Stage stage("complete",
+                   "Final correspondences Σ3: Σ2 plus the pairs of rejected feature points that are\n"
+                   "symmetric nearest neighbours under Ψ of the vectors f_k = 1/(1 + g(x, c_k)/s)\n"
+                   "over the pairs c_k of Σ2 (in Σ2's order) and respect tau with every pair of Σ2\n"
+                   "and every pair added before (candidates by increasing Ψ).\n"
+                   "Output: pfc.matches (stage sigma3).",
+                   argc, argv);
+  std::string input = "-", output = "-";
+  pfc::CompletionParams params;
+  double tau = -1;
+  bool mixed = false;
+  stage.add_input(input, "pfc.matches (sigma2, from pfc-kernel)");
+  stage.add_output(output, "pfc.matches (sigma3)");
+  stage.app().add_option("--tau", tau,
+                         "REAL in (0, 1): stretching tolerance (default: the kernel's tau recorded in\n"
+                         "the input, else " + std::to_string(params.tau) + ")")
+      ->check(CLI::Range(0.0, 1.0));
+  auto* mixed_opt = stage.app().add_flag(
+      "--allow-mixed-types,!--no-allow-mixed-types", mixed,
+      "let a minimum match a maximum (default: as recorded by pfc-assign in the input, else no)");
+  return stage.run([&] {
+    pfc::Matches m = pfc::read_matches(input, "sigma2");
+    const pfc::json& h = m.history;
+    if (tau >= 0) {
+      params.tau = tau;
+    } else if (h.contains("kernel") && h["kernel"].contains("tau") && h["kernel"]["tau"].is_number()) {
+      params.tau = h["kernel"]["tau"].get<double>();
+    }
+    if (mixed_opt->count() > 0) {
+      params.allow_mixed_types = mixed;
+    } else if (h.contains("assign") && h["assign"].contains("allow_mixed_types") &&
+               h["assign"]["allow_mixed_types"].is_boolean()) {
+      params.allow_mixed_types = h["assign"]["allow_mixed_types"].get<bool>();
+    }
+    if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("tau must lie in (0, 1)");
+    std::vector<pfc::FeaturePair> sigma2;
+    for (const pfc::MatchPair& p : m.pairs) sigma2.push_back(p.pair);
+    std::vector<pfc::FeatureType> types_a, types_b;
+    for (const pfc::Feature& x : m.a.features) types_a.push_back(x.type);
+    for (const pfc::Feature& x : m.b.features) types_b.push_back(x.type);
+    const std::vector<pfc::CompletionPair> added = pfc::complete_correspondences(
+        sigma2, m.a.geodesics, m.b.geodesics, types_a, types_b, m.a.scale, m.b.scale, params);
+    for (const pfc::CompletionPair& c : added) {
+      pfc::MatchPair p;
+      p.pair = c.pair;
+      p.cost = c.cost;
+      p.origin = pfc::PairOrigin::Completion;
+      m.pairs.push_back(p);
+    }
+    const pfc::json pj{{"tau", params.tau},
+                       {"allow_mixed_types", params.allow_mixed_types},
+                       {"vector", "f_k = 1/(1 + g(x, c_k)/s), k over sigma2 in order"},
+                       {"dissimilarity", "mean_absolute_difference"}};
+    m.stage = "sigma3";
+    m.rejected.clear();
+    m.history["complete"] = pj;
+    m.summary = pfc::json{{"n_sigma2", sigma2.size()},
+                          {"n_added", added.size()},
+                          {"n_pairs", m.pairs.size()}};
+    pfc::write_matches(output, m, stage.producer(pj));
+    stage.log(std::to_string(sigma2.size()) + " + " + std::to_string(added.size()) +
+              " pairs at tau = " + std::to_string(params.tau));
+  });
+}

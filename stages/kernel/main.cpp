@@ -1,0 +1,65 @@
+// pfc-kernel: the near-isometrically consistent kernel Σ2 ⊆ Σ1 (spectral
+// method of Leordeanu & Hebert with greedy acceptance; see common/kernel.h).
+// Output: pfc.matches with stage "sigma2"; every two of its pairs satisfy
+// c_ij >= tau.
+#include "kernel.h"
+#include "matches.h"
+#include "stage.h"
+
+int main(int argc, char** argv) {
+  pfc::Stage stage("kernel",
+                   "Near-isometric kernel Σ2 of Σ1: c_ij = min of the two ratios of geodesic\n"
+                   "distances between the pairs' points on S and S~; M_ij = w(c_ij) if c_ij >= tau\n"
+                   "else 0, M_ii = 1; principal eigenvector by power iteration; greedy acceptance by\n"
+                   "decreasing eigenvector entry of pairs consistent with all accepted ones.\n"
+                   "Output: pfc.matches (stage sigma2, pairs in acceptance order, dropped pairs\n"
+                   "under \"rejected\").",
+                   argc, argv);
+  std::string input = "-", output = "-", weight = "ratio";
+  pfc::KernelParams params;
+  stage.add_input(input, "pfc.matches (sigma1, from pfc-assign)");
+  stage.add_output(output, "pfc.matches (sigma2)");
+  stage.app().add_option("--tau", params.tau,
+                         "REAL in (0, 1): stretching tolerance; pairs i, j consistent iff c_ij >= tau")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  stage.app().add_option("--weight", weight,
+                         "entry of M for c_ij >= tau: ratio (c_ij) | linear ((c_ij - tau)/(1 - tau))")
+      ->capture_default_str()->check(CLI::IsMember({"ratio", "linear"}));
+  stage.app().add_option("--max-iterations", params.max_iterations,
+                         "INT >= 1: power-iteration limit")
+      ->capture_default_str()->check(CLI::Range(1, 100000000));
+  return stage.run([&] {
+    if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("--tau must lie in (0, 1)");
+    params.weight = pfc::parse_kernel_weight(weight);
+    pfc::Matches m = pfc::read_matches(input, "sigma1");
+    std::vector<pfc::FeaturePair> pairs;
+    for (const pfc::MatchPair& p : m.pairs) pairs.push_back(p.pair);
+    const pfc::KernelResult res = pfc::extract_kernel(pairs, m.a.geodesics, m.b.geodesics, params);
+    std::vector<pfc::MatchPair> kept, dropped;
+    for (int i : res.accepted) {
+      kept.push_back(m.pairs[i]);
+      kept.back().score = res.eigenvector[i];
+    }
+    for (int i : res.rejected) {
+      dropped.push_back(m.pairs[i]);
+      dropped.back().score = res.eigenvector[i];
+    }
+    const pfc::json pj{{"tau", params.tau},
+                       {"weight", pfc::to_string(params.weight)},
+                       {"diagonal", 1.0},
+                       {"max_iterations", params.max_iterations},
+                       {"tolerance", params.tolerance}};
+    m.stage = "sigma2";
+    m.pairs = kept;
+    m.rejected = dropped;
+    m.history["kernel"] = pj;
+    m.summary = pfc::json{{"n_input_pairs", pairs.size()},
+                          {"n_pairs", kept.size()},
+                          {"n_rejected", dropped.size()},
+                          {"eigenvalue", res.eigenvalue},
+                          {"power_iterations", res.iterations}};
+    pfc::write_matches(output, m, stage.producer(pj));
+    stage.log(std::to_string(kept.size()) + " of " + std::to_string(pairs.size()) +
+              " pairs kept at tau = " + std::to_string(params.tau));
+  });
+}
