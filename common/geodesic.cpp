@@ -74,9 +74,12 @@ struct GeodesicSolver::Impl {
 
   // Per-thread scratch: #V tentative distances (kUnreachable when untouched)
   // and accepted flags; restored to that state after each propagation.
+  struct Slot {
+    double value = kUnreachable;  // tentative (or final, when done) distance
+    bool done = false;
+  };
   struct Scratch {
-    std::vector<double> value;
-    std::vector<char> done;
+    std::vector<Slot> slot;  // #V
     std::vector<int> touched;
   };
 
@@ -264,15 +267,13 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
 void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit,
                                      std::vector<double>& dist) const {
   thread_local Scratch s;
-  if (static_cast<int>(s.value.size()) < n) {
-    s.value.assign(n, kUnreachable);
-    s.done.assign(n, 0);
-  }
+  if (static_cast<int>(s.slot.size()) < n) s.slot.assign(n, Slot{});
+  Slot* slot = s.slot.data();
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   for (int seed : seeds) {
-    if (s.value[seed] != 0) {
-      s.value[seed] = 0;
+    if (slot[seed].value != 0) {
+      slot[seed].value = 0;
       s.touched.push_back(seed);
       heap.push({0.0, seed});
     }
@@ -285,27 +286,25 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     // stopping here leaves exactly min(dist, full field), since a vertex's
     // value depends only on vertices accepted before it.
     if (du > limit) break;
-    if (s.done[u] || du > s.value[u]) continue;
-    s.done[u] = 1;
+    if (slot[u].done || du > slot[u].value) continue;
+    slot[u].done = true;
     if (du < dist[u]) dist[u] = du;
     for (int k = first[u]; k < first[u + 1]; ++k) {
       const Entry& e = entries[k];
-      if (s.done[e.v]) continue;
+      Slot& sv = slot[e.v];
+      if (sv.done) continue;
       double cand = du + e.lu;
-      if (fmm && e.o >= 0 && s.done[e.o]) {
-        cand = std::min(cand, planar_update(e, du, s.value[e.o]));
+      if (fmm && e.o >= 0 && slot[e.o].done) {
+        cand = std::min(cand, planar_update(e, du, slot[e.o].value));
       }
-      if (cand < s.value[e.v]) {
-        if (s.value[e.v] == kUnreachable) s.touched.push_back(e.v);
-        s.value[e.v] = cand;
+      if (cand < sv.value) {
+        if (sv.value == kUnreachable) s.touched.push_back(e.v);
+        sv.value = cand;
         heap.push({cand, e.v});
       }
     }
   }
-  for (int t : s.touched) {
-    s.value[t] = kUnreachable;
-    s.done[t] = 0;
-  }
+  for (int t : s.touched) slot[t] = Slot{};
   s.touched.clear();
 }
 

@@ -1,7 +1,9 @@
 // Benchmark of the geodesic solvers (prints figures; not a test).
-//   pfc-bench-geodesic [DATA_DIR]
+//   pfc-bench-geodesic [DATA_DIR]     (default: <source>/../shared/data)
 // Accuracy of every method on cat0, centaur0, horse0 against the exact
-// reference distances, and speed on cat0.
+// reference distances (vertices farther than 10% of the largest distance),
+// then speed on cat0: one full single-source field on one thread and on all
+// cores, 800-point farthest-point sampling, and the work of pfc-features.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,10 +12,13 @@
 #include <string>
 #include <vector>
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <thread>
 
+#include "descriptors.h"
 #include "geodesic.h"
 #include "mesh.h"
+#include "mesh_io.h"
+#include "sampling.h"
 
 namespace {
 
@@ -34,11 +39,7 @@ int main(int argc, char** argv) {
   const std::string data = argc > 1 ? argv[1] : default_data_dir();
   const int sources[5] = {0, 1000, 5000, 10000, 15000};
   for (const std::string name : {"cat0", "centaur0", "horse0"}) {
-    pfc::Mesh mesh;
-    if (!OpenMesh::IO::read_mesh(mesh, data + "/tosca/" + name + ".off")) {
-      std::fprintf(stderr, "cannot read %s\n", name.c_str());
-      return 1;
-    }
+    const pfc::Mesh mesh = pfc::read_mesh(data + "/tosca/" + name + ".off");
     std::ifstream in(data + "/reference/" + name + ".exact_geodesic.txt");
     std::vector<std::vector<double>> ref(5);
     double x[5];
@@ -64,10 +65,54 @@ int main(int argc, char** argv) {
       for (double e : errs) mean += e;
       mean /= errs.size();
       std::sort(errs.begin(), errs.end());
-      std::printf("%-9s %-9s mean %.4f%%  p95 %.4f%%  max %.4f%%  build %.1f ms  field %.2f ms\n",
+      std::printf("accuracy %-9s %-9s mean %.4f%%  p95 %.4f%%  max %.4f%%  build %.1f ms  field %.2f ms\n",
                   name.c_str(), pfc::to_string(method).c_str(), 100 * mean,
                   100 * errs[errs.size() * 95 / 100], 100 * errs.back(), 1e3 * t_build,
                   1e3 * t_field / 5);
+    }
+  }
+
+  // Speed on cat0.
+  auto t0 = std::chrono::steady_clock::now();
+  const pfc::Mesh cat = pfc::read_mesh(data + "/tosca/cat0.off");
+  std::printf("\ncat0: %zu vertices; read %.0f ms\n", cat.n_vertices(), 1e3 * seconds_since(t0));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (auto method : {pfc::GeodesicMethod::FastMarching, pfc::GeodesicMethod::Dijkstra}) {
+    t0 = std::chrono::steady_clock::now();
+    const pfc::GeodesicSolver solver(cat, {method});
+    const double t_build = seconds_since(t0);
+    const int n_fields = 40;
+    (void)solver.distances({0});  // warm-up (per-thread scratch)
+    t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < n_fields; ++k) (void)solver.distances({(k * 697) % solver.n_vertices()});
+    const double t_one = seconds_since(t0) / n_fields;
+    // All cores: `cores` threads each computing n_fields fields; time per field.
+    t0 = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    for (int t = 0; t < cores; ++t)
+      pool.emplace_back([&, t] {
+        for (int k = 0; k < n_fields; ++k)
+          (void)solver.distances({(k * 697 + t * 13) % solver.n_vertices()});
+      });
+    for (auto& th : pool) th.join();
+    const double t_all = seconds_since(t0) / (n_fields * cores);
+    t0 = std::chrono::steady_clock::now();
+    const pfc::Sampling s = pfc::farthest_point_samples(solver, cat, {800});
+    const double t_fps = seconds_since(t0);
+    std::printf("speed %-9s build %.0f ms | field %.2f ms (1 thread), %.2f ms/field (%d threads) |"
+                " 800 samples %.0f ms (covering radius %.3f)\n",
+                pfc::to_string(method).c_str(), 1e3 * t_build, 1e3 * t_one, 1e3 * t_all, cores,
+                1e3 * t_fps, s.covering_radius);
+    // The work of pfc-features (mesh already read): solver + descriptors of
+    // 100 feature points against the 800 samples.
+    std::vector<int> features;
+    for (int k = 0; k < 100; ++k) features.push_back((k * 2789) % solver.n_vertices());
+    for (int threads : {1, cores}) {
+      t0 = std::chrono::steady_clock::now();
+      const pfc::GeodesicSolver fresh(cat, {method});
+      const auto d = pfc::compute_descriptors(fresh, cat, features, s.samples, {threads});
+      std::printf("      %-9s features: solver + 100 features x 800 samples, %d thread(s): %.0f ms\n",
+                  pfc::to_string(method).c_str(), threads, 1e3 * seconds_since(t0));
     }
   }
   return 0;
