@@ -218,9 +218,10 @@ void collect_fields(const Mesh& mesh, std::map<std::string, std::vector<double>>
 
 }  // namespace
 
-MeshFile read_mesh_file(const std::string& path) {
+MeshFile read_mesh_file(const std::string& path) { return parse_mesh(read_file(path), path); }
+
+MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   const std::string name = path == "-" ? std::string("stdin") : "'" + path + "'";
-  const std::string bytes = read_file(path);
   if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(name + " is empty");
   std::string ext = path == "-" ? std::string() : extension_of(path);
   if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl") ext = sniff_extension(bytes);

@@ -32,6 +32,9 @@ struct MeshFile {
 // malformed, empty, non-manifold or non-finite input.
 MeshFile read_mesh_file(const std::string& path);
 Mesh read_mesh(const std::string& path);
+// The same from bytes already read; `path` names the source in messages and
+// gives the format by its extension ("-": sniffed from the content).
+MeshFile parse_mesh(const std::string& bytes, const std::string& path);
 
 // The field `name` of `file` (#V values); throws pfc::Error naming `path` if absent.
 const std::vector<double>& require_field(const MeshFile& file, const std::string& name,

@@ -1,0 +1,123 @@
+// Curvature on shapes with known answers; errors as a fraction of max |K|.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "curvature.h"
+#include "shapes.h"
+
+namespace {
+
+struct ErrorStats {
+  double mean = 0, max = 0;
+};
+
+template <class Exact>
+ErrorStats relative_errors(const pfc::Mesh& mesh, const std::vector<double>& k, Exact exact, double max_abs) {
+  ErrorStats s;
+  for (auto vh : mesh.vertices()) {
+    double e = std::abs(k[vh.idx()] - exact(vh.idx())) / max_abs;
+    s.mean += e;
+    s.max = std::max(s.max, e);
+  }
+  s.mean /= mesh.n_vertices();
+  return s;
+}
+
+double torus_k(double R, double r, int nv, int id) {
+  double v = 2 * M_PI * (id % nv) / nv;
+  return std::cos(v) / (r * (R + r * std::cos(v)));
+}
+
+}  // namespace
+
+TEST_CASE("curvature: icosphere K = 1/r^2 within 1% at every vertex", "[curvature]") {
+  const double r = 2.5;
+  pfc::Mesh mesh = pfc::make_icosphere(r, 5);
+  auto res = pfc::compute_curvature(mesh);
+  auto s = relative_errors(mesh, res.gauss, [&](int) { return 1 / (r * r); }, 1 / (r * r));
+  INFO("mean " << s.mean << " max " << s.max);
+  CHECK(s.max <= 0.01);
+}
+
+TEST_CASE("curvature: torus K = cos v / (r (R + r cos v)) within 2% at every vertex", "[curvature]") {
+  const double R = 2, r = 0.8;
+  const int nu = 240, nv = 120;
+  pfc::Mesh mesh = pfc::make_torus(R, r, nu, nv);
+  auto res = pfc::compute_curvature(mesh);
+  const double max_abs = 1 / (r * (R - r));
+  auto s = relative_errors(mesh, res.gauss, [&](int id) { return torus_k(R, r, nv, id); }, max_abs);
+  INFO("mean " << s.mean << " max " << s.max);
+  CHECK(s.max <= 0.02);
+}
+
+TEST_CASE("curvature: jittered icosphere and torus, mean error <= 2%, max <= 5%", "[curvature]") {
+  SECTION("icosphere") {
+    const double r = 1.0;
+    pfc::Mesh mesh = pfc::make_icosphere(r, 5);
+    pfc::jitter(mesh, 0.10, 7);
+    auto res = pfc::compute_curvature(mesh);
+    auto s = relative_errors(mesh, res.gauss, [&](int) { return 1 / (r * r); }, 1 / (r * r));
+    INFO("mean " << s.mean << " max " << s.max);
+    CHECK(s.mean <= 0.02);
+    CHECK(s.max <= 0.05);
+  }
+  SECTION("torus") {
+    const double R = 2, r = 0.8;
+    const int nu = 240, nv = 120;
+    pfc::Mesh mesh = pfc::make_torus(R, r, nu, nv);
+    pfc::jitter(mesh, 0.10, 11);
+    auto res = pfc::compute_curvature(mesh);
+    const double max_abs = 1 / (r * (R - r));
+    auto s = relative_errors(mesh, res.gauss, [&](int id) { return torus_k(R, r, nv, id); }, max_abs);
+    INFO("mean " << s.mean << " max " << s.max);
+    CHECK(s.mean <= 0.02);
+    CHECK(s.max <= 0.05);
+  }
+}
+
+TEST_CASE("curvature: an ellipsoid meshed at two resolutions gives the same field", "[curvature]") {
+  // Level-4 vertices are the first vertices of level 5: compare there.
+  pfc::Mesh coarse = pfc::make_ellipsoid(1.5, 1.0, 0.7, 4);
+  pfc::Mesh fine = pfc::make_ellipsoid(1.5, 1.0, 0.7, 6);
+  auto kc = pfc::compute_curvature(coarse).gauss;
+  auto kf = pfc::compute_curvature(fine).gauss;
+  double max_abs = 0;
+  for (double k : kf) max_abs = std::max(max_abs, std::abs(k));
+  double worst = 0, mean = 0;
+  for (size_t i = 0; i < coarse.n_vertices(); ++i) {
+    double e = std::abs(kc[i] - kf[i]) / max_abs;
+    worst = std::max(worst, e);
+    mean += e;
+  }
+  mean /= coarse.n_vertices();
+  INFO("mean " << mean << " max " << worst << " (16x more vertices in the fine mesh)");
+  CHECK(mean <= 0.01);
+  CHECK(worst <= 0.03);
+}
+
+TEST_CASE("curvature: angle defect integrates to 2 pi chi (Gauss-Bonnet)", "[curvature]") {
+  pfc::Mesh mesh = pfc::make_ellipsoid(1.5, 1.0, 0.7, 3);
+  pfc::CurvatureParams p;
+  p.method = pfc::CurvatureMethod::AngleDefect;
+  auto res = pfc::compute_curvature(mesh, p);
+  // Barycentric areas: sum K_i A_i = total angle defect = 4 pi exactly.
+  std::vector<double> area(mesh.n_vertices(), 0.0);
+  for (auto fh : mesh.faces()) {
+    double a = mesh.calc_face_area(fh);
+    for (auto vh : mesh.fv_range(fh)) area[vh.idx()] += a / 3;
+  }
+  double total = 0;
+  for (size_t i = 0; i < area.size(); ++i) total += res.gauss[i] * area[i];
+  CHECK(total == Approx(4 * M_PI).epsilon(1e-9));
+}
+
+TEST_CASE("curvature: scale-free: a scaled mesh gives K scaled by 1/s^2", "[curvature]") {
+  pfc::Mesh a = pfc::make_creature(0, 4);
+  pfc::Mesh b = a;
+  for (auto vh : b.vertices()) b.point(vh) *= 37.0;
+  auto ka = pfc::compute_curvature(a).gauss;
+  auto kb = pfc::compute_curvature(b).gauss;
+  for (size_t i = 0; i < ka.size(); i += 97) CHECK(kb[i] * 37.0 * 37.0 == Approx(ka[i]).margin(1e-9).epsilon(1e-6));
+}
