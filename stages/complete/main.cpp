@@ -6,6 +6,9 @@
 #include "matches.h"
 #include "stage.h"
 
+#include <cstdlib>
+#include <string>
+
 int main(int argc, char** argv) {
   pfc::Stage stage("complete",
                    "Final correspondences Σ3: Σ2 plus the pairs of rejected feature points that are\n"
@@ -23,7 +26,14 @@ int main(int argc, char** argv) {
   stage.app().add_option("--tau", tau,
                          "REAL in (0, 1): stretching tolerance (default: the kernel's tau recorded in\n"
                          "the input, else " + std::to_string(params.tau) + ")")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            char* end = nullptr;
+            const double t = std::strtod(v.c_str(), &end);
+            if (end == v.c_str() || *end != 0) return std::string("not a number: " + v);
+            return (t > 0 && t < 1) ? std::string() : std::string("must lie in (0, 1)");
+          },
+          "(0, 1)"));
   auto* mixed_opt = stage.app().add_flag(
       "--allow-mixed-types,!--no-allow-mixed-types", mixed,
       "let a minimum match a maximum (default: as recorded by pfc-assign in the input, else no)");
