@@ -6,6 +6,7 @@
 #include <numeric>
 #include <string>
 
+#include "envelope.h"
 #include "error.h"
 
 namespace pfc {
@@ -405,6 +406,156 @@ MorseResult process_lower_stars(const CellComplex& complex, const std::vector<do
 
 MorseResult process_lower_stars(const Mesh& mesh, const std::vector<double>& field) {
   return process_lower_stars(build_complex(mesh), field);
+}
+
+namespace {
+
+const char* type_name(int dim) { return dim == 0 ? "min" : dim == 1 ? "saddle" : "max"; }
+
+std::string file_name(const std::string& path) {
+  return path == "-" ? std::string("stdin") : "'" + path + "'";
+}
+
+[[noreturn]] void bad_key(const std::string& path, const std::string& what) {
+  throw Error(file_name(path) + ": bad pfc.critical data: " + what);
+}
+
+int get_int(const json& obj, const char* key, const std::string& path, int lo, int hi) {
+  if (!obj.is_object() || !obj.contains(key) || !obj[key].is_number_integer())
+    bad_key(path, std::string("\"") + key + "\" is missing or not an integer");
+  const auto v = obj[key].get<long long>();
+  if (v < lo || v > hi) bad_key(path, std::string("\"") + key + "\" out of range");
+  return static_cast<int>(v);
+}
+
+double get_number(const json& obj, const char* key, const std::string& path) {
+  if (!obj.is_object() || !obj.contains(key) || !obj[key].is_number())
+    bad_key(path, std::string("\"") + key + "\" is missing or not a number");
+  return obj[key].get<double>();
+}
+
+}  // namespace
+
+void add_critical_payload(json& doc, const CellComplex& complex, const MorseResult& morse,
+                          const std::vector<double>& field, const std::string& field_name,
+                          const Mesh& mesh) {
+  doc["field"] = json{{"name", field_name}, {"values", field}};
+  doc["counts"] = json{{"vertices", complex.n_vertices},
+                       {"edges", complex.n_edges()},
+                       {"triangles", complex.n_triangles()},
+                       {"euler_characteristic", complex.euler_characteristic()},
+                       {"minima", morse.n_minima},
+                       {"saddles", morse.n_saddles},
+                       {"maxima", morse.n_maxima}};
+  json comps = json::array();
+  for (const ComponentExtent& c : morse.components)
+    comps.push_back(json{{"min_vertex", c.min_vertex},
+                         {"min_value", c.min_value},
+                         {"max_vertex", c.max_vertex},
+                         {"max_value", c.max_value},
+                         {"closed", c.closed}});
+  doc["components"] = comps;
+  json cells = json::array();
+  for (const CriticalCell& c : morse.critical) {
+    const auto p = mesh.point(Mesh::VertexHandle(c.vertex));
+    json j{{"type", type_name(c.dim)},
+           {"dim", c.dim},
+           {"vertex", c.vertex},
+           {"cell", std::vector<int>(c.cell.begin(), c.cell.begin() + c.dim + 1)},
+           {"value", c.value},
+           {"position", {p[0], p[1], p[2]}},
+           {"component", morse.component[c.vertex]}};
+    if (c.dim == 1) {
+      j["down"] = {c.down[0], c.down[1]};
+      json up = json::array();
+      for (int u : c.up) up.push_back(u < 0 ? json(nullptr) : json(u));
+      j["up"] = up;
+    }
+    cells.push_back(j);
+  }
+  doc["critical"] = cells;
+}
+
+CriticalDocument critical_from_json(const json& doc, const std::string& path) {
+  CriticalDocument out;
+  const json& f = require(doc, "field", path);
+  if (!f.is_object() || !f.contains("name") || !f["name"].is_string() || !f.contains("values") ||
+      !f["values"].is_array())
+    bad_key(path, "\"field\" needs \"name\" and \"values\"");
+  out.field_name = f["name"].get<std::string>();
+  for (const json& v : f["values"]) {
+    if (!v.is_number()) bad_key(path, "a field value is not a number");
+    out.field.push_back(v.get<double>());
+  }
+  const int nv = static_cast<int>(out.field.size());
+  if (doc.contains("mesh") && doc["mesh"].is_object() && doc["mesh"].contains("n_vertices") &&
+      doc["mesh"]["n_vertices"] != nv)
+    bad_key(path, "the field has " + std::to_string(nv) + " values, the mesh block another count");
+  out.positions.assign(static_cast<size_t>(nv), {{0.0, 0.0, 0.0}});
+  MorseResult& m = out.morse;
+  m.component.assign(static_cast<size_t>(nv), -1);
+  const json& comps = require(doc, "components", path);
+  if (!comps.is_array()) bad_key(path, "\"components\" is not an array");
+  for (const json& c : comps) {
+    ComponentExtent ce;
+    ce.min_vertex = get_int(c, "min_vertex", path, 0, nv - 1);
+    ce.max_vertex = get_int(c, "max_vertex", path, 0, nv - 1);
+    ce.min_value = get_number(c, "min_value", path);
+    ce.max_value = get_number(c, "max_value", path);
+    if (!c.contains("closed") || !c["closed"].is_boolean()) bad_key(path, "\"closed\" is missing");
+    ce.closed = c["closed"].get<bool>();
+    m.components.push_back(ce);
+  }
+  const json& cells = require(doc, "critical", path);
+  if (!cells.is_array()) bad_key(path, "\"critical\" is not an array");
+  const int n = static_cast<int>(cells.size()), nc = static_cast<int>(m.components.size());
+  for (int i = 0; i < n; ++i) {
+    const json& j = cells[i];
+    CriticalCell c;
+    c.id = i;
+    c.dim = get_int(j, "dim", path, 0, 2);
+    c.vertex = get_int(j, "vertex", path, 0, nv - 1);
+    c.value = get_number(j, "value", path);
+    if (c.value != out.field[c.vertex]) bad_key(path, "a critical value differs from the field");
+    if (j.contains("cell") && j["cell"].is_array())
+      for (int k = 0; k < std::min(3, static_cast<int>(j["cell"].size())); ++k)
+        if (j["cell"][k].is_number_integer()) c.cell[k] = j["cell"][k].get<int>();
+    const int comp = get_int(j, "component", path, 0, nc - 1);
+    m.component[c.vertex] = comp;
+    if (j.contains("position") && j["position"].is_array() && j["position"].size() == 3)
+      for (int k = 0; k < 3; ++k)
+        if (j["position"][k].is_number()) out.positions[c.vertex][k] = j["position"][k].get<double>();
+    if (c.dim == 1) {
+      const json& down = require(j, "down", path);
+      const json& up = require(j, "up", path);
+      if (!down.is_array() || down.size() != 2 || !up.is_array() || up.size() != 2)
+        bad_key(path, "a saddle needs \"down\" and \"up\" of two entries");
+      for (int k = 0; k < 2; ++k) {
+        if (!down[k].is_number_integer()) bad_key(path, "a \"down\" entry is not an index");
+        c.down[k] = down[k].get<int>();
+        if (up[k].is_null()) {
+          c.up[k] = -1;
+        } else if (up[k].is_number_integer()) {
+          c.up[k] = up[k].get<int>();
+        } else {
+          bad_key(path, "an \"up\" entry is neither an index nor null");
+        }
+      }
+    }
+    (c.dim == 0 ? m.n_minima : c.dim == 1 ? m.n_saddles : m.n_maxima)++;
+    m.critical.push_back(c);
+  }
+  // Saddles must point at extrema of the right dimension.
+  for (const CriticalCell& c : m.critical) {
+    if (c.dim != 1) continue;
+    for (int k = 0; k < 2; ++k) {
+      if (c.down[k] < 0 || c.down[k] >= n || m.critical[c.down[k]].dim != 0)
+        bad_key(path, "a saddle's \"down\" is not the index of a minimum");
+      if (c.up[k] >= n || (c.up[k] >= 0 && m.critical[c.up[k]].dim != 2))
+        bad_key(path, "a saddle's \"up\" is not the index of a maximum");
+    }
+  }
+  return out;
 }
 
 }  // namespace pfc

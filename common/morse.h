@@ -13,7 +13,10 @@
 //   pfc::MorseResult morse = pfc::process_lower_stars(complex, field);
 //   // morse.critical: minima (dim 0), saddles (dim 1), maxima (dim 2)
 #include <array>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "mesh.h"
 
@@ -93,5 +96,33 @@ struct MorseResult {
 MorseResult process_lower_stars(const CellComplex& complex, const std::vector<double>& field);
 // Convenience: build_complex(mesh) then the above.
 MorseResult process_lower_stars(const Mesh& mesh, const std::vector<double>& field);
+
+// ---- pfc.critical files (format major version 1) --------------------------
+// Payload keys added to an envelope `doc` (see FORMATS.md):
+//   "field": {"name": NAME, "values": [#V numbers]}   the field, for the scale
+//   "counts": {"vertices", "edges", "triangles", "euler_characteristic",
+//              "minima", "saddles", "maxima"}
+//   "components": [{"min_vertex", "min_value", "max_vertex", "max_value", "closed"}]
+//   "critical": [{"type": "min"|"saddle"|"max", "dim": 0|1|2, "vertex": V,
+//                 "cell": [vertex ids by decreasing (value, id)], "value": x,
+//                 "position": [x, y, z], "component": C,
+//                 saddles only: "down": [i, j], "up": [i|null, j|null]}]
+//     in increasing key order; down/up index this array (0-based), null = the
+//     gradient path leaves through the boundary.
+void add_critical_payload(nlohmann::json& doc, const CellComplex& complex,
+                          const MorseResult& morse, const std::vector<double>& field,
+                          const std::string& field_name, const Mesh& mesh);
+
+// What a pfc.critical document holds, read back.
+struct CriticalDocument {
+  MorseResult morse;  // critical cells (CriticalCell::id = index in the list), components,
+                      // component of each critical vertex (others -1); no gradient arrays
+  std::string field_name;
+  std::vector<double> field;                     // #V values
+  std::vector<std::array<double, 3>> positions;  // #V, mesh units; set for critical vertices only
+};
+// Parses the payload of a pfc.critical document (envelope already checked by
+// read_document); throws pfc::Error naming `path` on a missing or bad key.
+CriticalDocument critical_from_json(const nlohmann::json& doc, const std::string& path);
 
 }  // namespace pfc

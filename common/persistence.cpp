@@ -156,7 +156,7 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
     result.pairs.push_back(p);
   }
   for (int e : edge_order)
-    if (!edge_used[e]) result.essential_saddles.push_back(e);
+    if (!edge_used[e]) result.essential_saddles.push_back({e, edge_top(e), field[edge_top(e)]});
   sort_pairs(result.pairs);
   return result;
 }
@@ -218,7 +218,7 @@ PersistenceResult compute_persistence(const MorseResult& morse) {
   for (int i = 0; i < n; ++i) {
     const CriticalCell& c = cc[i];
     if (c.dim == 1) {
-      if (!used[i]) result.essential_saddles.push_back(c.id);
+      if (!used[i]) result.essential_saddles.push_back({c.id, c.vertex, c.value});
       continue;
     }
     if (sets.find(i) != i) continue;
@@ -296,6 +296,63 @@ std::vector<Feature> select_features(const PersistenceResult& persistence, doubl
     if (far) kept.push_back(f);
   }
   return kept;
+}
+
+nlohmann::json to_json(const PersistenceParams& params) {
+  return nlohmann::json{{"kappa", params.kappa},
+                        {"scale_low_quantile", params.scale_low_quantile},
+                        {"scale_high_quantile", params.scale_high_quantile},
+                        {"min_separation", params.min_separation}};
+}
+
+void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persistence,
+                             const std::vector<Feature>& features, double scale,
+                             const PersistenceParams& params, const std::string& field_name) {
+  using nlohmann::json;
+  auto type_name = [](int type) { return type == 0 ? "min" : "max"; };
+  doc["field"] = field_name;
+  doc["scale"] = json{
+      {"value", scale},
+      {"low_quantile", params.scale_low_quantile},
+      {"high_quantile", params.scale_high_quantile},
+      {"definition",
+       "quantile(high_quantile) - quantile(low_quantile) of the field values over all "
+       "vertices (linear interpolation); relative persistence and kappa are persistence / value"}};
+  doc["kappa"] = params.kappa;
+  json pairs = json::array();
+  int n_min = 0, n_max = 0;
+  for (const PersistencePair& p : persistence.pairs) {
+    (p.type == 0 ? n_min : n_max)++;
+    pairs.push_back(json{
+        {"type", type_name(p.type)},
+        {"birth", json{{"vertex", p.birth_vertex}, {"value", p.birth_value}}},
+        {"death", p.essential ? json(nullptr)
+                              : json{{"vertex", p.death_vertex}, {"value", p.death_value}}},
+        {"essential", p.essential},
+        {"persistence", p.persistence},
+        {"relative_persistence", p.persistence / scale}});
+  }
+  doc["pairs"] = pairs;
+  json saddles = json::array();
+  for (const EssentialSaddle& s : persistence.essential_saddles)
+    saddles.push_back(json{{"vertex", s.vertex}, {"value", s.value}});
+  doc["essential_saddles"] = saddles;
+  json feats = json::array();
+  int f_min = 0, f_max = 0;
+  for (const Feature& f : features) {
+    (f.type == 0 ? f_min : f_max)++;
+    feats.push_back(json{{"vertex", f.vertex},
+                         {"type", type_name(f.type)},
+                         {"value", f.value},
+                         {"persistence", f.persistence}});
+  }
+  doc["features"] = feats;
+  doc["counts"] = json{{"min_pairs", n_min},
+                       {"max_pairs", n_max},
+                       {"essential_saddles", static_cast<int>(persistence.essential_saddles.size())},
+                       {"features", static_cast<int>(features.size())},
+                       {"feature_minima", f_min},
+                       {"feature_maxima", f_max}};
 }
 
 }  // namespace pfc

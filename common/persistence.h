@@ -16,7 +16,10 @@
 // kappa. An essential class (the global minimum of a component, the global
 // maximum of a closed component) has persistence component max - component min.
 #include <array>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "morse.h"
 
@@ -36,13 +39,20 @@ struct PersistencePair {
                             // component max - component min
 };
 
+// A saddle edge creating a 1-cycle that never dies (genus, or one boundary loop too many).
+struct EssentialSaddle {
+  int edge = -1;       // edge id in the complex (Morse route: the critical cell's id)
+  int vertex = -1;     // highest vertex of the edge (0-based vertex id)
+  double value = 0.0;  // field at `vertex`
+};
+
 struct PersistenceResult {
   // Minimum pairs then maximum pairs; each by decreasing persistence, then
   // birth vertex id, then birth cell id.
   std::vector<PersistencePair> pairs;
-  // Saddle edges (edge ids) that create a 1-cycle that never dies: 2 genus +
-  // (boundary loops - 1) per component.
-  std::vector<int> essential_saddles;
+  // Saddles whose 1-cycle never dies, 2 genus + (boundary loops - 1) per
+  // component, in increasing key order.
+  std::vector<EssentialSaddle> essential_saddles;
 };
 
 // Persistence on the whole complex. With `include_trivial`, also the pairs of
@@ -80,5 +90,25 @@ struct Feature {
 std::vector<Feature> select_features(const PersistenceResult& persistence, double scale,
                                      const PersistenceParams& params,
                                      const std::vector<std::array<double, 3>>& positions = {});
+
+// The parameters as echoed in the producer block: {"kappa", "scale_low_quantile", ...}.
+nlohmann::json to_json(const PersistenceParams& params);
+
+// ---- pfc.persistence files (format major version 1) -----------------------
+// Payload keys added to an envelope `doc` (see FORMATS.md):
+//   "field": NAME,
+//   "scale": {"value": s, "low_quantile": 0.01, "high_quantile": 0.99,
+//             "definition": "..."},   relative persistence = persistence / s
+//   "kappa": k,                        features: relative persistence > k
+//   "pairs": [{"type": "min"|"max", "birth": {"vertex", "value"},
+//              "death": {"vertex", "value"} | null, "essential": bool,
+//              "persistence": absolute (field units), "relative_persistence": p / s}]
+//   "essential_saddles": [{"vertex", "value"}],
+//   "features": [{"vertex", "type": "min"|"max", "value", "persistence": relative}],
+//   "counts": {"min_pairs", "max_pairs", "essential_saddles", "features",
+//              "feature_minima", "feature_maxima"}
+void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persistence,
+                             const std::vector<Feature>& features, double scale,
+                             const PersistenceParams& params, const std::string& field_name);
 
 }  // namespace pfc

@@ -112,6 +112,12 @@ std::set<PairId> pair_ids(const PersistenceResult& r) {
   return ids;
 }
 
+std::set<int> edge_ids(const PersistenceResult& r) {
+  std::set<int> ids;
+  for (const auto& s : r.essential_saddles) ids.insert(s.edge);
+  return ids;
+}
+
 // The highest vertex of a set of vertices in the (value, id) order.
 int top_vertex(const std::vector<int>& rank, std::initializer_list<int> vs) {
   int best = -1;
@@ -152,8 +158,7 @@ void check_morse_routes(const CellComplex& c, const std::vector<double>& field) 
   const PersistenceResult morse = compute_persistence(m);
   CHECK(pair_ids(full) == pair_ids(morse));
   CHECK(full.essential_saddles.size() == morse.essential_saddles.size());
-  CHECK(std::set<int>(full.essential_saddles.begin(), full.essential_saddles.end()) ==
-        std::set<int>(morse.essential_saddles.begin(), morse.essential_saddles.end()));
+  CHECK(edge_ids(full) == edge_ids(morse));
   REQUIRE(full.pairs.size() == morse.pairs.size());
   int bad = 0;
   for (size_t i = 0; i < full.pairs.size(); ++i) {
@@ -170,7 +175,7 @@ void check_morse_routes(const CellComplex& c, const std::vector<double>& field) 
     from_pairs.insert({p.type == 0 ? 0 : 2, p.birth_cell});
     if (!p.essential) from_pairs.insert({1, p.death_cell});
   }
-  for (int e : full.essential_saddles) from_pairs.insert({1, e});
+  for (const auto& s : full.essential_saddles) from_pairs.insert({1, s.edge});
   for (const auto& cc : m.critical) critical.insert({cc.dim, cc.id});
   CHECK(from_pairs.size() == m.critical.size());
   CHECK(from_pairs == critical);
@@ -193,8 +198,7 @@ TEST_CASE("persistence: pairs equal a brute-force boundary-matrix reduction", "[
       const auto [expected, essential_edges] = reduce_boundary_matrix(c, field);
       const PersistenceResult all = compute_persistence(c, field, /*include_trivial=*/true);
       CHECK(pair_ids(all) == expected);
-      CHECK(std::set<int>(all.essential_saddles.begin(), all.essential_saddles.end()) ==
-            essential_edges);
+      CHECK(edge_ids(all) == essential_edges);
       check_pair_values(c, field, all);
       // Without the trivial pairs: exactly those whose cells have different highest vertices.
       const PersistenceResult nontrivial = compute_persistence(c, field);
