@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <queue>
 #include <utility>
@@ -269,24 +271,35 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
   thread_local Scratch s;
   if (static_cast<int>(s.slot.size()) < n) s.slot.assign(n, Slot{});
   Slot* slot = s.slot.data();
-  using Item = std::pair<double, int>;
+  // Heap items: the distance rounded to float (its bits order like the
+  // value, being >= 0) above the vertex id; the exact value is in the slot.
+  using Item = std::uint64_t;
+  auto item = [](double d, int v) {
+    const float f = static_cast<float>(d);
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    return (static_cast<Item>(bits) << 32) | static_cast<std::uint32_t>(v);
+  };
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   for (int seed : seeds) {
     if (slot[seed].value != 0) {
       slot[seed].value = 0;
       s.touched.push_back(seed);
-      heap.push({0.0, seed});
+      heap.push(item(0.0, seed));
     }
   }
+  // Every vertex beyond `limit` is no closer to the seeds than `dist` says:
+  // stopping there leaves exactly min(dist, full field), since a vertex's
+  // value depends only on vertices accepted before it, and the vertices
+  // accepted are a prefix of those of the full run.
+  const Item stop = item(limit, 0) >> 32;
   const bool fmm = params.method != GeodesicMethod::Dijkstra;
   while (!heap.empty()) {
-    const auto [du, u] = heap.top();
+    if ((heap.top() >> 32) > stop) break;
+    const int u = static_cast<int>(heap.top() & 0xffffffffu);
     heap.pop();
-    // Every vertex beyond `limit` is no closer to the seeds than `dist` says:
-    // stopping here leaves exactly min(dist, full field), since a vertex's
-    // value depends only on vertices accepted before it.
-    if (du > limit) break;
-    if (slot[u].done || du > slot[u].value) continue;
+    if (slot[u].done) continue;  // an older, larger entry of a vertex already final
+    const double du = slot[u].value;
     slot[u].done = true;
     if (du < dist[u]) dist[u] = du;
     for (int k = first[u]; k < first[u + 1]; ++k) {
@@ -300,7 +313,7 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
       if (cand < sv.value) {
         if (sv.value == kUnreachable) s.touched.push_back(e.v);
         sv.value = cand;
-        heap.push({cand, e.v});
+        heap.push(item(cand, e.v));
       }
     }
   }

@@ -5,11 +5,15 @@
 #include <fstream>
 #include <numeric>
 #include <random>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "error.h"
 #include "geodesic.h"
@@ -157,4 +161,44 @@ TEST_CASE("sampling: cat0 farthest points cover the surface", "[slow]") {
   const auto s = pfc::farthest_point_samples(solver, mesh, {120});
   REQUIRE(s.samples.size() == 120);
   check_covering(solver, s);
+}
+
+namespace {
+
+// Runs a shell command; returns its exit status.
+int run(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST_CASE("sampling: pfc-sample command line") {
+  const std::string bin = std::string(PFC_BIN_DIR) + "/pfc-sample";
+  const std::string dir = "pfc_sample_cli_test";
+  REQUIRE(run("mkdir -p " + dir) == 0);
+  const Mesh mesh = bumpy_patch(12, identity(13 * 13));
+  pfc::write_mesh(dir + "/patch.off", mesh);
+  CHECK(run(bin + " --help > " + dir + "/help.txt") == 0);
+  CHECK(slurp(dir + "/help.txt").find("--count") != std::string::npos);
+  CHECK(run(bin + " --bogus 2> /dev/null") == 2);
+  CHECK(run(bin + " --count 0 " + dir + "/patch.off 2> /dev/null") == 2);
+  CHECK(run(bin + " " + dir + "/missing.off 2> " + dir + "/err.txt") == 1);
+  CHECK(slurp(dir + "/err.txt").rfind("pfc-sample: error: ", 0) == 0);
+  REQUIRE(run(bin + " -n 20 " + dir + "/patch.off -o " + dir + "/a.json") == 0);
+  REQUIRE(run(bin + " -n 20 < " + dir + "/patch.off > " + dir + "/b.json") == 0);
+  const auto a = nlohmann::json::parse(slurp(dir + "/a.json"));
+  const auto b = nlohmann::json::parse(slurp(dir + "/b.json"));
+  CHECK(a["format"] == "pfc.samples");
+  CHECK(a["samples"].size() == 20);
+  CHECK(a["samples"] == b["samples"]);
+  CHECK(a["mesh"] == b["mesh"]);
+  const pfc::GeodesicSolver solver(pfc::read_mesh(dir + "/patch.off"));
+  CHECK(a["samples"].get<std::vector<int>>() ==
+        pfc::farthest_point_samples(solver, pfc::read_mesh(dir + "/patch.off"), {20}).samples);
 }
