@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "curvature.h"
 #include "error.h"
 #include "mesh_io.h"
 #include "morse.h"
@@ -363,6 +364,19 @@ TEST_CASE("morse: Euler characteristic on TOSCA", "[morse][tosca]") {
     std::vector<double> x(mesh.n_vertices());
     for (auto v : mesh.vertices()) x[v.idx()] = mesh.point(v)[0];
     check_gradient(c, x, process_lower_stars(c, x));
+  }
+}
+
+TEST_CASE("morse: Euler characteristic on TOSCA with quadric-fit curvature", "[morse][tosca]") {
+  // The real field on one pose per class (the fit costs about a second per mesh).
+  for (const std::string& path : tosca_files()) {
+    const std::string name = std::filesystem::path(path).stem().string();
+    if (name != "cat0" && name != "centaur0" && name != "horse0") continue;
+    INFO(path);
+    const Mesh mesh = read_mesh(path);
+    const CellComplex c = build_complex(mesh);
+    const std::vector<double> k = compute_curvature(mesh).gauss;
+    check_gradient(c, k, process_lower_stars(c, k));
   }
 }
 

@@ -4,11 +4,18 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "error.h"
 #include "mesh_io.h"
@@ -189,7 +196,9 @@ CellComplex complex_of(const Shape& s) {
 
 TEST_CASE("persistence: pairs equal a brute-force boundary-matrix reduction", "[persistence]") {
   std::vector<Shape> shapes = small_shapes();
-  shapes.push_back(make_icosphere(2));
+  shapes.push_back(make_icosphere(3));
+  shapes.push_back(make_torus(14, 9));
+  shapes.push_back(make_union(make_annulus(16, 5), make_disk(12)));
   unsigned seed = 100;
   for (const Shape& s : shapes) {
     const CellComplex c = complex_of(s);
@@ -367,4 +376,112 @@ TEST_CASE("persistence: Morse complex agrees with the full filtration on TOSCA",
     const std::vector<double> k = angle_defect(mesh);
     check_morse_routes(c, k);
   }
+}
+
+namespace {
+
+// The shape as a pfc::Mesh (same vertex ids).
+Mesh mesh_of(const Shape& s) {
+  Mesh mesh;
+  for (const auto& p : s.points) mesh.add_vertex(Mesh::Point(p[0], p[1], p[2]));
+  for (const auto& t : s.triangles)
+    mesh.add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]), Mesh::VertexHandle(t[2]));
+  return mesh;
+}
+
+// Runs a shell command; returns its exit status.
+int run(const std::string& command) {
+  const int rc = std::system(command.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("persistence: pfc.critical round trip keeps the pairs", "[persistence]") {
+  unsigned seed = 300;
+  for (const Shape& s : {make_icosphere(2), make_union(make_torus(9, 6), make_annulus(10, 3))}) {
+    const Mesh mesh = mesh_of(s);
+    const CellComplex c = build_complex(mesh);
+    for (const auto& [name, field] : test_fields(s, seed++)) {
+      INFO(s.name << " field " << name);
+      const MorseResult m = process_lower_stars(c, field);
+      nlohmann::json doc = nlohmann::json::object();
+      add_critical_payload(doc, c, m, field, name, mesh);
+      const CriticalDocument back = critical_from_json(nlohmann::json::parse(doc.dump()), "x");
+      CHECK(back.field == field);
+      CHECK(back.field_name == name);
+      const PersistenceResult a = compute_persistence(m), b = compute_persistence(back.morse);
+      REQUIRE(a.pairs.size() == b.pairs.size());
+      for (size_t i = 0; i < a.pairs.size(); ++i) {
+        CHECK(a.pairs[i].birth_vertex == b.pairs[i].birth_vertex);
+        CHECK(a.pairs[i].death_vertex == b.pairs[i].death_vertex);
+        CHECK(a.pairs[i].persistence == b.pairs[i].persistence);
+      }
+      CHECK(a.essential_saddles.size() == b.essential_saddles.size());
+      for (const auto& cc : m.critical) {
+        const auto p = mesh.point(Mesh::VertexHandle(cc.vertex));
+        CHECK(back.positions[cc.vertex][0] == p[0]);
+      }
+    }
+  }
+  nlohmann::json bad = {{"field", {{"name", "f"}, {"values", {1.0, 2.0}}}},
+                        {"components", nlohmann::json::array()},
+                        {"critical", {{{"dim", 1}, {"vertex", 0}, {"value", 1.0}}}}};
+  CHECK_THROWS_AS(critical_from_json(bad, "x"), pfc::Error);
+}
+
+TEST_CASE("persistence: pfc-critical and pfc-persistence command lines", "[persistence][cli]") {
+  const std::string bin = PFC_BIN_DIR;
+  const std::string crit = bin + "/pfc-critical", pers = bin + "/pfc-persistence";
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("pfc_persistence_cli_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  CHECK(run(crit + " --help > " + dir + "/help.txt") == 0);
+  CHECK(slurp(dir + "/help.txt").find("--field") != std::string::npos);
+  CHECK(run(pers + " --help > " + dir + "/help.txt") == 0);
+  CHECK(slurp(dir + "/help.txt").find("RELATIVE TO THE SCALE") != std::string::npos);
+  CHECK(run(crit + " --no-such-flag 2> /dev/null") == 2);
+  CHECK(run(pers + " --kappa -1 2> /dev/null") == 2);
+  CHECK(run(crit + " " + dir + "/missing.ply 2> " + dir + "/err.txt") == 1);
+  CHECK(slurp(dir + "/err.txt").rfind("pfc-critical: error: ", 0) == 0);
+
+  // A sphere with f = xyz as the curvature PLY; file input equals stdin input.
+  const Shape s = make_icosphere(3);
+  std::vector<double> f;
+  for (const auto& p : s.points) f.push_back(p[0] * p[1] * p[2]);
+  const Mesh mesh = mesh_of(s);
+  write_mesh_ply(dir + "/s.ply", mesh, {{"gauss_curv", f}}, "gauss_curv", false);
+  REQUIRE(run(crit + " -q " + dir + "/s.ply -o " + dir + "/a.json") == 0);
+  REQUIRE(run(crit + " -q - < " + dir + "/s.ply > " + dir + "/b.json") == 0);
+  auto payload = [](const std::string& path) {
+    nlohmann::json j = nlohmann::json::parse(slurp(path));
+    j.erase("producer");
+    return j;
+  };
+  CHECK(payload(dir + "/a.json") == payload(dir + "/b.json"));
+  CHECK(run(crit + " -q --field nope " + dir + "/s.ply > /dev/null 2>&1") == 1);
+  // The pipe, with the mesh check.
+  REQUIRE(run("cat " + dir + "/s.ply | " + crit + " -q - | " + pers + " -q --kappa 0.1 --mesh " +
+              dir + "/s.ply - > " + dir + "/p.json") == 0);
+  const nlohmann::json p = nlohmann::json::parse(slurp(dir + "/p.json"));
+  CHECK(p["format"] == "pfc.persistence");
+  CHECK(p["features"].size() == 8);
+  for (const auto& feat : p["features"]) {
+    CHECK(feat["vertex"].is_number_integer());
+    CHECK((feat["type"] == "min" || feat["type"] == "max"));
+    CHECK(feat["persistence"].get<double>() > 0.1);
+  }
+  CHECK(p["mesh"] == nlohmann::json::parse(slurp(dir + "/a.json"))["mesh"]);
+  // Another mesh's fingerprint is refused.
+  write_mesh_ply(dir + "/t.ply", mesh_of(make_icosphere(2)), {{"gauss_curv", std::vector<double>(162, 0.0)}},
+                 "gauss_curv", false);
+  CHECK(run(pers + " -q --mesh " + dir + "/t.ply " + dir + "/a.json > /dev/null 2>&1") == 1);
+  std::filesystem::remove_all(dir);
 }
