@@ -57,6 +57,7 @@ foreach(src ${PFC_BENCH_SOURCES})
   string(REPLACE "_" "-" name ${name})
   add_executable(pfc-${name} ${src})
   target_link_libraries(pfc-${name} PRIVATE pfc_common)
+  target_compile_definitions(pfc-${name} PRIVATE PFC_DATA_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/../shared/data/tosca")
 endforeach()
 
 if(PFC_BUILD_TESTS)

@@ -9,5 +9,7 @@ target_compile_definitions(pfc_tests PRIVATE
   PFC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PFC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PFC_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
-add_dependencies(pfc_tests ${PFC_STAGES})
+if(PFC_STAGES)
+  add_dependencies(pfc_tests ${PFC_STAGES})
+endif()
 catch_discover_tests(pfc_tests PROPERTIES TIMEOUT 900)

@@ -1,0 +1,115 @@
+# Two meshes in, their corresponding feature points out.
+#
+#   make -f pipelines/match.mk A=cat0.off B=cat6.off OUT=out/cat0--cat6 \
+#        [SYM=cat.sym.txt] [TRUTH=map.txt] [KAPPA=...] [TAU=...] [-j2]
+#
+# Every intermediate file stays in $(OUT) for inspection (pfc-info FILE):
+#   <name>.curv.ply     curvature (pfc-curvature)
+#   <name>.crit.json    critical cells (pfc-critical)
+#   <name>.pers.json    persistence pairs and feature points X (pfc-persistence)
+#   <name>.samples.json farthest-point samples Y (pfc-sample)
+#   <name>.desc.json    feature vectors and feature geodesics (pfc-features)
+#   sigma1.json         Hungarian assignment (pfc-assign)
+#   sigma2.json         consistent kernel (pfc-kernel)
+#   correspondences.json  final correspondences Σ3 (pfc-complete)
+#   evaluation.json     correspondence error C and counts (pfc-evaluate), when
+#                       ground truth is given (SYM or TRUTH) or EVALUATE=1
+# Swap any stage for another command: PFC_KERNEL=./my-kernel, and add flags
+# with KERNEL_FLAGS=...; the same holds for every stage.
+
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DELETE_ON_ERROR:
+.SECONDARY:
+.SUFFIXES:
+
+PIPELINES := $(dir $(lastword $(MAKEFILE_LIST)))
+include $(PIPELINES)params.mk
+
+ifndef A
+$(error give the first mesh: A=<mesh>)
+endif
+ifndef B
+$(error give the second mesh: B=<mesh>)
+endif
+OUT ?= out/match
+
+BIN ?= $(abspath $(PIPELINES)../build/bin)
+PFC_CURVATURE ?= $(BIN)/pfc-curvature
+PFC_CRITICAL ?= $(BIN)/pfc-critical
+PFC_PERSISTENCE ?= $(BIN)/pfc-persistence
+PFC_SAMPLE ?= $(BIN)/pfc-sample
+PFC_FEATURES ?= $(BIN)/pfc-features
+PFC_ASSIGN ?= $(BIN)/pfc-assign
+PFC_KERNEL ?= $(BIN)/pfc-kernel
+PFC_COMPLETE ?= $(BIN)/pfc-complete
+PFC_EVALUATE ?= $(BIN)/pfc-evaluate
+
+CURVATURE_FLAGS ?=
+CRITICAL_FLAGS ?=
+PERSISTENCE_FLAGS ?=
+SAMPLE_FLAGS ?=
+FEATURES_FLAGS ?=
+ASSIGN_FLAGS ?=
+KERNEL_FLAGS ?=
+COMPLETE_FLAGS ?=
+EVALUATE_FLAGS ?=
+
+NAME_A := $(basename $(notdir $(A)))
+NAME_B := $(basename $(notdir $(B)))
+ifeq ($(NAME_A),$(NAME_B))
+NAME_B := $(NAME_B)-b
+endif
+
+# The full command of each stage; its stamp file changes only when it does.
+CMD_curvature   = $(PFC_CURVATURE) -q --radius $(RADIUS) $(CURVATURE_FLAGS)
+CMD_critical    = $(PFC_CRITICAL) -q $(CRITICAL_FLAGS)
+CMD_persistence = $(PFC_PERSISTENCE) -q --kappa $(KAPPA) $(PERSISTENCE_FLAGS)
+CMD_sample      = $(PFC_SAMPLE) -q --count $(SAMPLES) --geodesic $(GEODESIC) $(SAMPLE_FLAGS)
+CMD_features    = $(PFC_FEATURES) -q --geodesic $(GEODESIC) $(FEATURES_FLAGS)
+CMD_assign      = $(PFC_ASSIGN) -q $(ASSIGN_FLAGS)
+CMD_kernel      = $(PFC_KERNEL) -q --tau $(TAU) $(KERNEL_FLAGS)
+CMD_complete    = $(PFC_COMPLETE) -q --tau $(TAU) $(COMPLETE_FLAGS)
+CMD_evaluate    = $(PFC_EVALUATE) --geodesic $(GEODESIC) $(EVALUATE_FLAGS) \
+                  $(if $(TRUTH),--truth $(TRUTH)) $(if $(SYM),--sym $(SYM))
+STAGES := curvature critical persistence sample features assign kernel complete evaluate
+CMD := $(OUT)/.cmd
+
+ifneq ($(SYM)$(TRUTH)$(EVALUATE),)
+all: $(OUT)/correspondences.json $(OUT)/evaluation.json
+else
+all: $(OUT)/correspondences.json
+endif
+.PHONY: all FORCE
+FORCE:
+
+$(OUT) $(CMD):
+	mkdir -p $@
+
+$(CMD)/%: FORCE | $(CMD)
+	@printf '%s\n' '$(CMD_$*)' | cmp -s - $@ 2>/dev/null || printf '%s\n' '$(CMD_$*)' > $@
+
+# The per-mesh chain, for side $(1) = name, $(2) = mesh file.
+define mesh_chain
+$(OUT)/$(1).curv.ply: $(2) $(CMD)/curvature | $(OUT)
+	$(CMD_curvature) $(2) -o $$@
+$(OUT)/$(1).crit.json: $(OUT)/$(1).curv.ply $(CMD)/critical
+	$(CMD_critical) $$< -o $$@
+$(OUT)/$(1).pers.json: $(OUT)/$(1).crit.json $(CMD)/persistence
+	$(CMD_persistence) $$< -o $$@
+$(OUT)/$(1).samples.json: $(2) $(CMD)/sample | $(OUT)
+	$(CMD_sample) $(2) -o $$@
+$(OUT)/$(1).desc.json: $(OUT)/$(1).pers.json $(OUT)/$(1).samples.json $(2) $(CMD)/features
+	$(CMD_features) $$< --mesh $(2) --samples $(OUT)/$(1).samples.json -o $$@
+endef
+$(eval $(call mesh_chain,$(NAME_A),$(A)))
+$(eval $(call mesh_chain,$(NAME_B),$(B)))
+
+$(OUT)/sigma1.json: $(OUT)/$(NAME_A).desc.json $(OUT)/$(NAME_B).desc.json $(CMD)/assign
+	$(CMD_assign) $(OUT)/$(NAME_A).desc.json $(OUT)/$(NAME_B).desc.json -o $@
+$(OUT)/sigma2.json: $(OUT)/sigma1.json $(CMD)/kernel
+	$(CMD_kernel) $< -o $@
+$(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete
+	$(CMD_complete) $< -o $@
+$(OUT)/evaluation.json: $(OUT)/correspondences.json $(A) $(CMD)/evaluate $(TRUTH) $(SYM)
+	$(CMD_evaluate) $< --mesh-a $(A) -o $@

@@ -1,0 +1,16 @@
+# Parameters of the pfc pipelines. Override any of them on the command line
+# (make -f pipelines/match.mk ... KAPPA=0.03 TAU=0.7); a changed value reruns
+# exactly the stages it affects (each stage's command line is kept in a stamp
+# file under $(OUT)/.cmd/ that its outputs depend on).
+
+# pfc-curvature: neighbourhood radius, fraction of sqrt(surface area).
+RADIUS ?= 0.02
+# pfc-persistence: persistence threshold, relative to the robust range of the
+# curvature (see pfc-persistence --help).
+KAPPA ?= 0.05
+# pfc-sample: number of geodesic farthest-point samples R.
+SAMPLES ?= 800
+# Geodesic distance method of every stage that needs one: fmm | dijkstra.
+GEODESIC ?= fmm
+# pfc-kernel and pfc-complete: stretch tolerance tau, 0 < tau < 1.
+TAU ?= 0.8
