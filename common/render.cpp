@@ -48,7 +48,9 @@ Color hsv(double h, double s, double v) {
   }
 }
 
-std::uint8_t to_byte(float v) { return static_cast<std::uint8_t>(std::lround(clamp01(v) * 255.0)); }
+std::uint8_t to_byte(float v) {
+  return static_cast<std::uint8_t>(std::min(1.0f, std::max(0.0f, v)) * 255.0f + 0.5f);
+}
 
 const Color kGrey{0.78f, 0.78f, 0.78f};     // meshes without colours
 const Color kOutline{0.08f, 0.08f, 0.08f};  // marker outlines, colour-bar frame
@@ -90,7 +92,8 @@ class Canvas {
       : w_(width * ss), h_(height * ss), ss_(ss), rgb_(size_t(3) * w_ * h_),
         depth_(size_t(w_) * h_, -std::numeric_limits<float>::infinity()) {
     const std::uint8_t c[3] = {to_byte(background.r), to_byte(background.g), to_byte(background.b)};
-    for (size_t i = 0; i < depth_.size(); ++i) std::memcpy(&rgb_[3 * i], c, 3);
+    for (int x = 0; x < w_; ++x) std::memcpy(&rgb_[3 * size_t(x)], c, 3);
+    for (int y = 1; y < h_; ++y) std::memcpy(&rgb_[3 * size_t(y) * w_], rgb_.data(), 3 * size_t(w_));
   }
 
   // Rasterizes `mesh` (colours #V or empty) seen by `cam`, lit by a light
@@ -110,10 +113,22 @@ class Canvas {
     }
     const Eigen::Vector3f l = light.cast<float>();
     const float amb = float(ambient);
+    // Nearest triangles first, so the depth test rejects hidden samples before shading them
+    // (ties by face id: deterministic).
+    std::vector<std::array<int, 3>> tris;
+    tris.reserve(mesh.n_faces());
     for (auto fh : mesh.faces()) {
       std::array<int, 3> v{};
       int k = 0;
       for (auto vh : mesh.fv_range(fh)) v[k++] = vh.idx();
+      tris.push_back(v);
+    }
+    std::vector<std::pair<float, int>> order(tris.size());
+    for (size_t f = 0; f < tris.size(); ++f)
+      order[f] = {-std::max({sp[tris[f][0]].z(), sp[tris[f][1]].z(), sp[tris[f][2]].z()}), int(f)};
+    std::sort(order.begin(), order.end());
+    for (const auto& of : order) {
+      const std::array<int, 3>& v = tris[of.second];
       const Eigen::Vector3f &a = sp[v[0]], &b = sp[v[1]], &c = sp[v[2]];
       const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
       if (!(std::fabs(area) > 0)) continue;
@@ -123,14 +138,26 @@ class Canvas {
       const int y1 = std::min(h_ - 1, int(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
       if (x0 > x1 || y0 > y1) continue;
       const float inv = 1.0f / area;
+      // Barycentric weights (signed areas over the triangle's area) are linear in x:
+      // w_i(x) = w_i(x0) + (x - x0) d_i along a row.
+      const float d0 = (b.y() - c.y()) * inv, d1 = (c.y() - a.y()) * inv, d2 = -d0 - d1;
       for (int y = y0; y <= y1; ++y) {
-        const float py = y + 0.5f;
-        for (int x = x0; x <= x1; ++x) {
-          const float px = x + 0.5f;
-          // Barycentric weights (signed areas over the triangle's area).
-          const float w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv;
-          const float w1 = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) * inv;
-          const float w2 = 1.0f - w0 - w1;
+        const float py = y + 0.5f, px0 = x0 + 0.5f;
+        const float r0 = ((b.x() - px0) * (c.y() - py) - (b.y() - py) * (c.x() - px0)) * inv;
+        const float r1 = ((c.x() - px0) * (a.y() - py) - (c.y() - py) * (a.x() - px0)) * inv;
+        const float r2 = 1.0f - r0 - r1;
+        // The row's span inside all three half-planes (one sample of slack; tested below).
+        float lo = 0, hi = float(x1 - x0);
+        for (const auto& [r, d] : {std::pair<float, float>{r0, d0}, {r1, d1}, {r2, d2}}) {
+          if (d > 0) lo = std::max(lo, -r / d - 1);
+          else if (d < 0) hi = std::min(hi, r / -d + 1);
+          else if (r < 0) hi = -1;
+        }
+        if (lo > hi) continue;
+        const int xa = x0 + int(std::floor(lo)), xb = x0 + int(std::ceil(std::min(hi, float(x1 - x0))));
+        for (int x = std::max(x0, xa); x <= xb; ++x) {
+          const float t = float(x - x0);
+          const float w0 = r0 + t * d0, w1 = r1 + t * d1, w2 = 1.0f - w0 - w1;
           if (w0 < 0 || w1 < 0 || w2 < 0) continue;
           const float z = w0 * a.z() + w1 * b.z() + w2 * c.z();
           const size_t s = size_t(y) * w_ + x;
