@@ -30,7 +30,9 @@ struct DegradeParams {
   int level = 1;                          // strength, 1 | 2 | 3
   std::uint64_t seed = 1;                 // random seed; same seed, same output
 
-  // noise: each coordinate gets N(0, sigma^2), sigma = level * noise_sigma * mean edge length.
+  // noise: each coordinate gets N(0, sigma^2), sigma = level * noise_sigma * mean edge length
+  // (the paper's "20 / 40 / 60 % of the bounding-ball radius" would leave no shape to match;
+  // a multiple of the edge length keeps it recognisable and is resolution-aware).
   double noise_sigma = 0.1;  // fraction of the mean edge length per level
   // outliers: each vertex, with probability outlier_probability, moves along its
   // unit area-weighted outer normal by level * outlier_offset * bounding-box diagonal.

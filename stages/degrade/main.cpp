@@ -3,6 +3,8 @@
 // vertices to the input's, for scoring against the ground truth.
 #include "degrade.h"
 
+#include <memory>
+
 #include "atomic_file.h"
 #include "mesh_io.h"
 #include "stage.h"
@@ -13,6 +15,7 @@ int main(int argc, char** argv) {
       "Degrade a mesh, seeded (same seed, same bytes), and write the vertex map.\n"
       "Types and levels L = 1 | 2 | 3:\n"
       "  noise     every coordinate += N(0, sigma^2), sigma = L x --noise-sigma x mean edge length\n"
+      "            (not the paper's 20 / 40 / 60 % of the bounding-ball radius, which erases the shape)\n"
       "  outliers  each vertex, with probability --outlier-probability, moves along its unit\n"
       "            area-weighted outer normal by L x --outlier-offset x bounding-box diagonal\n"
       "  holes     L1: removes the faces around --hole-count centres (Euclidean farthest points\n"
@@ -79,9 +82,9 @@ int main(int argc, char** argv) {
     params.partial_axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
     params.partial_remove_high = side == "high";
     const pfc::Mesh mesh = pfc::read_mesh(input);
-    pfc::Mesh reference;
-    if (!reference_path.empty()) reference = pfc::read_mesh(reference_path);
-    const pfc::Degraded out = pfc::degrade(mesh, params, reference_path.empty() ? nullptr : &reference);
+    std::unique_ptr<pfc::Mesh> reference;
+    if (!reference_path.empty()) reference = std::make_unique<pfc::Mesh>(pfc::read_mesh(reference_path));
+    const pfc::Degraded out = pfc::degrade(mesh, params, reference.get());
     stage.log(type + " level " + std::to_string(params.level) + ": " + std::to_string(mesh.n_vertices()) +
               " -> " + std::to_string(out.mesh.n_vertices()) + " vertices, " + std::to_string(mesh.n_faces()) +
               " -> " + std::to_string(out.mesh.n_faces()) + " faces, Euler characteristic " +
