@@ -42,6 +42,18 @@ std::vector<CompletionPair> complete_correspondences(
     const Eigen::MatrixXd& geo_b, const std::vector<FeatureType>& types_a,
     const std::vector<FeatureType>& types_b, double scale_a, double scale_b,
     const CompletionParams& params) {
+  OrientationParams off;
+  off.enabled = false;
+  return complete_correspondences(sigma2, geo_a, geo_b, Eigen::MatrixXd(), Eigen::MatrixXd(), types_a,
+                                  types_b, scale_a, scale_b, params, off);
+}
+
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
+    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
+    double scale_a, double scale_b, const CompletionParams& params,
+    const OrientationParams& orientation) {
   if (!(params.tau > 0 && params.tau < 1))
     throw Error("complete: tau must lie in (0, 1), got " + std::to_string(params.tau));
   if (!(scale_a > 0) || !(scale_b > 0)) throw Error("complete: scales must be > 0");
@@ -98,6 +110,8 @@ std::vector<CompletionPair> complete_correspondences(
         break;
       }
     if (!ok) continue;
+    if (orientation_rejects(orientation_votes(cand.pair, kept, bear_a, bear_b, orientation), orientation))
+      continue;
     kept.push_back(cand.pair);
     added.push_back(cand);
   }

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "matches.h"
+#include "orientation.h"
 
 namespace pfc {
 
@@ -42,5 +43,14 @@ std::vector<CompletionPair> complete_correspondences(
     const Eigen::MatrixXd& geo_b, const std::vector<FeatureType>& types_a,
     const std::vector<FeatureType>& types_b, double scale_a, double scale_b,
     const CompletionParams& params = {});
+
+// The same, and a candidate is also refused when its orientation votes
+// against Σ2 and the pairs added before reject it (orientation.h).
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
+    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
+    double scale_a, double scale_b, const CompletionParams& params,
+    const OrientationParams& orientation);
 
 }  // namespace pfc

@@ -21,6 +21,70 @@ double descriptor_scale(const Mesh& mesh) {
   return std::sqrt(area);
 }
 
+namespace {
+
+// An orthonormal tangent frame at a vertex: n = outward (area-weighted)
+// normal, t1 = the first outgoing edge projected on the tangent plane.
+struct TangentFrame {
+  OpenMesh::Vec3d n{0, 0, 0}, t1{0, 0, 0}, t2{0, 0, 0};
+  bool valid = false;
+};
+
+TangentFrame tangent_frame(const Mesh& mesh, int v) {
+  TangentFrame f;
+  Mesh::VertexHandle vh(v);
+  for (auto fh : mesh.vf_range(vh)) {
+    auto it = mesh.cfv_iter(fh);
+    const auto p0 = mesh.point(*it), p1 = mesh.point(*++it), p2 = mesh.point(*++it);
+    f.n += OpenMesh::cross(p1 - p0, p2 - p0);
+  }
+  if (f.n.norm() <= 0) return f;
+  f.n.normalize();
+  for (auto heh : mesh.voh_range(vh)) {
+    OpenMesh::Vec3d e = mesh.point(mesh.to_vertex_handle(heh)) - mesh.point(vh);
+    e -= OpenMesh::dot(e, f.n) * f.n;
+    if (e.norm() > 0) {
+      f.t1 = e.normalized();
+      f.t2 = OpenMesh::cross(f.n, f.t1);
+      f.valid = true;
+      return f;
+    }
+  }
+  return f;
+}
+
+// The angle in `frame` of minus the gradient at vertex v of the distance
+// field `d` (the direction of the geodesic towards the field's source), from
+// the area-weighted mean of the per-face gradients of the linear interpolant.
+double bearing(const Mesh& mesh, const TangentFrame& frame, int v, const std::vector<double>& d) {
+  if (!frame.valid) return kUnreachable;
+  Mesh::VertexHandle vh(v);
+  OpenMesh::Vec3d grad(0, 0, 0);
+  for (auto fh : mesh.vf_range(vh)) {
+    Mesh::VertexHandle w[3];
+    int k = 0;
+    for (auto u : mesh.fv_range(fh)) w[k++] = u;
+    const double d0 = d[w[0].idx()], d1 = d[w[1].idx()], d2 = d[w[2].idx()];
+    if (d0 == kUnreachable || d1 == kUnreachable || d2 == kUnreachable) return kUnreachable;
+    if (d0 == 0 || d1 == 0 || d2 == 0) return kUnreachable;  // the source is in the one-ring
+    const OpenMesh::Vec3d e1 = mesh.point(w[1]) - mesh.point(w[0]);
+    const OpenMesh::Vec3d e2 = mesh.point(w[2]) - mesh.point(w[0]);
+    const double a11 = OpenMesh::dot(e1, e1), a12 = OpenMesh::dot(e1, e2), a22 = OpenMesh::dot(e2, e2);
+    const double det = a11 * a22 - a12 * a12;
+    if (!(det > 1e-20 * a11 * a22)) continue;  // degenerate face
+    const double r1 = d1 - d0, r2 = d2 - d0;
+    const double x = (a22 * r1 - a12 * r2) / det, y = (a11 * r2 - a12 * r1) / det;
+    const double area = 0.5 * std::sqrt(det);
+    grad += area * (x * e1 + y * e2);
+  }
+  const OpenMesh::Vec3d dir = -grad;
+  const double u = OpenMesh::dot(dir, frame.t1), w2 = OpenMesh::dot(dir, frame.t2);
+  if (!(u * u + w2 * w2 > 0)) return kUnreachable;
+  return std::atan2(w2, u);
+}
+
+}  // namespace
+
 DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
                                 const std::vector<int>& features, const std::vector<int>& samples,
                                 const DescriptorParams& params) {
@@ -38,6 +102,9 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
   const int r = static_cast<int>(samples.size());
   out.vectors.assign(nx, std::vector<double>(r));
   std::vector<std::vector<double>> raw(nx, std::vector<double>(nx));  // raw[i][j] = field i at x_j
+  out.bearings.assign(nx, std::vector<double>(nx, kUnreachable));
+  std::vector<TangentFrame> frames(nx);
+  for (int i = 0; i < nx; ++i) frames[i] = tangent_frame(mesh, features[i]);
 
   auto row = [&](int i) {
     const auto d = solver.distances({features[i]});
@@ -48,6 +115,9 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
     }
     std::sort(f.begin(), f.end());
     for (int j = 0; j < nx; ++j) raw[i][j] = d[features[j]];
+    // Row i writes column i of the bearings: distinct cells per thread.
+    for (int j = 0; j < nx; ++j)
+      if (j != i) out.bearings[j][i] = bearing(mesh, frames[j], features[j], d);
   };
 
   int threads = params.threads > 0 ? params.threads

@@ -24,6 +24,13 @@ struct DescriptorResult {
   // symmetrised: (g(x_i, x_j) + g(x_j, x_i)) / 2, zero diagonal;
   // kUnreachable between components.
   std::vector<std::vector<double>> geodesics;
+  // |X| x |X| radians in (-pi, pi]: bearings[i][j] is the direction at x_i in
+  // which the geodesic to x_j leaves (minus the gradient of the distance from
+  // x_j), as an angle in a tangent frame at x_i whose normal is the outward
+  // surface normal. Only differences bearings[i][j] - bearings[i][k] mean
+  // something: they are intrinsic, and change sign under a mirror map.
+  // kUnreachable where undefined (i = j, x_j next to x_i, unreachable).
+  std::vector<std::vector<double>> bearings;
 };
 
 // s = sqrt(sum of face areas), mesh units.

@@ -1,5 +1,7 @@
 #include "hungarian.h"
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -154,6 +156,45 @@ std::vector<MatchPair> assign_features(const Descriptors& a, const Descriptors& 
     pairs.push_back(m);
   }
   return pairs;
+}
+
+std::vector<MatchPair> alternative_pairs(const Descriptors& a, const Descriptors& b,
+                                         const std::vector<MatchPair>& assigned,
+                                         const AssignParams& params) {
+  std::vector<MatchPair> out;
+  const int na = static_cast<int>(a.vectors.size()), nb = static_cast<int>(b.vectors.size());
+  if (params.alternatives <= 0 || na == 0 || nb == 0) return out;
+  const Eigen::MatrixXd psi = dissimilarity_matrix(a.vectors, b.vectors);
+  auto allowed = [&](int i, int j) {
+    return params.allow_mixed_types || a.side.features[i].type == b.side.features[j].type;
+  };
+  std::set<std::pair<int, int>> chosen;
+  for (const MatchPair& p : assigned) chosen.insert({p.pair.a, p.pair.b});
+  std::set<std::pair<int, int>> extra;
+  auto best_k = [&](int n_other, auto cost_of, auto add) {
+    std::vector<std::pair<double, int>> row;
+    for (int j = 0; j < n_other; ++j) {
+      double c = cost_of(j);
+      if (std::isfinite(c)) row.push_back({c, j});
+    }
+    std::sort(row.begin(), row.end());
+    for (int k = 0; k < std::min<int>(params.alternatives, static_cast<int>(row.size())); ++k) add(row[k].second);
+  };
+  for (int i = 0; i < na; ++i)
+    best_k(nb, [&](int j) { return allowed(i, j) ? psi(i, j) : kForbidden; },
+           [&](int j) { if (!chosen.count({i, j})) extra.insert({i, j}); });
+  for (int j = 0; j < nb; ++j)
+    best_k(na, [&](int i) { return allowed(i, j) ? psi(i, j) : kForbidden; },
+           [&](int i) { if (!chosen.count({i, j})) extra.insert({i, j}); });
+  for (const auto& ij : extra) {
+    MatchPair p;
+    p.pair = {ij.first, ij.second};
+    p.cost = psi(ij.first, ij.second);
+    p.origin = PairOrigin::Alternative;
+    out.push_back(p);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const MatchPair& l, const MatchPair& r) { return l.cost < r.cost; });
+  return out;
 }
 
 }  // namespace pfc

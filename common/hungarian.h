@@ -42,7 +42,18 @@ Eigen::MatrixXd dissimilarity_matrix(const std::vector<std::vector<double>>& a,
 
 struct AssignParams {
   bool allow_mixed_types = false;  // let a minimum match a maximum (else such entries are forbidden)
+  int alternatives = 3;            // also list each feature's this many lowest-Ψ partners (both ways)
 };
+
+// Alternatives to the assignment for the kernel to choose from: for every
+// feature of either side its `params.alternatives` lowest-Ψ partners of an
+// allowed type, minus the pairs of `assigned`; by increasing Ψ, then a, b.
+// Geodesic feature vectors cannot tell a left paw from a right one, so the
+// assignment picks one of the two by chance; the kernel, given both, keeps
+// the one consistent with the rest (distances and orientation).
+std::vector<MatchPair> alternative_pairs(const Descriptors& a, const Descriptors& b,
+                                         const std::vector<MatchPair>& assigned,
+                                         const AssignParams& params = {});
 
 // Σ1: the minimum-Ψ assignment between the features of `a` and `b`
 // (|X| x R and |X̃| x R vectors). Pairs in increasing order of the index into X;

@@ -43,6 +43,15 @@ Eigen::MatrixXd consistency_matrix(const std::vector<FeaturePair>& pairs,
 
 KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
                             const Eigen::MatrixXd& geo_b, const KernelParams& params) {
+  OrientationParams off;
+  off.enabled = false;
+  return extract_kernel(pairs, geo_a, geo_b, Eigen::MatrixXd(), Eigen::MatrixXd(), params, off);
+}
+
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                            const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
+                            const Eigen::MatrixXd& bear_b, const KernelParams& params,
+                            const OrientationParams& orientation) {
   if (!(params.tau > 0 && params.tau < 1))
     throw Error("kernel: tau must lie in (0, 1), got " + std::to_string(params.tau));
   const int n = static_cast<int>(pairs.size());
@@ -81,20 +90,36 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return x[i] > x[j]; });
-  std::vector<char> used_a(geo_a.rows(), 0), used_b(geo_b.rows(), 0), kept(n, 0);
-  for (int i : order) {
-    if (used_a[pairs[i].a] || used_b[pairs[i].b]) continue;
-    bool ok = true;
-    for (int k : result.accepted)
-      if (c(i, k) < params.tau) {
-        ok = false;
-        break;
-      }
-    if (!ok) continue;
-    result.accepted.push_back(i);
-    kept[i] = 1;
-    used_a[pairs[i].a] = used_b[pairs[i].b] = 1;
+  // Greedy acceptance by decreasing eigenvector entry; run k forces the k-th
+  // best pair first (the first pairs fix the map's orientation, so a bad
+  // start cannot decide it), and the run that keeps the most pairs wins.
+  auto greedy = [&](int first) {
+    std::vector<int> accepted;
+    std::vector<char> used_a(geo_a.rows(), 0), used_b(geo_b.rows(), 0);
+    std::vector<FeaturePair> kept_pairs;
+    auto try_add = [&](int i) {
+      if (used_a[pairs[i].a] || used_b[pairs[i].b]) return;
+      for (int k : accepted)
+        if (c(i, k) < params.tau) return;
+      if (orientation.enabled && kept_pairs.size() >= 2 &&
+          orientation_rejects(orientation_votes(pairs[i], kept_pairs, bear_a, bear_b, orientation),
+                              orientation))
+        return;
+      accepted.push_back(i);
+      kept_pairs.push_back(pairs[i]);
+      used_a[pairs[i].a] = used_b[pairs[i].b] = 1;
+    };
+    try_add(order[first]);
+    for (int i : order) try_add(i);
+    return accepted;
+  };
+  const int runs = std::max(1, std::min(params.restarts, n));
+  for (int r = 0; r < runs; ++r) {
+    std::vector<int> acc = greedy(r);
+    if (acc.size() > result.accepted.size()) result.accepted = acc;
   }
+  std::vector<char> kept(n, 0);
+  for (int i : result.accepted) kept[i] = 1;
   for (int i = 0; i < n; ++i)
     if (!kept[i]) result.rejected.push_back(i);
   return result;

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "matches.h"
+#include "orientation.h"
 
 namespace pfc {
 
@@ -44,6 +45,8 @@ struct KernelParams {
   KernelWeight weight = KernelWeight::Ratio;  // entry of M for a consistent pair
   int max_iterations = 10000;                // power iteration: most iterations
   double tolerance = 1e-12;                  // power iteration: stop when the L2 change is below
+  int restarts = 8;                          // greedy runs, run k first accepting the k-th best pair;
+                                             // the largest result wins (ties: first run)
 };
 
 // The n x n matrix of c_ij for `pairs` (n entries, indices into the rows and
@@ -65,5 +68,13 @@ struct KernelResult {
 // Throws pfc::Error if tau is not in (0, 1).
 KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
                             const Eigen::MatrixXd& geo_b, const KernelParams& params = {});
+
+// The same, and greedy acceptance also refuses a pair whose orientation votes
+// against the pairs already kept reject it (orientation.h; needs the
+// bearings of both sides, else no orientation check).
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                            const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
+                            const Eigen::MatrixXd& bear_b, const KernelParams& params,
+                            const OrientationParams& orientation);
 
 }  // namespace pfc

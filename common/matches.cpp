@@ -98,10 +98,12 @@ json square_to_json(const Eigen::MatrixXd& m) {
 }
 
 json side_to_json(const FeatureSide& side) {
-  return json{{"source", side.source},
-              {"scale", side.scale},
-              {"features", features_to_json(side.features)},
-              {"geodesics", square_to_json(side.geodesics)}};
+  json j{{"source", side.source},
+         {"scale", side.scale},
+         {"features", features_to_json(side.features)},
+         {"geodesics", square_to_json(side.geodesics)}};
+  if (side.bearings.size() > 0) j["bearings"] = square_to_json(side.bearings);
+  return j;
 }
 
 FeatureSide side_from_json(const json& s, const MeshInfo& mesh, const std::string& path) {
@@ -112,11 +114,18 @@ FeatureSide side_from_json(const json& s, const MeshInfo& mesh, const std::strin
   side.features = features_from_json(require(s, "features", path), path);
   side.geodesics = square_from_json(require(s, "geodesics", path), side.features.size(),
                                     "geodesics", path);
+  if (s.contains("bearings"))
+    side.bearings = square_from_json(s["bearings"], side.features.size(), "bearings", path);
   return side;
 }
 
 std::string origin_name(PairOrigin origin) {
-  return origin == PairOrigin::Assignment ? "assignment" : "completion";
+  switch (origin) {
+    case PairOrigin::Assignment: return "assignment";
+    case PairOrigin::Completion: return "completion";
+    case PairOrigin::Alternative: return "alternative";
+  }
+  return "assignment";
 }
 
 json pairs_to_json(const std::vector<MatchPair>& pairs, const Matches& m) {
@@ -157,6 +166,8 @@ std::vector<MatchPair> pairs_from_json(const json& arr, const Matches& m, const 
         p.origin = PairOrigin::Assignment;
       else if (o == "completion")
         p.origin = PairOrigin::Completion;
+      else if (o == "alternative")
+        p.origin = PairOrigin::Alternative;
       else
         bad(path, "unknown pair origin \"" + o + "\"");
     }
@@ -185,6 +196,7 @@ Descriptors read_descriptors(const std::string& path) {
   if (!(d.side.scale > 0)) bad(path, "\"scale\" must be > 0");
   const size_t n = d.side.features.size();
   d.side.geodesics = square_from_json(require(doc, "geodesics", path), n, "geodesics", path);
+  if (doc.contains("bearings")) d.side.bearings = square_from_json(doc["bearings"], n, "bearings", path);
   std::string unit = "mesh";
   if (doc.contains("geodesics_unit") && doc["geodesics_unit"].is_string())
     unit = doc["geodesics_unit"].get<std::string>();
@@ -216,6 +228,7 @@ json matches_to_json(const Matches& m, const Producer& producer) {
   doc["n_pairs"] = m.pairs.size();
   doc["pairs"] = pairs_to_json(m.pairs, m);
   if (m.stage == "sigma2") doc["rejected"] = pairs_to_json(m.rejected, m);
+  if (m.stage == "sigma1" && !m.alternatives.empty()) doc["alternatives"] = pairs_to_json(m.alternatives, m);
   std::vector<char> used_a(m.a.features.size(), 0), used_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) used_a.at(p.pair.a) = used_b.at(p.pair.b) = 1;
   json un_a = json::array(), un_b = json::array();
@@ -250,6 +263,7 @@ Matches read_matches(const std::string& path, const std::string& stage) {
                        mesh_info_from_json(require(meshes, "b", path), path), path);
   m.pairs = pairs_from_json(require(doc, "pairs", path), m, path);
   if (doc.contains("rejected")) m.rejected = pairs_from_json(doc["rejected"], m, path);
+  if (doc.contains("alternatives")) m.alternatives = pairs_from_json(doc["alternatives"], m, path);
   if (doc.contains("history") && doc["history"].is_object()) m.history = doc["history"];
   std::vector<char> used_a(m.a.features.size(), 0), used_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) {

@@ -38,6 +38,7 @@ struct FeatureSide {
   std::vector<Feature> features;      // X: |X| feature points
   double scale = 1;                   // s, mesh units (f = 1/(1 + g/s))
   Eigen::MatrixXd geodesics;          // |X| x |X| geodesic distances, mesh units (inf: unreachable)
+  Eigen::MatrixXd bearings;           // |X| x |X| radians (see descriptors.h; inf: undefined); 0 x 0 if absent
   std::string source;                 // the file it was read from (informative)
 };
 
@@ -61,7 +62,7 @@ struct FeaturePair {
 };
 
 // Where a pair of a pfc.matches file comes from.
-enum class PairOrigin { Assignment, Completion };
+enum class PairOrigin { Assignment, Completion, Alternative };
 
 // One correspondence of Σ1/Σ2/Σ3 with what the stages know about it.
 struct MatchPair {
@@ -80,6 +81,7 @@ struct Matches {
   FeatureSide b;       // S̃
   std::vector<MatchPair> pairs;     // the correspondences, in the set's order
   std::vector<MatchPair> rejected;  // sigma2: the Σ1 pairs the kernel dropped (else empty)
+  std::vector<MatchPair> alternatives;  // sigma1: other low-Ψ pairs the kernel may choose instead (hungarian.h)
   json history = json::object();    // params of the stages that made it: {"assign": {...}, "kernel": {...}, ...}
   json summary = json::object();    // what the last stage found (counts, eigenvalue, ...), informative
 };

@@ -86,30 +86,33 @@ FORCE:
 $(OUT) $(CMD):
 	mkdir -p $@
 
+# A rule also depends on its program, so a rebuilt stage reruns.
+tool = $(wildcard $(firstword $(PFC_$(1))))
+
 $(CMD)/%: FORCE | $(CMD)
 	@printf '%s\n' '$(CMD_$*)' | cmp -s - $@ 2>/dev/null || printf '%s\n' '$(CMD_$*)' > $@
 
 # The per-mesh chain, for side $(1) = name, $(2) = mesh file.
 define mesh_chain
-$(OUT)/$(1).curv.ply: $(2) $(CMD)/curvature | $(OUT)
+$(OUT)/$(1).curv.ply: $(2) $(CMD)/curvature $(call tool,CURVATURE) | $(OUT)
 	$(CMD_curvature) $(2) -o $$@
-$(OUT)/$(1).crit.json: $(OUT)/$(1).curv.ply $(CMD)/critical
+$(OUT)/$(1).crit.json: $(OUT)/$(1).curv.ply $(CMD)/critical $(call tool,CRITICAL)
 	$(CMD_critical) $$< -o $$@
-$(OUT)/$(1).pers.json: $(OUT)/$(1).crit.json $(CMD)/persistence
+$(OUT)/$(1).pers.json: $(OUT)/$(1).crit.json $(CMD)/persistence $(call tool,PERSISTENCE)
 	$(CMD_persistence) $$< -o $$@
-$(OUT)/$(1).samples.json: $(2) $(CMD)/sample | $(OUT)
+$(OUT)/$(1).samples.json: $(2) $(CMD)/sample $(call tool,SAMPLE) | $(OUT)
 	$(CMD_sample) $(2) -o $$@
-$(OUT)/$(1).desc.json: $(OUT)/$(1).pers.json $(OUT)/$(1).samples.json $(2) $(CMD)/features
+$(OUT)/$(1).desc.json: $(OUT)/$(1).pers.json $(OUT)/$(1).samples.json $(2) $(CMD)/features $(call tool,FEATURES)
 	$(CMD_features) $$< --mesh $(2) --samples $(OUT)/$(1).samples.json -o $$@
 endef
 $(eval $(call mesh_chain,$(NAME_A),$(A)))
 $(eval $(call mesh_chain,$(NAME_B),$(B)))
 
-$(OUT)/sigma1.json: $(OUT)/$(NAME_A).desc.json $(OUT)/$(NAME_B).desc.json $(CMD)/assign
+$(OUT)/sigma1.json: $(OUT)/$(NAME_A).desc.json $(OUT)/$(NAME_B).desc.json $(CMD)/assign $(call tool,ASSIGN)
 	$(CMD_assign) $(OUT)/$(NAME_A).desc.json $(OUT)/$(NAME_B).desc.json -o $@
-$(OUT)/sigma2.json: $(OUT)/sigma1.json $(CMD)/kernel
+$(OUT)/sigma2.json: $(OUT)/sigma1.json $(CMD)/kernel $(call tool,KERNEL)
 	$(CMD_kernel) $< -o $@
-$(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete
+$(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete $(call tool,COMPLETE)
 	$(CMD_complete) $< -o $@
-$(OUT)/evaluation.json: $(OUT)/correspondences.json $(A) $(CMD)/evaluate $(TRUTH) $(SYM)
+$(OUT)/evaluation.json: $(OUT)/correspondences.json $(A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM)
 	$(CMD_evaluate) $< --mesh-a $(A) -o $@

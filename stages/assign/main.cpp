@@ -22,17 +22,23 @@ int main(int argc, char** argv) {
   stage.add_output(output, "pfc.matches (sigma1)");
   stage.app().add_flag("--allow-mixed-types", params.allow_mixed_types,
                        "let a minimum match a maximum (default: types must agree)");
+  stage.app().add_option("--alternatives", params.alternatives,
+                         "INT >= 0: also list each feature's this many lowest-dissimilarity partners\n"
+                         "(both ways) for pfc-kernel to choose from; 0 = the assignment only")
+      ->capture_default_str()->check(CLI::Range(0, 1000));
   return stage.run([&] {
     if (input_a == "-" && input_b == "-") throw pfc::Error("only one input can be stdin");
     const pfc::Descriptors a = pfc::read_descriptors(input_a);
     const pfc::Descriptors b = pfc::read_descriptors(input_b);
     const pfc::json pj{{"allow_mixed_types", params.allow_mixed_types},
-                       {"dissimilarity", "mean_absolute_difference"}};
+                       {"dissimilarity", "mean_absolute_difference"},
+                       {"alternatives", params.alternatives}};
     pfc::Matches m;
     m.stage = "sigma1";
     m.a = a.side;
     m.b = b.side;
     m.pairs = pfc::assign_features(a, b, params);
+    m.alternatives = pfc::alternative_pairs(a, b, m.pairs, params);
     m.history = pfc::json{{"assign", pj}};
     double total = 0;
     for (const pfc::MatchPair& p : m.pairs) total += p.cost;

@@ -37,6 +37,17 @@ int main(int argc, char** argv) {
   auto* mixed_opt = stage.app().add_flag(
       "--allow-mixed-types,!--no-allow-mixed-types", mixed,
       "let a minimum match a maximum (default: as recorded by pfc-assign in the input, else no)");
+  pfc::OrientationParams orient;
+  stage.app().add_flag("--orientation,!--no-orientation", orient.enabled,
+                       "refuse pairs whose geodesic bearings vote them mirrored against the kept pairs\n"
+                       "(the symmetric-inconsistency check; needs bearings from pfc-features)")
+      ->capture_default_str();
+  stage.app().add_option("--orientation-min-sin", orient.min_sin,
+                         "REAL in [0, 1): |sin| between two bearings for a decisive vote")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.999));
+  stage.app().add_option("--orientation-max-disagree", orient.max_disagree,
+                         "REAL in [0, 1]: largest fraction of disagreeing decisive votes a pair may have")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   return stage.run([&] {
     pfc::Matches m = pfc::read_matches(input, "sigma2");
     const pfc::json& h = m.history;
@@ -58,7 +69,8 @@ int main(int argc, char** argv) {
     for (const pfc::Feature& x : m.a.features) types_a.push_back(x.type);
     for (const pfc::Feature& x : m.b.features) types_b.push_back(x.type);
     const std::vector<pfc::CompletionPair> added = pfc::complete_correspondences(
-        sigma2, m.a.geodesics, m.b.geodesics, types_a, types_b, m.a.scale, m.b.scale, params);
+        sigma2, m.a.geodesics, m.b.geodesics, m.a.bearings, m.b.bearings, types_a, types_b, m.a.scale,
+        m.b.scale, params, orient);
     for (const pfc::CompletionPair& c : added) {
       pfc::MatchPair p;
       p.pair = c.pair;
@@ -69,7 +81,10 @@ int main(int argc, char** argv) {
     const pfc::json pj{{"tau", params.tau},
                        {"allow_mixed_types", params.allow_mixed_types},
                        {"vector", "f_k = 1/(1 + g(x, c_k)/s), k over sigma2 in order"},
-                       {"dissimilarity", "mean_absolute_difference"}};
+                       {"dissimilarity", "mean_absolute_difference"},
+                       {"orientation", orient.enabled},
+                       {"orientation_min_sin", orient.min_sin},
+                       {"orientation_max_disagree", orient.max_disagree}};
     m.stage = "sigma3";
     m.rejected.clear();
     m.history["complete"] = pj;

@@ -76,6 +76,13 @@ int main(int argc, char** argv) {
       geo.push_back(r);
     }
     doc["geodesics"] = geo;
+    pfc::json bear = pfc::json::array();
+    for (const auto& row : d.bearings) {
+      pfc::json r = pfc::json::array();
+      for (double g : row) r.push_back(g == pfc::kUnreachable ? pfc::json(nullptr) : pfc::json(g));
+      bear.push_back(r);
+    }
+    doc["bearings"] = bear;
     doc["geodesics_unit"] = "mesh";
     doc["samples"] = samples;
     pfc::write_document(output, doc);

@@ -38,27 +38,54 @@ int main(int argc, char** argv) {
   stage.app().add_option("--max-iterations", params.max_iterations,
                          "INT >= 1: power-iteration limit")
       ->capture_default_str()->check(CLI::Range(1, 100000000));
+  pfc::OrientationParams orient;
+  bool use_alternatives = true;
+  stage.app().add_flag("--alternatives,!--no-alternatives", use_alternatives,
+                       "choose among the assignment and the alternatives pfc-assign listed")
+      ->capture_default_str();
+  stage.app().add_option("--restarts", params.restarts,
+                         "INT >= 1: greedy runs from the best pairs; the largest kernel wins")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  stage.app().add_flag("--orientation,!--no-orientation", orient.enabled,
+                       "refuse pairs whose geodesic bearings vote them mirrored against the kept pairs\n"
+                       "(the symmetric-inconsistency check; needs bearings from pfc-features)")
+      ->capture_default_str();
+  stage.app().add_option("--orientation-min-sin", orient.min_sin,
+                         "REAL in [0, 1): |sin| between two bearings for a decisive vote")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.999));
+  stage.app().add_option("--orientation-max-disagree", orient.max_disagree,
+                         "REAL in [0, 1]: largest fraction of disagreeing decisive votes a pair may have")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   return stage.run([&] {
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("--tau must lie in (0, 1)");
     params.weight = pfc::parse_kernel_weight(weight);
     pfc::Matches m = pfc::read_matches(input, "sigma1");
     std::vector<pfc::FeaturePair> pairs;
-    for (const pfc::MatchPair& p : m.pairs) pairs.push_back(p.pair);
-    const pfc::KernelResult res = pfc::extract_kernel(pairs, m.a.geodesics, m.b.geodesics, params);
+    // The kernel chooses among the assignment and its alternatives.
+    std::vector<pfc::MatchPair> pool = m.pairs;
+    if (use_alternatives) pool.insert(pool.end(), m.alternatives.begin(), m.alternatives.end());
+    for (const pfc::MatchPair& p : pool) pairs.push_back(p.pair);
+    const pfc::KernelResult res = pfc::extract_kernel(pairs, m.a.geodesics, m.b.geodesics, m.a.bearings,
+                                                      m.b.bearings, params, orient);
     std::vector<pfc::MatchPair> kept, dropped;
     for (int i : res.accepted) {
-      kept.push_back(m.pairs[i]);
+      kept.push_back(pool[i]);
       kept.back().score = res.eigenvector[i];
     }
     for (int i : res.rejected) {
-      dropped.push_back(m.pairs[i]);
+      dropped.push_back(pool[i]);
       dropped.back().score = res.eigenvector[i];
     }
     const pfc::json pj{{"tau", params.tau},
                        {"weight", pfc::to_string(params.weight)},
                        {"diagonal", 1.0},
                        {"max_iterations", params.max_iterations},
-                       {"tolerance", params.tolerance}};
+                       {"tolerance", params.tolerance},
+                       {"orientation", orient.enabled},
+                       {"alternatives", use_alternatives},
+                       {"restarts", params.restarts},
+                       {"orientation_min_sin", orient.min_sin},
+                       {"orientation_max_disagree", orient.max_disagree}};
     m.stage = "sigma2";
     m.pairs = kept;
     m.rejected = dropped;
