@@ -546,11 +546,15 @@ Layout layout(const Scene& scene, const RenderParams& params) {
   return l;
 }
 
-void draw_color_bar(Canvas& canvas, const Viewport& area, const FieldRange& range) {
+void draw_color_bar(Canvas& canvas, const Viewport& area, const FieldRange& range,
+                    const Color& background) {
+  // Frame and ticks dark on a light background, light on a dark one.
+  const Color ink = 0.3 * background.r + 0.6 * background.g + 0.1 * background.b > 0.5
+                        ? kOutline : Color{0.85f, 0.85f, 0.85f};
   const double bw = 0.3 * area.width, x0 = area.x0 + 0.3 * area.width, x1 = x0 + bw;
   const double y0 = area.y0 + 0.1 * area.height, y1 = area.y0 + 0.9 * area.height;
   const double o = std::max(1.0, area.height / 400.0);
-  canvas.fill_rect(x0 - o, y0 - o, x1 + o, y1 + o, kOutline, 1);
+  canvas.fill_rect(x0 - o, y0 - o, x1 + o, y1 + o, ink, 1);
   const int steps = 256;
   for (int i = 0; i < steps; ++i) {
     const double ya = y0 + (y1 - y0) * i / steps, yb = y0 + (y1 - y0) * (i + 1) / steps;
@@ -558,7 +562,7 @@ void draw_color_bar(Canvas& canvas, const Viewport& area, const FieldRange& rang
     canvas.fill_rect(x0, ya, x1, yb, diverging_color(t), 1);
   }
   // Ticks: both ends, the midpoint, and 0 if inside the range.
-  auto tick = [&](double y, double len) { canvas.fill_rect(x1, y - o, x1 + len, y + o, kOutline, 1); };
+  auto tick = [&](double y, double len) { canvas.fill_rect(x1, y - o, x1 + len, y + o, ink, 1); };
   tick(y0, 0.5 * bw);
   tick(y1, 0.5 * bw);
   tick(0.5 * (y0 + y1), 0.3 * bw);
@@ -596,8 +600,11 @@ Image render_scene(const Scene& scene, const RenderParams& params) {
   }
   for (const Link& k : scene.links) {
     const Vec3 &pa = proj[0][k.a], &pb = proj[1][k.b];
-    canvas.draw_segment(pa.x(), pa.y(), pb.x(), pb.y(), lw + 1.5, kOutline, 0.5);
-    canvas.draw_segment(pa.x(), pa.y(), pb.x(), pb.y(), lw, k.color, 1.0);
+    // A line to a hidden mark stays (the pairs remain countable) but fainter.
+    const bool faint = params.hidden != HiddenMarks::Show && !(vis[0][k.a] && vis[1][k.b]);
+    const double alpha = faint ? std::max(0.45, params.hidden_alpha) : 1.0;
+    canvas.draw_segment(pa.x(), pa.y(), pb.x(), pb.y(), lw + 1.5, kOutline, 0.5 * alpha);
+    canvas.draw_segment(pa.x(), pa.y(), pb.x(), pb.y(), lw, k.color, alpha);
   }
   // Hidden marks first, so visible ones are drawn over them.
   for (int pass = 0; pass < 2; ++pass)
@@ -610,7 +617,7 @@ Image render_scene(const Scene& scene, const RenderParams& params) {
         const Mark& m = scene.meshes[i].marks[j];
         draw_mark(canvas, proj[i][j].x(), proj[i][j].y(), m.kind, r, m.color, alpha);
       }
-  if (scene.color_bar) draw_color_bar(canvas, l.bar, scene.bar_range);
+  if (scene.color_bar) draw_color_bar(canvas, l.bar, scene.bar_range, params.background);
   return canvas.resolve();
 }
 

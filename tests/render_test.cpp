@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "atomic_file.h"
+#include "error.h"
 #include "mesh_io.h"
 #include "render.h"
 #include "shapes.h"
@@ -121,8 +122,12 @@ TEST_CASE("render: a marked point's colour appears where it projects", "[render]
   CHECK(near_color(img.pixel(int(pf.x()), int(pf.y())), green, 2));
   CHECK(!near_color(img.pixel(int(pb.x()), int(pb.y())), magenta, 60));
   // The dark outline surrounds the fill.
-  const std::uint8_t* ring = img.pixel(int(pf.x() + 7), int(pf.y()));
-  CHECK(int(ring[0]) + ring[1] + ring[2] < 3 * 60);
+  int darkest = 3 * 255;
+  for (int dx = 5; dx <= 9; ++dx) {
+    const std::uint8_t* ring = img.pixel(int(pf.x()) + dx, int(pf.y()));
+    darkest = std::min(darkest, int(ring[0]) + ring[1] + ring[2]);
+  }
+  CHECK(darkest < 3 * 40);
 
   params.hidden = HiddenMarks::Show;
   img = render_scene(scene, params);
@@ -141,6 +146,7 @@ TEST_CASE("render: a link joins the marks of two meshes", "[render]") {
   params.width = 400;
   params.height = 200;
   params.view = parse_view("side");
+  params.line_width = 4;
   const int va = extreme_vertex(a, Eigen::Vector3d(1, 0, 0));
   const Color c = pair_color(0);
   Scene scene;
@@ -193,8 +199,8 @@ TEST_CASE("render: colour maps and ranges", "[render]") {
       const Color a = pair_color(i), b = pair_color(j);
       CHECK(std::fabs(a.r - b.r) + std::fabs(a.g - b.g) + std::fabs(a.b - b.b) > 0.1f);
     }
-  CHECK_THROWS_AS(parse_color("nope"), Error);
-  CHECK_THROWS_AS(parse_view("sideways"), Error);
+  CHECK_THROWS_AS(parse_color("nope"), pfc::Error);
+  CHECK_THROWS_AS(parse_view("sideways"), pfc::Error);
   CHECK(parse_color("#ff8000").g == Approx(128 / 255.0));
 }
 
@@ -223,4 +229,41 @@ TEST_CASE("render: pfc-render command line", "[render][cli]") {
   CHECK(run(bin + " -q field --size 12 " + dir + "/s.ply -o " + dir + "/c.png 2> /dev/null") == 1);
   CHECK(!std::filesystem::exists(dir + "/c.png"));
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("render: marks and links of a matches file, coloured by evaluation", "[render]") {
+  Matches m;
+  m.stage = "sigma3";
+  for (int i = 0; i < 3; ++i) {
+    pfc::Feature f;
+    f.vertex = 10 + i;
+    f.type = i == 1 ? FeatureType::Min : FeatureType::Max;
+    m.a.features.push_back(f);
+    f.vertex = 20 + i;
+    m.b.features.push_back(f);
+  }
+  for (int i = 0; i < 3; ++i) {
+    MatchPair p;
+    p.pair = FeaturePair{i, 2 - i};
+    m.pairs.push_back(p);
+  }
+  MatchMarks mm = marks_from_matches(m, nullptr, "");
+  REQUIRE(mm.a.size() == 3);
+  CHECK(mm.a[0].vertex == 10);
+  CHECK(mm.b[0].vertex == 22);
+  CHECK(mm.a[1].kind == MarkKind::Min);
+  CHECK(mm.links[2].color.r == pair_color(2).r);
+  json ev = {{"pairs", json::array()}};
+  const char* cls[] = {"correct", "symmetric", "mismatch"};
+  for (int i = 0; i < 3; ++i)
+    ev["pairs"].push_back({{"vertex_a", 10 + i}, {"vertex_b", 22 - i}, {"class", cls[i]}});
+  mm = marks_from_matches(m, &ev, "ev.json");
+  CHECK(mm.links[0].color.g == class_color("correct").g);
+  CHECK(mm.links[1].color.g == class_color("symmetric").g);
+  CHECK(mm.links[2].color.r == class_color("mismatch").r);
+  CHECK(mm.a[0].color.r == pair_color(0).r);  // marks keep the pair's hue
+  ev["pairs"][1]["vertex_b"] = 5;
+  CHECK_THROWS_AS(marks_from_matches(m, &ev, "ev.json"), pfc::Error);
+  ev["pairs"].erase(1);
+  CHECK_THROWS_AS(marks_from_matches(m, &ev, "ev.json"), pfc::Error);
 }

@@ -29,9 +29,9 @@ void add_common(CLI::App* app, CommonOptions& o, const std::string& default_size
   app->add_option("--view", o.view,
                   "side | other-side | front | back | top | bottom | x,y,z (direction towards the\n"
                   "camera; up is +z, or +y when looking along z; TOSCA meshes are z-up)")
-      ->capture_default_str();
+      ->capture_default_str()->type_name("VIEW");
   app->add_option("--background", o.background, "white | black | grey | #rrggbb | r,g,b")
-      ->capture_default_str();
+      ->capture_default_str()->type_name("COLOUR");
   app->add_option("--supersample", o.params.supersample, "INT in 1..4: samples per pixel per axis")
       ->capture_default_str()->check(CLI::Range(1, 4));
   app->add_option("--margin", o.params.margin, "REAL in [0, 0.45]: border, fraction of the view")
@@ -42,7 +42,7 @@ void add_common(CLI::App* app, CommonOptions& o, const std::string& default_size
   app->add_option("--line-width", o.params.line_width, "REAL >= 0, pixels (0 = height / 400)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app->add_option("--hidden", o.hidden, "marks behind the surface: dim | omit | show")
-      ->capture_default_str()->check(CLI::IsMember({"dim", "omit", "show"}));
+      ->capture_default_str()->type_name("MODE")->check(CLI::IsMember({"dim", "omit", "show"}));
   app->add_option("--depth-tolerance", o.params.depth_tolerance,
                   "REAL >= 0: a mark is hidden if a surface is nearer by more than this\n"
                   "fraction of the bounding-box diagonal")
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   field->add_option("input", f_input, "mesh with fields (PLY from pfc-curvature); '-' = stdin")
       ->capture_default_str()->type_name("FILE");
   field->add_option("--field", f_field, "vertex property to show (gauss_curv, mean_curv, quality, ...)")
-      ->capture_default_str();
+      ->capture_default_str()->type_name("NAME");
   field->add_option("--percentile", f_percentile,
                     "REAL in [0, 100]: range = +-(this percentile of |field|)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->type_name("FILE");
   points->add_option("--points", p_points, "pfc.critical (pfc-critical) or pfc.persistence (features)")
       ->required()->type_name("FILE");
-  points->add_option("--field", p_field, "colour the mesh by this vertex field (default: grey)");
+  points->add_option("--field", p_field, "colour the mesh by this vertex field (default: grey)")
+      ->type_name("NAME");
   points->add_flag("--saddles", p_saddles, "also mark saddles (pfc.critical)");
   add_common(points, po, "800x800");
 
