@@ -24,7 +24,7 @@
 namespace pfc {
 
 struct CompletionParams {
-  double tau = 0.8;                // stretching tolerance, 0 < tau < 1 (as for the kernel)
+  double tau = 0.75;               // stretching tolerance, 0 < tau < 1 (as for the kernel)
   bool allow_mixed_types = false;  // let a minimum match a maximum
 };
 

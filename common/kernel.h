@@ -41,7 +41,7 @@ KernelWeight parse_kernel_weight(const std::string& name);  // "ratio" | "linear
 std::string to_string(KernelWeight weight);
 
 struct KernelParams {
-  double tau = 0.8;                          // stretching tolerance, 0 < tau < 1 (paper: 0.72 .. 0.83)
+  double tau = 0.75;                         // stretching tolerance, 0 < tau < 1 (paper: 0.72 .. 0.83)
   KernelWeight weight = KernelWeight::Ratio;  // entry of M for a consistent pair
   int max_iterations = 10000;                // power iteration: most iterations
   double tolerance = 1e-12;                  // power iteration: stop when the L2 change is below

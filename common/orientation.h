@@ -21,8 +21,8 @@ namespace pfc {
 
 struct OrientationParams {
   bool enabled = true;        // check orientation (needs bearings on both sides)
-  double min_sin = 0.3;       // |sin| of the angle between two bearings for a decisive vote
-  double max_disagree = 0.25; // reject a candidate when more than this fraction of decisive votes disagree
+  double min_sin = 0.1;       // |sin| of the angle between two bearings for a decisive vote
+  double max_disagree = 0.15; // reject a candidate when more than this fraction of decisive votes disagree
   int min_votes = 2;          // ... and it has at least this many decisive votes
 };
 

@@ -255,36 +255,36 @@ double field_scale(const std::vector<double>& field, const PersistenceParams& pa
   return scale;
 }
 
-std::vector<Feature> select_features(const PersistenceResult& persistence, double scale,
+std::vector<PersistentFeature> select_features(const PersistenceResult& persistence, double scale,
                                      const PersistenceParams& params,
                                      const std::vector<std::array<double, 3>>& positions) {
   if (!(scale > 0.0)) throw Error("select_features: the scale must be positive");
-  std::vector<Feature> candidates;
+  std::vector<PersistentFeature> candidates;
   for (const PersistencePair& p : persistence.pairs) {
     const double rel = p.persistence / scale;
     if (!(rel > params.kappa)) continue;
-    Feature f;
+    PersistentFeature f;
     f.vertex = p.birth_vertex;
     f.type = p.type;
     f.value = p.birth_value;
     f.persistence = rel;
     candidates.push_back(f);
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Feature& a, const Feature& b) {
+  std::sort(candidates.begin(), candidates.end(), [](const PersistentFeature& a, const PersistentFeature& b) {
     if (a.persistence != b.persistence) return a.persistence > b.persistence;
     if (a.vertex != b.vertex) return a.vertex < b.vertex;
     return a.type < b.type;
   });
   if (!(params.min_separation > 0.0)) return candidates;
-  std::vector<Feature> kept;
+  std::vector<PersistentFeature> kept;
   const double d2 = params.min_separation * params.min_separation;
-  for (const Feature& f : candidates) {
+  for (const PersistentFeature& f : candidates) {
     if (f.vertex < 0 || f.vertex >= static_cast<int>(positions.size()))
       throw Error("select_features: min_separation needs the position of vertex " +
                   std::to_string(f.vertex));
     const auto& x = positions[f.vertex];
     bool far = true;
-    for (const Feature& k : kept) {
+    for (const PersistentFeature& k : kept) {
       if (k.type != f.type) continue;
       const auto& y = positions[k.vertex];
       const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
@@ -306,7 +306,7 @@ nlohmann::json to_json(const PersistenceParams& params) {
 }
 
 void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persistence,
-                             const std::vector<Feature>& features, double scale,
+                             const std::vector<PersistentFeature>& features, double scale,
                              const PersistenceParams& params, const std::string& field_name) {
   using nlohmann::json;
   auto type_name = [](int type) { return type == 0 ? "min" : "max"; };
@@ -339,7 +339,7 @@ void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persi
   doc["essential_saddles"] = saddles;
   json feats = json::array();
   int f_min = 0, f_max = 0;
-  for (const Feature& f : features) {
+  for (const PersistentFeature& f : features) {
     (f.type == 0 ? f_min : f_max)++;
     feats.push_back(json{{"vertex", f.vertex},
                          {"type", type_name(f.type)},

@@ -65,7 +65,7 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
 PersistenceResult compute_persistence(const MorseResult& morse);
 
 struct PersistenceParams {
-  double kappa = 0.05;               // threshold on persistence / scale (dimensionless); keep > kappa
+  double kappa = 0.3;                // threshold on persistence / scale (dimensionless); keep > kappa
   double scale_low_quantile = 0.01;  // the scale is quantile(high) - quantile(low) of the field values
   double scale_high_quantile = 0.99; // (linear interpolation between order statistics)
   double min_separation = 0.0;       // mesh units; 0 = off: drop a feature closer (Euclidean) than
@@ -77,7 +77,7 @@ struct PersistenceParams {
 // the field is constant. Throws pfc::Error on quantiles outside [0, 1] or low > high.
 double field_scale(const std::vector<double>& field, const PersistenceParams& params);
 
-struct Feature {
+struct PersistentFeature {
   int vertex = -1;           // 0-based vertex id (highest vertex of the extremum's cell)
   int type = 0;              // 0 = minimum, 1 = maximum
   double value = 0.0;        // field at `vertex`
@@ -87,7 +87,7 @@ struct Feature {
 // Extrema whose relative persistence is > params.kappa, sorted by decreasing
 // persistence, then vertex id. `positions` (#V points, mesh units; only the
 // extrema's entries are read) is needed only when params.min_separation > 0.
-std::vector<Feature> select_features(const PersistenceResult& persistence, double scale,
+std::vector<PersistentFeature> select_features(const PersistenceResult& persistence, double scale,
                                      const PersistenceParams& params,
                                      const std::vector<std::array<double, 3>>& positions = {});
 
@@ -108,7 +108,7 @@ nlohmann::json to_json(const PersistenceParams& params);
 //   "counts": {"min_pairs", "max_pairs", "essential_saddles", "features",
 //              "feature_minima", "feature_maxima"}
 void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persistence,
-                             const std::vector<Feature>& features, double scale,
+                             const std::vector<PersistentFeature>& features, double scale,
                              const PersistenceParams& params, const std::string& field_name);
 
 }  // namespace pfc

@@ -22,7 +22,7 @@ namespace {
 
 bool g_sqrt = false;
 
-std::vector<pfc::Feature> features_of(const pfc::Mesh& mesh, const pfc::CurvatureParams& cp,
+std::vector<pfc::PersistentFeature> features_of(const pfc::Mesh& mesh, const pfc::CurvatureParams& cp,
                                       const pfc::PersistenceParams& pp) {
   auto k = pfc::compute_curvature(mesh, cp).gauss;
   if (g_sqrt)

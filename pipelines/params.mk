@@ -7,10 +7,10 @@
 RADIUS ?= 0.02
 # pfc-persistence: persistence threshold, relative to the robust range of the
 # curvature (see pfc-persistence --help).
-KAPPA ?= 0.05
+KAPPA ?= 0.3
 # pfc-sample: number of geodesic farthest-point samples R.
 SAMPLES ?= 800
 # Geodesic distance method of every stage that needs one: fmm | dijkstra.
 GEODESIC ?= fmm
 # pfc-kernel and pfc-complete: stretch tolerance tau, 0 < tau < 1.
-TAU ?= 0.8
+TAU ?= 0.75

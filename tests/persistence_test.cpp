@@ -296,7 +296,7 @@ TEST_CASE("persistence: f = xyz on the unit sphere", "[persistence]") {
   CHECK(scale > extreme);
   CHECK(scale < 2 * extreme);
   params.kappa = 0.1;
-  const std::vector<Feature> features = select_features(r, scale, params);
+  const std::vector<PersistentFeature> features = select_features(r, scale, params);
   CHECK(features.size() == 8);
   for (size_t i = 1; i < features.size(); ++i) {
     const bool ordered =
@@ -342,7 +342,7 @@ TEST_CASE("persistence: feature selection and separation", "[persistence]") {
   add(1, 8, 0.9, 0.01, false);
   PersistenceParams params;
   params.kappa = 0.05;
-  std::vector<Feature> fs = select_features(r, 1.0, params);
+  std::vector<PersistentFeature> fs = select_features(r, 1.0, params);
   REQUIRE(fs.size() == 4);
   CHECK(fs[0].vertex == 5);
   CHECK(fs[0].persistence == 2.0);

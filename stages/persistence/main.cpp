@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     const pfc::CriticalDocument crit = pfc::critical_from_json(doc, input);
     const pfc::PersistenceResult pers = pfc::compute_persistence(crit.morse);
     const double scale = pfc::field_scale(crit.field, params);
-    const std::vector<pfc::Feature> features =
+    const std::vector<pfc::PersistentFeature> features =
         pfc::select_features(pers, scale, params, crit.positions);
     stage.log(std::to_string(features.size()) + " features (kappa " + std::to_string(params.kappa) +
               " of scale " + std::to_string(scale) + ") from " + std::to_string(pers.pairs.size()) +
