@@ -1,0 +1,504 @@
+// Bad input, stage by stage: every file of the corpus is refused with exit 1,
+// ONE line "pfc-<stage>: error: ..." on stderr naming the file, no output file
+// and no *.tmp left behind, no signal, no hang -- or, for the edge-* files
+// that are legitimately usable, read cleanly.
+//
+// Mesh corpus: tests/corpus/mesh/ (committed; bad-* refused, edge-* either;
+// see tests/corpus/make_corpus.py). JSON corpus: made here at run time by
+// mutating the real outputs of a small pfc-shape pair (it needs fingerprints).
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using json = nlohmann::json;
+
+struct RunResult {
+  int code = -1;         // exit status, -1 if none
+  int signal = 0;        // terminating signal, 0 if none
+  bool timed_out = false;
+  std::string err;       // stderr
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void spit(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+}
+
+std::string bin(const std::string& stage) { return std::string(PFC_BIN_DIR) + "/pfc-" + stage; }
+
+// Runs argv (argv[0] a path) in `cwd` with stdin from /dev/null, stdout to
+// `out_path` (or /dev/null), killing it after `timeout` seconds.
+RunResult run(const std::vector<std::string>& argv, const std::string& cwd,
+              double timeout = 120, const std::string& out_path = "/dev/null") {
+  const std::string err_path = cwd + "/.stderr." + std::to_string(::getpid());
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
+    int in = ::open("/dev/null", O_RDONLY);
+    int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(in, 0);
+    ::dup2(out, 1);
+    ::dup2(err, 2);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  RunResult r;
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  for (;;) {
+    pid_t w = ::waitpid(pid, &status, WNOHANG);
+    if (w == pid) break;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      r.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  r.err = slurp(err_path);
+  ::unlink(err_path.c_str());
+  return r;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+bool tmp_left(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0) return true;
+  }
+  return false;
+}
+
+// A fresh directory under /tmp, removed at the end.
+struct TempDir {
+  std::string path;
+  TempDir() {
+    char tmpl[] = "/tmp/pfc-bad-XXXXXX";
+    path = ::mkdtemp(tmpl);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+// The refusal contract. `where` (if not empty) must appear in the message.
+void check_refused(const RunResult& r, const std::string& stage, const std::string& out,
+                   const std::string& dir, const std::string& where) {
+  INFO("stderr: " << r.err);
+  REQUIRE_FALSE(r.timed_out);
+  REQUIRE(r.signal == 0);
+  CHECK(r.code == 1);
+  const auto lines = lines_of(r.err);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].rfind("pfc-" + stage + ": error: ", 0) == 0);
+  if (!where.empty()) CHECK(lines[0].find(where) != std::string::npos);
+  CHECK_FALSE(fs::exists(dir + "/" + out));
+  CHECK_FALSE(tmp_left(dir));
+}
+
+// Usable or cleanly refused.
+void check_clean(const RunResult& r, const std::string& stage, const std::string& out,
+                 const std::string& dir) {
+  INFO("stderr: " << r.err);
+  REQUIRE_FALSE(r.timed_out);
+  REQUIRE(r.signal == 0);
+  if (r.code == 0) {
+    CHECK(r.err.find("error") == std::string::npos);
+    if (out != "no-output") CHECK(fs::exists(dir + "/" + out));
+    CHECK_FALSE(tmp_left(dir));
+  } else {
+    check_refused(r, stage, out, dir, "");
+  }
+}
+
+std::vector<std::string> corpus(const std::string& prefix) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(std::string(PFC_SOURCE_DIR) + "/tests/corpus/mesh"))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// How each mesh-reading stage is called on a mesh `m`, writing `out`.
+std::vector<std::string> mesh_command(const std::string& stage, const std::string& m,
+                                      const std::string& out) {
+  if (stage == "curvature") return {bin(stage), "-q", m, "-o", out};
+  if (stage == "sample") return {bin(stage), "-q", "--count", "8", m, "-o", out};
+  if (stage == "degrade") return {bin(stage), "-q", "-t", "noise", m, "-o", out};
+  if (stage == "info") return {bin(stage), "-q", m};
+  if (stage == "features")  // the mesh is read first; the other inputs need not exist
+    return {bin(stage), "-q", "missing.pers.json", "--mesh", m, "--samples", "missing.json", "-o", out};
+  if (stage == "render") return {bin(stage), "-q", "points", m, "-o", out};
+  return {};
+}
+
+void mesh_corpus_case(const std::string& stage, const std::string& prefix) {
+  const auto files = corpus(prefix);
+  REQUIRE(files.size() >= 10);
+  for (const auto& f : files) {
+    TempDir dir;
+    const std::string name = fs::path(f).filename().string();
+    const std::string local = dir.path + "/" + name;
+    fs::copy_file(f, local);
+    const std::string out = stage == "info" ? "" : (stage == "degrade" ? "out.off" : stage == "render" ? "out.png" : "out.file");
+    INFO("pfc-" << stage << " on " << name);
+    const RunResult r = run(mesh_command(stage, name, out), dir.path, 60);
+    if (prefix == "bad-")
+      check_refused(r, stage, out.empty() ? "no-output" : out, dir.path, name);
+    else
+      check_clean(r, stage, out.empty() ? "no-output" : out, dir.path);
+  }
+}
+
+}  // namespace
+
+// ---- meshes ------------------------------------------------------------------
+
+TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-curvature", "[bad_input]") {
+  mesh_corpus_case("curvature", "bad-");
+}
+TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-sample", "[bad_input]") {
+  mesh_corpus_case("sample", "bad-");
+}
+TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-degrade", "[bad_input]") {
+  mesh_corpus_case("degrade", "bad-");
+}
+TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-info", "[bad_input]") {
+  mesh_corpus_case("info", "bad-");
+}
+TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-features --mesh", "[bad_input]") {
+  mesh_corpus_case("features", "bad-");
+}
+TEST_CASE("bad input: edge-case meshes (single triangle, duplicates, components, ...) are read cleanly by pfc-curvature", "[bad_input]") {
+  mesh_corpus_case("curvature", "edge-");
+}
+TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-sample", "[bad_input]") {
+  mesh_corpus_case("sample", "edge-");
+}
+TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-degrade", "[bad_input]") {
+  mesh_corpus_case("degrade", "edge-");
+}
+TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-info", "[bad_input]") {
+  mesh_corpus_case("info", "edge-");
+}
+
+TEST_CASE("bad input: a mesh too small for R samples gives fewer samples from pfc-sample", "[bad_input]") {
+  TempDir dir;
+  fs::copy_file(std::string(PFC_SOURCE_DIR) + "/tests/corpus/mesh/edge-tetra-too-small-for-r.off",
+                dir.path + "/t.off");
+  const RunResult r = run({bin("sample"), "--count", "800", "t.off", "-o", "s.json"}, dir.path);
+  REQUIRE(r.signal == 0);
+  if (r.code == 0) {
+    const json doc = json::parse(slurp(dir.path + "/s.json"));
+    CHECK(doc["samples"].size() <= 4);
+    CHECK(doc["samples"].size() >= 1);
+  } else {
+    check_refused(r, "sample", "s.json", dir.path, "");
+  }
+}
+
+TEST_CASE("bad input: a mesh on stdin that is truncated is refused by pfc-curvature", "[bad_input]") {
+  TempDir dir;
+  fs::copy_file(std::string(PFC_SOURCE_DIR) + "/tests/corpus/mesh/bad-truncated-faces.off",
+                dir.path + "/t.off");
+  const RunResult r = run({"/bin/sh", "-c", bin("curvature") + " -q - -o out.ply < t.off"}, dir.path);
+  check_refused(r, "curvature", "out.ply", dir.path, "stdin");
+}
+
+// ---- JSON intermediate files -------------------------------------------------
+
+namespace {
+
+// The real chain on a small creature pair, made once per test run.
+struct Chain {
+  std::string dir;
+  bool ok = false;
+};
+
+const Chain& chain() {
+  static Chain c = [] {
+    Chain ch;
+    static TempDir keep;
+    ch.dir = keep.path;
+    auto step = [&](std::vector<std::string> argv) {
+      argv[0] = bin(argv[0]);
+      const RunResult r = run(argv, ch.dir, 300);
+      if (r.code != 0) FAIL("chain step failed: " << argv[0] << ": " << r.err);
+    };
+    step({"shape", "creature", "--subdivisions", "2", "--pose", "0", "-o", "a.off"});
+    step({"shape", "creature", "--subdivisions", "2", "--pose", "1", "-o", "b.off"});
+    for (const std::string s : {"a", "b"}) {
+      step({"curvature", "-q", s + ".off", "-o", s + ".curv.ply"});
+      step({"critical", "-q", s + ".curv.ply", "-o", s + ".crit.json"});
+      step({"persistence", "-q", s + ".crit.json", "-o", s + ".pers.json"});
+      step({"sample", "-q", "--count", "40", s + ".off", "-o", s + ".samples.json"});
+      step({"features", "-q", s + ".pers.json", "--mesh", s + ".off", "--samples",
+            s + ".samples.json", "-o", s + ".desc.json"});
+    }
+    step({"assign", "-q", "a.desc.json", "b.desc.json", "-o", "sigma1.json"});
+    step({"kernel", "-q", "sigma1.json", "-o", "sigma2.json"});
+    step({"complete", "-q", "sigma2.json", "-o", "sigma3.json"});
+    ch.ok = true;
+    return ch;
+  }();
+  return c;
+}
+
+// One consumer of a JSON file: the stage, the file it reads (the one mutated)
+// and its command line with "@" standing for the mutated file.
+struct Consumer {
+  std::string stage;
+  std::string file;
+  std::vector<std::string> args;
+  std::vector<std::string> essential;  // payload keys the reader needs (others are informative)
+};
+
+std::vector<Consumer> consumers() {
+  return {
+      {"persistence", "a.crit.json", {"-q", "@", "-o", "out.json"}, {"field", "components", "critical", "mesh"}},
+      {"features", "a.pers.json", {"-q", "@", "--mesh", "a.off", "--samples", "a.samples.json", "-o", "out.json"},
+       {"features", "mesh"}},
+      {"features", "a.samples.json", {"-q", "a.pers.json", "--mesh", "a.off", "--samples", "@", "-o", "out.json"},
+       {"samples", "mesh"}},
+      {"assign", "a.desc.json", {"-q", "@", "b.desc.json", "-o", "out.json"},
+       {"features", "scale", "geodesics", "vectors", "mesh"}},
+      {"assign", "b.desc.json", {"-q", "a.desc.json", "@", "-o", "out.json"},
+       {"features", "scale", "geodesics", "vectors", "mesh"}},
+      {"kernel", "sigma1.json", {"-q", "@", "-o", "out.json"}, {"stage", "meshes", "sides", "pairs"}},
+      {"complete", "sigma2.json", {"-q", "@", "-o", "out.json"}, {"stage", "meshes", "sides", "pairs"}},
+      {"evaluate", "sigma3.json", {"-q", "@", "--mesh-a", "a.off", "-o", "out.json"},
+       {"stage", "meshes", "sides", "pairs"}},
+  };
+}
+
+// Copies the chain's files into `dir`, writes `bytes` as the consumer's
+// input under `name`, runs it.
+RunResult run_consumer(const Consumer& c, const std::string& dir, const std::string& name,
+                       const std::string& bytes) {
+  for (const auto& e : fs::directory_iterator(chain().dir))
+    if (e.is_regular_file() && e.path().filename().string()[0] != '.')
+      fs::copy_file(e.path(), dir + "/" + e.path().filename().string(),
+                    fs::copy_options::overwrite_existing);
+  spit(dir + "/" + name, bytes);
+  std::vector<std::string> argv{bin(c.stage)};
+  for (const auto& a : c.args) argv.push_back(a == "@" ? name : a);
+  return run(argv, dir, 120);
+}
+
+// Mutations that make a file unusable: name -> bytes from the original document.
+// Payload keys not in `essential` are mutated under the name "informative-...":
+// a reader may ignore them.
+std::vector<std::pair<std::string, std::string>> bad_variants(const std::string& original,
+                                                              const std::string& other_format,
+                                                              const std::vector<std::string>& essential) {
+  json doc = json::parse(original);
+  std::vector<std::pair<std::string, std::string>> v;
+  v.push_back({"empty", ""});
+  v.push_back({"whitespace", "  \n\n"});
+  v.push_back({"truncated-half", original.substr(0, original.size() / 2)});
+  v.push_back({"truncated-end", original.substr(0, original.size() - 3)});
+  std::string malformed = original;
+  malformed[malformed.find(':')] = ',';
+  v.push_back({"malformed", malformed});
+  v.push_back({"nan-literal", "{\"format\": NaN}"});
+  v.push_back({"not-an-object", "[1, 2, 3]\n"});
+  v.push_back({"a-string", "\"pfc\"\n"});
+  v.push_back({"binary", std::string("ply\nformat binary_little_endian 1.0\n\x00\x01\xff\xfe", 40)});
+  v.push_back({"deep-nesting", std::string(100000, '[') + std::string(100000, ']')});
+  v.push_back({"wrong-format", other_format});
+  json d = doc;
+  d["format_version"] = "2.0";
+  v.push_back({"version-2", d.dump()});
+  d["format_version"] = "one";
+  v.push_back({"version-garbage", d.dump()});
+  d.erase("format_version");
+  v.push_back({"version-missing", d.dump()});
+  d = doc;
+  d.erase("format");
+  v.push_back({"format-missing", d.dump()});
+  d = doc;
+  d["format"] = 7;
+  v.push_back({"format-number", d.dump()});
+  std::string overflow = doc.dump();
+  const size_t at = overflow.find("\"n_vertices\":");
+  if (at != std::string::npos) {
+    const size_t num = at + 13, end = overflow.find_first_of(",}", num);
+    overflow.replace(num, end - num, "1e999");
+    v.push_back({"number-overflow", overflow});
+  }
+  // Every payload key (not the envelope) replaced by a wrong type, then removed.
+  for (const auto& kv : doc.items()) {
+    const std::string k = kv.key();
+    if (k == "format" || k == "format_version" || k == "producer") continue;
+    const bool needed = std::find(essential.begin(), essential.end(), k) != essential.end();
+    d = doc;
+    d[k] = 12345;  // every essential key holds a string, array or object
+    v.push_back({(needed ? "" : "informative-") + std::string("wrong-type-") + k, d.dump()});
+    d.erase(k);
+    v.push_back({(needed ? "" : "informative-") + std::string("missing-") + k, d.dump()});
+  }
+  return v;
+}
+
+// Adds unknown keys at the top level and in every object one level down.
+std::string with_unknown_keys(const std::string& original) {
+  json doc = json::parse(original);
+  for (auto& kv : doc.items())
+    if (kv.value().is_object()) kv.value()["zz_unknown_inner"] = json{{"x", 1}};
+  doc["zz_unknown"] = json{{"nested", {1, 2, 3}}, {"s", "text"}};
+  return doc.dump(1);
+}
+
+}  // namespace
+
+TEST_CASE("bad input: truncated, malformed and wrong-format JSON is refused by every JSON-reading stage", "[bad_input][json]") {
+  REQUIRE(chain().ok);
+  for (const Consumer& c : consumers()) {
+    const std::string original = slurp(chain().dir + "/" + c.file);
+    // A valid pfc document of another format.
+    const std::string other =
+        slurp(chain().dir + "/" + (c.file == "a.crit.json" ? "a.pers.json" : "a.crit.json"));
+    for (const auto& [what, bytes] : bad_variants(original, other, c.essential)) {
+      TempDir dir;
+      const std::string name = "in-" + what + ".json";
+      INFO("pfc-" << c.stage << " reading " << c.file << " as " << what);
+      const RunResult r = run_consumer(c, dir.path, name, bytes);
+      if (what.rfind("informative-", 0) == 0)
+        check_clean(r, c.stage, "out.json", dir.path);
+      else
+        check_refused(r, c.stage, "out.json", dir.path, name);
+    }
+  }
+}
+
+TEST_CASE("bad input: JSON files with unknown extra keys are accepted by every JSON-reading stage", "[bad_input][json]") {
+  REQUIRE(chain().ok);
+  for (const Consumer& c : consumers()) {
+    TempDir dir;
+    INFO("pfc-" << c.stage << " reading " << c.file << " with unknown keys");
+    const RunResult r = run_consumer(c, dir.path, "extra.json", with_unknown_keys(slurp(chain().dir + "/" + c.file)));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.signal == 0);
+    CHECK(r.code == 0);
+    CHECK(fs::exists(dir.path + "/out.json"));
+  }
+}
+
+TEST_CASE("bad input: an intermediate file made for another mesh is refused (fingerprint)", "[bad_input][json]") {
+  REQUIRE(chain().ok);
+  TempDir dir;
+  const std::string d = chain().dir;
+  SECTION("pfc-features: persistence of mesh b with mesh a") {
+    const RunResult r = run({bin("features"), "-q", d + "/b.pers.json", "--mesh", d + "/a.off", "--samples",
+                             d + "/a.samples.json", "-o", "out.json"}, dir.path);
+    check_refused(r, "features", "out.json", dir.path, "b.pers.json");
+  }
+  SECTION("pfc-features: samples of mesh b with mesh a") {
+    const RunResult r = run({bin("features"), "-q", d + "/a.pers.json", "--mesh", d + "/a.off", "--samples",
+                             d + "/b.samples.json", "-o", "out.json"}, dir.path);
+    check_refused(r, "features", "out.json", dir.path, "b.samples.json");
+  }
+  SECTION("pfc-persistence --mesh: critical cells of mesh a with mesh b") {
+    const RunResult r = run({bin("persistence"), "-q", d + "/a.crit.json", "--mesh", d + "/b.curv.ply",
+                             "-o", "out.json"}, dir.path);
+    check_refused(r, "persistence", "out.json", dir.path, "a.crit.json");
+  }
+  SECTION("pfc-evaluate --mesh-a: matches with mesh b as mesh a") {
+    const RunResult r = run({bin("evaluate"), "-q", d + "/sigma3.json", "--mesh-a", d + "/b.off", "-o",
+                             "out.json"}, dir.path);
+    check_refused(r, "evaluate", "out.json", dir.path, "");
+  }
+}
+
+TEST_CASE("bad input: vertex and feature indices out of range in JSON files are refused", "[bad_input][json]") {
+  REQUIRE(chain().ok);
+  struct Edit {
+    std::string what;
+    Consumer consumer;
+    std::function<void(json&)> edit;
+  };
+  const auto cs = consumers();
+  const std::vector<Edit> edits = {
+      {"sample vertex 10^9", cs[2], [](json& d) { d["samples"][0] = 1000000000; }},
+      {"negative sample vertex", cs[2], [](json& d) { d["samples"][0] = -5; }},
+      {"no samples", cs[2], [](json& d) { d["samples"] = json::array(); }},
+      {"feature vertex 10^9", cs[1], [](json& d) { d["features"][0]["vertex"] = 1000000000; }},
+      {"feature vertex not an integer", cs[1], [](json& d) { d["features"][0]["vertex"] = 1.5; }},
+      {"critical vertex 10^9", cs[0], [](json& d) { d["critical"][0]["vertex"] = 1000000000; }},
+      {"saddle down index out of range", cs[0], [](json& d) {
+         for (auto& c : d["critical"])
+           if (c["dim"] == 1) { c["down"][0] = 1000000; break; }
+       }},
+      {"field shorter than the mesh", cs[0], [](json& d) { d["field"]["values"].erase(0); }},
+      {"descriptor feature vertex 10^9", cs[3], [](json& d) { d["features"][0]["vertex"] = 1000000000; }},
+      {"descriptor vectors of different lengths", cs[3], [](json& d) { d["vectors"][0].erase(0); }},
+      {"descriptor geodesics not square", cs[3], [](json& d) { d["geodesics"].erase(0); }},
+      {"descriptor scale zero", cs[3], [](json& d) { d["scale"] = 0; }},
+      {"pair index 999", cs[5], [](json& d) { d["pairs"][0]["a"] = 999; }},
+      {"pair index negative", cs[5], [](json& d) { d["pairs"][0]["b"] = -1; }},
+      {"feature in two pairs", cs[5], [](json& d) { d["pairs"][1]["a"] = d["pairs"][0]["a"]; }},
+      {"wrong matches stage", cs[5], [](json& d) { d["stage"] = "sigma2"; }},
+      {"side geodesics wrong size", cs[6], [](json& d) { d["sides"]["a"]["geodesics"].erase(0); }},
+  };
+  for (const Edit& e : edits) {
+    TempDir dir;
+    json doc = json::parse(slurp(chain().dir + "/" + e.consumer.file));
+    e.edit(doc);
+    INFO("pfc-" << e.consumer.stage << ": " << e.what);
+    const RunResult r = run_consumer(e.consumer, dir.path, "edited.json", doc.dump(1));
+    check_refused(r, e.consumer.stage, "out.json", dir.path, "");
+  }
+}
+
+TEST_CASE("bad input: pfc-info refuses bad JSON with one line and accepts unknown keys", "[bad_input][json]") {
+  REQUIRE(chain().ok);
+  TempDir dir;
+  const std::string original = slurp(chain().dir + "/a.pers.json");
+  spit(dir.path + "/trunc.json", original.substr(0, original.size() / 2));
+  check_refused(run({bin("info"), "trunc.json"}, dir.path), "info", "no-output", dir.path, "trunc.json");
+  spit(dir.path + "/extra.json", with_unknown_keys(original));
+  const RunResult r = run({bin("info"), "extra.json"}, dir.path);
+  CHECK(r.signal == 0);
+  CHECK(r.code == 0);
+}
