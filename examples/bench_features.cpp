@@ -17,36 +17,19 @@
 #include "mesh_io.h"
 #include "morse.h"
 #include "persistence.h"
+#include "repeatability.h"
 
 namespace {
 
 bool g_sqrt = false;
 
 std::vector<pfc::PersistentFeature> features_of(const pfc::Mesh& mesh, const pfc::CurvatureParams& cp,
-                                      const pfc::PersistenceParams& pp) {
+                                                const pfc::PersistenceParams& pp) {
+  if (!g_sqrt) return pfc::detect_features(mesh, cp, pp);
   auto k = pfc::compute_curvature(mesh, cp).gauss;
-  if (g_sqrt)
-    for (double& x : k) x = x < 0 ? -std::sqrt(-x) : std::sqrt(x);
-  auto morse = pfc::process_lower_stars(mesh, k);
-  auto pers = pfc::compute_persistence(morse);
-  std::vector<std::array<double, 3>> pos;
-  for (auto vh : mesh.vertices()) {
-    const auto& p = mesh.point(vh);
-    pos.push_back({p[0], p[1], p[2]});
-  }
-  return pfc::select_features(pers, pfc::field_scale(k, pp), pp, pos);
-}
-
-double diameter(const pfc::GeodesicSolver& solver) {
-  auto d = solver.distances({0});
-  int far = static_cast<int>(std::max_element(d.begin(), d.end()) - d.begin());
-  double best = 0;
-  for (int sweep = 0; sweep < 4; ++sweep) {
-    d = solver.distances({far});
-    far = static_cast<int>(std::max_element(d.begin(), d.end()) - d.begin());
-    best = std::max(best, d[far]);
-  }
-  return best;
+  for (double& x : k) x = x < 0 ? -std::sqrt(-x) : std::sqrt(x);
+  auto pers = pfc::compute_persistence(pfc::process_lower_stars(mesh, k));
+  return pfc::select_features(pers, pfc::field_scale(k, pp), pp);
 }
 
 }  // namespace
@@ -82,7 +65,7 @@ int main(int argc, char** argv) {
     pfc::Mesh m0 = pfc::read_mesh(data + "/" + cls + "0.off");
     auto f0 = features_of(m0, cp, pp);
     pfc::GeodesicSolver solver(m0);
-    const double dg = diameter(solver);
+    const double dg = pfc::estimate_diameter(solver);
     std::vector<std::vector<double>> dist;
     for (const auto& f : f0) dist.push_back(solver.distances({f.vertex}));
     double cls_hit = 0, cls_n = 0;
@@ -92,14 +75,7 @@ int main(int argc, char** argv) {
       if (n_done++ >= max_poses) break;
       pfc::Mesh mk = pfc::read_mesh(data + "/" + cls + std::to_string(k) + ".off");
       auto fk = features_of(mk, cp, pp);
-      int hit = 0;
-      for (size_t i = 0; i < f0.size(); ++i) {
-        for (const auto& g : fk)
-          if (g.type == f0[i].type && dist[i][g.vertex] <= within * dg) {
-            ++hit;
-            break;
-          }
-      }
+      const int hit = pfc::feature_repeatability(f0, dist, fk, within * dg).n_found;
       std::printf("%-10s %5zu %5zu %5d %8.3f\n", (cls + std::to_string(k)).c_str(), f0.size(), fk.size(), hit,
                   f0.empty() ? 0.0 : double(hit) / f0.size());
       cls_hit += hit;

@@ -12,6 +12,7 @@
 #   sigma1.json         Hungarian assignment (pfc-assign)
 #   sigma2.json         consistent kernel (pfc-kernel)
 #   correspondences.json  final correspondences Σ3 (pfc-complete)
+#   correspondences.png the picture (pfc-render; RENDER=0 skips it)
 #   evaluation.json     correspondence error C and counts (pfc-evaluate), when
 #                       ground truth is given (SYM or TRUTH) or EVALUATE=1
 # Swap any stage for another command: PFC_KERNEL=./my-kernel, and add flags
@@ -33,6 +34,10 @@ ifndef B
 $(error give the second mesh: B=<mesh>)
 endif
 OUT ?= out/match
+# Where the per-mesh files (curvature ... descriptors) go: $(OUT) by default;
+# a shared directory lets many pairs reuse one mesh's files (the mesh's file
+# name is its stem there, so give distinct meshes distinct names).
+MESH_DIR ?= $(OUT)
 
 BIN ?= $(abspath $(PIPELINES)../build/bin)
 PFC_CURVATURE ?= $(BIN)/pfc-curvature
@@ -44,6 +49,9 @@ PFC_ASSIGN ?= $(BIN)/pfc-assign
 PFC_KERNEL ?= $(BIN)/pfc-kernel
 PFC_COMPLETE ?= $(BIN)/pfc-complete
 PFC_EVALUATE ?= $(BIN)/pfc-evaluate
+PFC_RENDER ?= $(BIN)/pfc-render
+# RENDER=0 skips the picture of the result.
+RENDER ?= 1
 
 CURVATURE_FLAGS ?=
 CRITICAL_FLAGS ?=
@@ -54,6 +62,7 @@ ASSIGN_FLAGS ?=
 KERNEL_FLAGS ?=
 COMPLETE_FLAGS ?=
 EVALUATE_FLAGS ?=
+RENDER_FLAGS ?=
 
 NAME_A := $(basename $(notdir $(A)))
 NAME_B := $(basename $(notdir $(B)))
@@ -70,20 +79,20 @@ CMD_features    = $(PFC_FEATURES) -q --geodesic $(GEODESIC) $(FEATURES_FLAGS)
 CMD_assign      = $(PFC_ASSIGN) -q $(ASSIGN_FLAGS)
 CMD_kernel      = $(PFC_KERNEL) -q --tau $(TAU) $(KERNEL_FLAGS)
 CMD_complete    = $(PFC_COMPLETE) -q --tau $(TAU) $(COMPLETE_FLAGS)
+CMD_render      = $(PFC_RENDER) -q matches $(RENDER_FLAGS)
 CMD_evaluate    = $(PFC_EVALUATE) --geodesic $(GEODESIC) $(EVALUATE_FLAGS) \
                   $(if $(TRUTH),--truth $(TRUTH)) $(if $(SYM),--sym $(SYM))
-STAGES := curvature critical persistence sample features assign kernel complete evaluate
+STAGES := curvature critical persistence sample features assign kernel complete evaluate render
 CMD := $(OUT)/.cmd
+MCMD := $(MESH_DIR)/.cmd
 
-ifneq ($(SYM)$(TRUTH)$(EVALUATE),)
-all: $(OUT)/correspondences.json $(OUT)/evaluation.json
-else
-all: $(OUT)/correspondences.json
-endif
+HAS_TRUTH := $(if $(SYM)$(TRUTH)$(EVALUATE),1)
+all: $(OUT)/correspondences.json $(if $(HAS_TRUTH),$(OUT)/evaluation.json) \
+     $(if $(filter 1,$(RENDER)),$(OUT)/correspondences.png)
 .PHONY: all FORCE
 FORCE:
 
-$(OUT) $(CMD):
+$(sort $(OUT) $(MESH_DIR) $(CMD) $(MCMD)):
 	mkdir -p $@
 
 # A rule also depends on its program, so a rebuilt stage reruns.
@@ -91,28 +100,38 @@ tool = $(wildcard $(firstword $(PFC_$(1))))
 
 $(CMD)/%: FORCE | $(CMD)
 	@printf '%s\n' '$(CMD_$*)' | cmp -s - $@ 2>/dev/null || printf '%s\n' '$(CMD_$*)' > $@
+ifneq ($(MCMD),$(CMD))
+$(MCMD)/%: FORCE | $(MCMD)
+	@printf '%s\n' '$(CMD_$*)' | cmp -s - $@ 2>/dev/null || printf '%s\n' '$(CMD_$*)' > $@
+endif
 
 # The per-mesh chain, for side $(1) = name, $(2) = mesh file.
 define mesh_chain
-$(OUT)/$(1).curv.ply: $(2) $(CMD)/curvature $(call tool,CURVATURE) | $(OUT)
+$(MESH_DIR)/$(1).curv.ply: $(2) $(MCMD)/curvature $(call tool,CURVATURE) | $(MESH_DIR)
 	$(CMD_curvature) $(2) -o $$@
-$(OUT)/$(1).crit.json: $(OUT)/$(1).curv.ply $(CMD)/critical $(call tool,CRITICAL)
+$(MESH_DIR)/$(1).crit.json: $(MESH_DIR)/$(1).curv.ply $(MCMD)/critical $(call tool,CRITICAL)
 	$(CMD_critical) $$< -o $$@
-$(OUT)/$(1).pers.json: $(OUT)/$(1).crit.json $(CMD)/persistence $(call tool,PERSISTENCE)
+$(MESH_DIR)/$(1).pers.json: $(MESH_DIR)/$(1).crit.json $(MCMD)/persistence $(call tool,PERSISTENCE)
 	$(CMD_persistence) $$< -o $$@
-$(OUT)/$(1).samples.json: $(2) $(CMD)/sample $(call tool,SAMPLE) | $(OUT)
+$(MESH_DIR)/$(1).samples.json: $(2) $(MCMD)/sample $(call tool,SAMPLE) | $(MESH_DIR)
 	$(CMD_sample) $(2) -o $$@
-$(OUT)/$(1).desc.json: $(OUT)/$(1).pers.json $(OUT)/$(1).samples.json $(2) $(CMD)/features $(call tool,FEATURES)
-	$(CMD_features) $$< --mesh $(2) --samples $(OUT)/$(1).samples.json -o $$@
+$(MESH_DIR)/$(1).desc.json: $(MESH_DIR)/$(1).pers.json $(MESH_DIR)/$(1).samples.json $(2) $(MCMD)/features $(call tool,FEATURES)
+	$(CMD_features) $$< --mesh $(2) --samples $(MESH_DIR)/$(1).samples.json -o $$@
 endef
 $(eval $(call mesh_chain,$(NAME_A),$(A)))
 $(eval $(call mesh_chain,$(NAME_B),$(B)))
 
-$(OUT)/sigma1.json: $(OUT)/$(NAME_A).desc.json $(OUT)/$(NAME_B).desc.json $(CMD)/assign $(call tool,ASSIGN)
-	$(CMD_assign) $(OUT)/$(NAME_A).desc.json $(OUT)/$(NAME_B).desc.json -o $@
+$(OUT)/sigma1.json: $(MESH_DIR)/$(NAME_A).desc.json $(MESH_DIR)/$(NAME_B).desc.json $(CMD)/assign $(call tool,ASSIGN) | $(OUT)
+	$(CMD_assign) $(MESH_DIR)/$(NAME_A).desc.json $(MESH_DIR)/$(NAME_B).desc.json -o $@
 $(OUT)/sigma2.json: $(OUT)/sigma1.json $(CMD)/kernel $(call tool,KERNEL)
 	$(CMD_kernel) $< -o $@
 $(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete $(call tool,COMPLETE)
 	$(CMD_complete) $< -o $@
 $(OUT)/evaluation.json: $(OUT)/correspondences.json $(A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM)
 	$(CMD_evaluate) $< --mesh-a $(A) -o $@
+
+# The picture: both meshes side by side, each pair in its colour and joined by
+# a line (green/orange/red by correct/symmetric/mismatch with ground truth).
+$(OUT)/correspondences.png: $(OUT)/correspondences.json $(A) $(B) $(CMD)/render $(call tool,RENDER) \
+                            $(if $(HAS_TRUTH),$(OUT)/evaluation.json)
+	$(CMD_render) --mesh-a $(A) --mesh-b $(B) $< $(if $(HAS_TRUTH),--evaluation $(OUT)/evaluation.json) -o $@
