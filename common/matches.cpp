@@ -253,6 +253,8 @@ Matches read_matches(const std::string& path, const std::string& stage) {
   const json& st = require(doc, "stage", path);
   if (!st.is_string()) bad(path, "\"stage\" is not a string");
   m.stage = st.get<std::string>();
+  if (m.stage != "sigma1" && m.stage != "sigma2" && m.stage != "sigma3")
+    bad(path, "unknown \"stage\" \"" + m.stage + "\" (expected sigma1, sigma2 or sigma3)");
   if (!stage.empty() && m.stage != stage)
     bad(path, "holds " + m.stage + ", expected " + stage);
   const json& meshes = require(doc, "meshes", path);

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <numeric>
@@ -216,6 +218,200 @@ void collect_fields(const Mesh& mesh, std::map<std::string, std::vector<double>>
   }
 }
 
+
+// ---- Checks OpenMesh's readers do not make ---------------------------------
+// OpenMesh trusts the counts of OFF and PLY headers (a huge or negative count
+// crashes it, a PLY header without end_header hangs it) and reads a short or
+// garbled ASCII body as uninitialised numbers. These checks run first and
+// throw one-line errors naming the file and the line.
+
+struct Lines {
+  const std::string& s;
+  size_t pos = 0;
+  int line_no = 0;
+  explicit Lines(const std::string& bytes) : s(bytes) {}
+  // The next line (without "\r\n"), false at the end.
+  bool next(std::string& line) {
+    if (pos >= s.size()) return false;
+    size_t end = s.find('\n', pos);
+    if (end == std::string::npos) end = s.size();
+    line = s.substr(pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    pos = end + 1;
+    ++line_no;
+    return true;
+  }
+  // The next line with a token, comments ('#' to the end) removed.
+  bool next_content(std::vector<std::string>& tokens) {
+    std::string line;
+    while (next(line)) {
+      size_t hash = line.find('#');
+      if (hash != std::string::npos) line.resize(hash);
+      std::istringstream ls(line);
+      tokens.clear();
+      for (std::string t; ls >> t;) tokens.push_back(t);
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  }
+};
+
+bool parse_long(const std::string& t, long long& v) {
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtoll(t.c_str(), &end, 10);
+  return end != t.c_str() && *end == 0 && errno == 0;
+}
+
+bool parse_real(const std::string& t, double& v) {
+  char* end = nullptr;
+  v = std::strtod(t.c_str(), &end);
+  return end != t.c_str() && *end == 0;
+}
+
+[[noreturn]] void bad_line(const std::string& name, int line_no, const std::string& what) {
+  throw Error(name + " line " + std::to_string(line_no) + ": " + what);
+}
+
+void check_coordinates(const std::vector<std::string>& tok, size_t first, const std::string& name,
+                       int line_no, long long vertex) {
+  if (tok.size() < first + 3)
+    bad_line(name, line_no, "vertex " + std::to_string(vertex) + " has fewer than 3 coordinates (truncated?)");
+  for (size_t k = first; k < first + 3; ++k) {
+    double x;
+    if (!parse_real(tok[k], x))
+      bad_line(name, line_no, "vertex " + std::to_string(vertex) + ": '" + tok[k] + "' is not a number");
+    if (!std::isfinite(x))
+      bad_line(name, line_no, "vertex " + std::to_string(vertex) + " has a non-finite coordinate");
+  }
+}
+
+void check_off(const std::string& bytes, const std::string& name) {
+  Lines in(bytes);
+  std::vector<std::string> tok;
+  if (!in.next_content(tok)) throw Error(name + " is empty");
+  std::string kw = tok[0];
+  if (kw.size() < 3 || kw.compare(kw.size() - 3, 3, "OFF") != 0)
+    bad_line(name, in.line_no, "no OFF header (found '" + kw.substr(0, 20) + "')");
+  if (kw.find('4') != std::string::npos || kw.find('n') != std::string::npos) return;  // 4D / nD: OpenMesh refuses
+  if (tok.size() > 1 && tok[1] == "BINARY") return;  // binary OFF: left to OpenMesh
+  std::vector<std::string> counts(tok.begin() + 1, tok.end());
+  if (counts.empty()) {
+    if (!in.next_content(counts)) throw Error(name + " is truncated: no vertex and face counts after the OFF header");
+  }
+  long long nv = -1, nf = -1;
+  if (counts.size() < 2 || !parse_long(counts[0], nv) || !parse_long(counts[1], nf))
+    bad_line(name, in.line_no, "expected the vertex and face counts, found '" + counts[0] + "'");
+  if (nv < 0 || nf < 0) bad_line(name, in.line_no, "negative vertex or face count");
+  // Every vertex takes at least 6 bytes ("0 0 0\n"), every face 8 ("3 0 1 2\n").
+  if (nv > static_cast<long long>(bytes.size()) / 6 || nf > static_cast<long long>(bytes.size()) / 8)
+    bad_line(name, in.line_no, "the header announces " + std::to_string(nv) + " vertices and " +
+                                   std::to_string(nf) + " faces, more than the file can hold (truncated?)");
+  const size_t first = 0;
+  for (long long i = 0; i < nv; ++i) {
+    if (!in.next_content(tok))
+      throw Error(name + " is truncated: " + std::to_string(nv) + " vertices announced, " +
+                  std::to_string(i) + " found");
+    check_coordinates(tok, first, name, in.line_no, i);
+  }
+  for (long long f = 0; f < nf; ++f) {
+    if (!in.next_content(tok))
+      throw Error(name + " is truncated: " + std::to_string(nf) + " faces announced, " +
+                  std::to_string(f) + " found");
+    long long k = -1;
+    if (!parse_long(tok[0], k) || k < 0)
+      bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + tok[0] + "' is not a vertex count");
+    if (static_cast<long long>(tok.size()) < k + 1)
+      bad_line(name, in.line_no, "face " + std::to_string(f) + " lists fewer than " + std::to_string(k) +
+                                     " vertices (truncated?)");
+    for (long long j = 1; j <= k; ++j) {
+      long long v = -1;
+      if (!parse_long(tok[j], v))
+        bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + tok[j] + "' is not a vertex id");
+      if (v < 0 || v >= nv)
+        bad_line(name, in.line_no, "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                                       " but the file has " + std::to_string(nv) + " vertices");
+    }
+  }
+}
+
+void check_obj(const std::string& bytes, const std::string& name) {
+  Lines in(bytes);
+  std::vector<std::string> tok;
+  long long nv = 0;
+  while (in.next_content(tok)) {
+    if (tok[0] == "v") {
+      check_coordinates(tok, 1, name, in.line_no, nv);
+      ++nv;
+    } else if (tok[0] == "f") {
+      if (tok.size() < 4) bad_line(name, in.line_no, "a face with fewer than 3 vertices (truncated?)");
+      for (size_t j = 1; j < tok.size(); ++j) {
+        long long v = 0;
+        if (!parse_long(tok[j].substr(0, tok[j].find('/')), v) || v == 0)
+          bad_line(name, in.line_no, "'" + tok[j] + "' is not a vertex index (1-based, or negative relative)");
+        if (v > nv || -v > nv)
+          bad_line(name, in.line_no, "face refers to vertex " + std::to_string(v) + " but only " +
+                                         std::to_string(nv) + " vertices precede it");
+      }
+    }
+  }
+}
+
+void check_ply(const std::string& bytes, const std::string& name) {
+  const size_t end = bytes.find("end_header");
+  if (end == std::string::npos) throw Error(name + " is truncated or not PLY: no end_header");
+  Lines in(bytes);
+  std::vector<std::string> tok;
+  bool ascii = false;
+  long long total = 0;
+  while (in.pos <= end && in.next_content(tok)) {
+    if (tok[0] == "format" && tok.size() > 1) ascii = tok[1] == "ascii";
+    if (tok[0] == "element") {
+      long long n = -1;
+      if (tok.size() < 3 || !parse_long(tok[2], n) || n < 0)
+        bad_line(name, in.line_no, "bad element count");
+      // Every element takes at least one byte (binary) or one line (ASCII).
+      if (n > static_cast<long long>(bytes.size()))
+        bad_line(name, in.line_no, "the header announces " + std::to_string(n) + " " + tok[1] +
+                                       " elements, more than the file can hold (truncated?)");
+      total += n;
+    }
+  }
+  if (!ascii) return;
+  size_t body = bytes.find('\n', end);
+  long long lines = 0;
+  if (body != std::string::npos) {
+    Lines rest(bytes);
+    rest.pos = body + 1;
+    while (rest.next_content(tok)) ++lines;
+  }
+  if (lines < total)
+    throw Error(name + " is truncated: the header announces " + std::to_string(total) +
+                " elements, the body has " + std::to_string(lines) + " lines");
+}
+
+void check_stl(const std::string& bytes, const std::string& name, bool binary) {
+  if (binary) {
+    if (bytes.size() < 84) throw Error(name + " is truncated: a binary STL needs an 84-byte header");
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (84ull + 50ull * n != bytes.size())
+      throw Error(name + " is truncated or malformed: its header announces " + std::to_string(n) +
+                  " triangles (" + std::to_string(84ull + 50ull * n) + " bytes), the file has " +
+                  std::to_string(bytes.size()) + " bytes");
+    return;
+  }
+  size_t facets = 0, endfacets = 0;
+  for (size_t p = bytes.find("facet"); p != std::string::npos; p = bytes.find("facet", p + 5)) {
+    if (p >= 3 && bytes.compare(p - 3, 3, "end") == 0)
+      ++endfacets;
+    else
+      ++facets;
+  }
+  if (facets != endfacets || bytes.find("endsolid") == std::string::npos)
+    throw Error(name + " is truncated: an ASCII STL must close every facet and end with endsolid");
+}
+
 }  // namespace
 
 MeshFile read_mesh_file(const std::string& path) { return parse_mesh(read_file(path), path); }
@@ -231,7 +427,15 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   SoupImporter importer(raw);
   OpenMesh::IO::Options opt;
   opt += OpenMesh::IO::Options::Custom;
-  if (ext == "stl" && bytes.rfind("solid", 0) != 0) opt += OpenMesh::IO::Options::Binary;
+  const bool stl_binary = ext == "stl" && (bytes.rfind("solid", 0) != 0 ||
+                                           (bytes.find("endfacet") == std::string::npos &&
+                                            bytes.size() >= 84 && sniff_extension(bytes) == "stl" &&
+                                            bytes.size() % 50 == 34));
+  if (stl_binary) opt += OpenMesh::IO::Options::Binary;
+  if (ext == "off") check_off(bytes, name);
+  if (ext == "obj") check_obj(bytes, name);
+  if (ext == "ply") check_ply(bytes, name);
+  if (ext == "stl") check_stl(bytes, name, stl_binary);
   if (ext == "ply" && bytes.find("format binary") != std::string::npos &&
       bytes.find("format binary") < bytes.find("end_header"))
     opt += OpenMesh::IO::Options::Binary;

@@ -488,8 +488,8 @@ CriticalDocument critical_from_json(const json& doc, const std::string& path) {
     out.field.push_back(v.get<double>());
   }
   const int nv = static_cast<int>(out.field.size());
-  if (doc.contains("mesh") && doc["mesh"].is_object() && doc["mesh"].contains("n_vertices") &&
-      doc["mesh"]["n_vertices"] != nv)
+  const json& mesh_block = require(doc, "mesh", path);
+  if (!mesh_block.is_object() || !mesh_block.contains("n_vertices") || mesh_block["n_vertices"] != nv)
     bad_key(path, "the field has " + std::to_string(nv) + " values, the mesh block another count");
   out.positions.assign(static_cast<size_t>(nv), {{0.0, 0.0, 0.0}});
   MorseResult& m = out.morse;

@@ -373,7 +373,7 @@ std::vector<std::pair<std::string, std::string>> bad_variants(const std::string&
     if (k == "format" || k == "format_version" || k == "producer") continue;
     const bool needed = std::find(essential.begin(), essential.end(), k) != essential.end();
     d = doc;
-    d[k] = 12345;  // every essential key holds a string, array or object
+    d[k] = json::array({"wrong type"});
     v.push_back({(needed ? "" : "informative-") + std::string("wrong-type-") + k, d.dump()});
     d.erase(k);
     v.push_back({(needed ? "" : "informative-") + std::string("missing-") + k, d.dump()});
