@@ -60,6 +60,23 @@ foreach(src ${PFC_BENCH_SOURCES})
   target_compile_definitions(pfc-${name} PRIVATE PFC_DATA_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/../shared/data/tosca")
 endforeach()
 
+# libFuzzer targets (tests/fuzz/*.cpp -> pfc-fuzz-<name>): clang only, in a
+# build dir of their own (CXX=clang++-14 cmake -B build-fuzz -DPFC_FUZZ=ON);
+# pipelines/fuzz.sh builds and runs them.
+option(PFC_FUZZ "Build the libFuzzer targets (clang; adds -fsanitize=fuzzer-no-link,address,undefined)" OFF)
+if(PFC_FUZZ)
+  file(GLOB PFC_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/*.cpp)
+  target_compile_options(pfc_common PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  foreach(src ${PFC_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    string(REPLACE "_" "-" name ${name})
+    add_executable(pfc-${name} ${src})
+    target_link_libraries(pfc-${name} PRIVATE pfc_common)
+    target_compile_options(pfc-${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+    target_link_options(pfc-${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()
+
 if(PFC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
