@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
   stage.app().add_option("--orientation-max-disagree", orient.max_disagree,
                          "REAL in [0, 1]: largest fraction of disagreeing decisive votes a pair may have")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  stage.app().add_option("--orientation-min-votes", orient.min_votes,
+                         "INT >= 0: decisive votes below which a pair is not judged by orientation")
+      ->capture_default_str()->check(CLI::Range(0, 1000000));
   return stage.run([&] {
     pfc::Matches m = pfc::read_matches(input, "sigma2");
     const pfc::json& h = m.history;
@@ -84,7 +87,8 @@ int main(int argc, char** argv) {
                        {"dissimilarity", "mean_absolute_difference"},
                        {"orientation", orient.enabled},
                        {"orientation_min_sin", orient.min_sin},
-                       {"orientation_max_disagree", orient.max_disagree}};
+                       {"orientation_max_disagree", orient.max_disagree},
+                       {"orientation_min_votes", orient.min_votes}};
     m.stage = "sigma3";
     m.rejected.clear();
     m.history["complete"] = pj;

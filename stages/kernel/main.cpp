@@ -56,6 +56,9 @@ int main(int argc, char** argv) {
   stage.app().add_option("--orientation-max-disagree", orient.max_disagree,
                          "REAL in [0, 1]: largest fraction of disagreeing decisive votes a pair may have")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  stage.app().add_option("--orientation-min-votes", orient.min_votes,
+                         "INT >= 0: decisive votes below which a pair is not judged by orientation")
+      ->capture_default_str()->check(CLI::Range(0, 1000000));
   return stage.run([&] {
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("--tau must lie in (0, 1)");
     params.weight = pfc::parse_kernel_weight(weight);
@@ -85,7 +88,8 @@ int main(int argc, char** argv) {
                        {"alternatives", use_alternatives},
                        {"restarts", params.restarts},
                        {"orientation_min_sin", orient.min_sin},
-                       {"orientation_max_disagree", orient.max_disagree}};
+                       {"orientation_max_disagree", orient.max_disagree},
+                       {"orientation_min_votes", orient.min_votes}};
     m.stage = "sigma2";
     m.pairs = kept;
     m.rejected = dropped;
