@@ -102,18 +102,51 @@ std::vector<CompletionPair> complete_correspondences(
                    [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });
 
   std::vector<FeaturePair> kept = sigma2;
-  for (const CompletionPair& cand : candidates) {
-    bool ok = true;
+  auto accept = [&](const CompletionPair& cand) {
     for (const FeaturePair& p : kept)
-      if (pair_consistency(geo_a(cand.pair.a, p.a), geo_b(cand.pair.b, p.b)) < params.tau) {
-        ok = false;
-        break;
-      }
-    if (!ok) continue;
+      if (pair_consistency(geo_a(cand.pair.a, p.a), geo_b(cand.pair.b, p.b)) < params.tau) return;
     if (orientation_rejects(orientation_votes(cand.pair, kept, bear_a, bear_b, orientation), orientation))
-      continue;
+      return;
     kept.push_back(cand.pair);
     added.push_back(cand);
+    matched_a[cand.pair.a] = matched_b[cand.pair.b] = 1;
+  };
+  for (const CompletionPair& cand : candidates) accept(cand);
+
+  // Further rounds: every pair kept so far is an anchor, and the points still
+  // unmatched are assigned by the Hungarian method on their anchor vectors.
+  for (int round = 0; round < params.rounds; ++round) {
+    std::vector<int> ra, rb, anc_a, anc_b;
+    for (int i = 0; i < n_a; ++i)
+      if (!matched_a[i]) ra.push_back(i);
+    for (int j = 0; j < n_b; ++j)
+      if (!matched_b[j]) rb.push_back(j);
+    if (ra.empty() || rb.empty()) break;
+    for (const FeaturePair& p : kept) {
+      anc_a.push_back(p.a);
+      anc_b.push_back(p.b);
+    }
+    std::vector<std::vector<double>> va, vb;
+    for (int x : ra) va.push_back(anchor_vector(x, anc_a, geo_a, scale_a));
+    for (int x : rb) vb.push_back(anchor_vector(x, anc_b, geo_b, scale_b));
+    const Eigen::MatrixXd psi_r = dissimilarity_matrix(va, vb);
+    Eigen::MatrixXd cost_r = psi_r;
+    if (!params.allow_mixed_types)
+      for (size_t r = 0; r < ra.size(); ++r)
+        for (size_t q = 0; q < rb.size(); ++q)
+          if (types_a[ra[r]] != types_b[rb[q]]) cost_r(r, q) = kForbidden;
+    const Assignment asg = solve_assignment(cost_r);
+    std::vector<CompletionPair> round_candidates;
+    for (size_t r = 0; r < ra.size(); ++r) {
+      const int q = asg.row_to_col[r];
+      if (q < 0 || !std::isfinite(cost_r(r, q))) continue;
+      round_candidates.push_back({{ra[r], rb[q]}, psi_r(r, q)});
+    }
+    std::stable_sort(round_candidates.begin(), round_candidates.end(),
+                     [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });
+    const size_t before = added.size();
+    for (const CompletionPair& cand : round_candidates) accept(cand);
+    if (added.size() == before) break;
   }
   return added;
 }

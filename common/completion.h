@@ -26,6 +26,8 @@ namespace pfc {
 struct CompletionParams {
   double tau = 0.75;               // stretching tolerance, 0 < tau < 1 (as for the kernel)
   bool allow_mixed_types = false;  // let a minimum match a maximum
+  int rounds = 0;                  // further rounds after the paper's step: the still unmatched points,
+                                   // vectors w.r.t. ALL pairs kept so far, Hungarian assignment, same tests
 };
 
 // An added correspondence and its Ψ.

@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
   auto* mixed_opt = stage.app().add_flag(
       "--allow-mixed-types,!--no-allow-mixed-types", mixed,
       "let a minimum match a maximum (default: as recorded by pfc-assign in the input, else no)");
+  stage.app().add_option("--rounds", params.rounds,
+                         "INT >= 0: completion rounds after the paper's step (Hungarian on vectors w.r.t.\n"
+                         "all pairs kept so far); 0 = the paper's step only")
+      ->capture_default_str()->check(CLI::Range(0, 1000));
   pfc::OrientationParams orient;
   stage.app().add_flag("--orientation,!--no-orientation", orient.enabled,
                        "refuse pairs whose geodesic bearings vote them mirrored against the kept pairs\n"
@@ -85,6 +89,7 @@ int main(int argc, char** argv) {
                        {"allow_mixed_types", params.allow_mixed_types},
                        {"vector", "f_k = 1/(1 + g(x, c_k)/s), k over sigma2 in order"},
                        {"dissimilarity", "mean_absolute_difference"},
+                       {"rounds", params.rounds},
                        {"orientation", orient.enabled},
                        {"orientation_min_sin", orient.min_sin},
                        {"orientation_max_disagree", orient.max_disagree},
