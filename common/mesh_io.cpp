@@ -362,11 +362,14 @@ void check_ply(const std::string& bytes, const std::string& name) {
   if (end == std::string::npos) throw Error(name + " is truncated or not PLY: no end_header");
   Lines in(bytes);
   std::vector<std::string> tok;
-  bool ascii = false;
+  bool ascii = false, have_element = false;
   long long total = 0;
   while (in.pos <= end && in.next_content(tok)) {
     if (tok[0] == "format" && tok.size() > 1) ascii = tok[1] == "ascii";
+    if (tok[0] == "property" && !have_element)  // OpenMesh's PLY reader crashes on it
+      bad_line(name, in.line_no, "a property before any element");
     if (tok[0] == "element") {
+      have_element = true;
       long long n = -1;
       if (tok.size() < 3 || !parse_long(tok[2], n) || n < 0)
         bad_line(name, in.line_no, "bad element count");

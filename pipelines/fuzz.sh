@@ -23,6 +23,11 @@ for f in tests/corpus/mesh/*; do
   { printf "$b"; cat "$f"; } > "$seeds/mesh/$(basename "$f")"
   { printf '\000'; cat "$f"; } > "$seeds/mesh/sniff-$(basename "$f")"
 done
+# Inputs that once crashed a target (already prefixed with the selector byte).
+for f in tests/corpus/fuzz-crashes/*; do
+  [ -f "$f" ] || continue
+  case "$(basename "$f")" in mesh-*) cp "$f" "$seeds/mesh/" ;; json-*) cp "$f" "$seeds/json/" ;; esac
+done
 # The first byte of a JSON input picks the reader: 0 critical, 1 descriptors, 2 matches, 3 samples.
 for f in tests/corpus/json/*.json; do
   case "$(basename "$f")" in

@@ -137,6 +137,8 @@ files = {
                                        vals=[0, 1, "nan", 2]),
     "bad-ply-huge-count.ply": ply_ascii(TV, TF, counts=(4000000000, 4)),
     "bad-ply-not-ply.ply": "solid nonsense\n",
+    # Found by pfc-fuzz-mesh: a property line before any element crashed OpenMesh.
+    "bad-ply-property-before-element.ply": ply_ascii(TV, TF).replace("element vertex 4\n", "", 1),
     "edge-ply-ascii.ply": ply_ascii(TV, TF),
     "edge-ply-field.ply": ply_ascii(TV, TF, props="property float gauss_curv\n", vals=[0, 1, 3, 2]),
     # STL
