@@ -4,6 +4,7 @@
 // Output: pfc.matches with stage "sigma3"; added pairs have origin "completion".
 #include "completion.h"
 #include "matches.h"
+#include "orientation_options.h"
 #include "stage.h"
 
 #include <cstdlib>
@@ -42,19 +43,7 @@ int main(int argc, char** argv) {
                          "all pairs kept so far); 0 = the paper's step only")
       ->capture_default_str()->check(CLI::Range(0, 1000));
   pfc::OrientationParams orient;
-  stage.app().add_flag("--orientation,!--no-orientation", orient.enabled,
-                       "refuse pairs whose geodesic bearings vote them mirrored against the kept pairs\n"
-                       "(the symmetric-inconsistency check; needs bearings from pfc-features)")
-      ->capture_default_str();
-  stage.app().add_option("--orientation-min-sin", orient.min_sin,
-                         "REAL in [0, 1): |sin| between two bearings for a decisive vote")
-      ->capture_default_str()->check(CLI::Range(0.0, 0.999));
-  stage.app().add_option("--orientation-max-disagree", orient.max_disagree,
-                         "REAL in [0, 1]: largest fraction of disagreeing decisive votes a pair may have")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  stage.app().add_option("--orientation-min-votes", orient.min_votes,
-                         "INT >= 0: decisive votes below which a pair is not judged by orientation")
-      ->capture_default_str()->check(CLI::Range(0, 1000000));
+  pfc::add_orientation_options(stage.app(), orient);
   return stage.run([&] {
     pfc::Matches m = pfc::read_matches(input, "sigma2");
     const pfc::json& h = m.history;
@@ -85,15 +74,12 @@ int main(int argc, char** argv) {
       p.origin = pfc::PairOrigin::Completion;
       m.pairs.push_back(p);
     }
-    const pfc::json pj{{"tau", params.tau},
+    pfc::json pj{{"tau", params.tau},
                        {"allow_mixed_types", params.allow_mixed_types},
                        {"vector", "f_k = 1/(1 + g(x, c_k)/s), k over sigma2 in order"},
                        {"dissimilarity", "mean_absolute_difference"},
-                       {"rounds", params.rounds},
-                       {"orientation", orient.enabled},
-                       {"orientation_min_sin", orient.min_sin},
-                       {"orientation_max_disagree", orient.max_disagree},
-                       {"orientation_min_votes", orient.min_votes}};
+                       {"rounds", params.rounds}};
+    pfc::add_orientation_params(pj, orient);
     m.stage = "sigma3";
     m.rejected.clear();
     m.history["complete"] = pj;

@@ -4,6 +4,7 @@
 // c_ij >= tau.
 #include "kernel.h"
 #include "matches.h"
+#include "orientation_options.h"
 #include "stage.h"
 
 #include <cstdlib>
@@ -46,19 +47,7 @@ int main(int argc, char** argv) {
   stage.app().add_option("--restarts", params.restarts,
                          "INT >= 1: greedy runs from the best pairs; the largest kernel wins")
       ->capture_default_str()->check(CLI::Range(1, 100000));
-  stage.app().add_flag("--orientation,!--no-orientation", orient.enabled,
-                       "refuse pairs whose geodesic bearings vote them mirrored against the kept pairs\n"
-                       "(the symmetric-inconsistency check; needs bearings from pfc-features)")
-      ->capture_default_str();
-  stage.app().add_option("--orientation-min-sin", orient.min_sin,
-                         "REAL in [0, 1): |sin| between two bearings for a decisive vote")
-      ->capture_default_str()->check(CLI::Range(0.0, 0.999));
-  stage.app().add_option("--orientation-max-disagree", orient.max_disagree,
-                         "REAL in [0, 1]: largest fraction of disagreeing decisive votes a pair may have")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  stage.app().add_option("--orientation-min-votes", orient.min_votes,
-                         "INT >= 0: decisive votes below which a pair is not judged by orientation")
-      ->capture_default_str()->check(CLI::Range(0, 1000000));
+  pfc::add_orientation_options(stage.app(), orient);
   return stage.run([&] {
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("--tau must lie in (0, 1)");
     params.weight = pfc::parse_kernel_weight(weight);
@@ -79,17 +68,14 @@ int main(int argc, char** argv) {
       dropped.push_back(pool[i]);
       dropped.back().score = res.eigenvector[i];
     }
-    const pfc::json pj{{"tau", params.tau},
+    pfc::json pj{{"tau", params.tau},
                        {"weight", pfc::to_string(params.weight)},
                        {"diagonal", 1.0},
                        {"max_iterations", params.max_iterations},
                        {"tolerance", params.tolerance},
-                       {"orientation", orient.enabled},
                        {"alternatives", use_alternatives},
-                       {"restarts", params.restarts},
-                       {"orientation_min_sin", orient.min_sin},
-                       {"orientation_max_disagree", orient.max_disagree},
-                       {"orientation_min_votes", orient.min_votes}};
+                       {"restarts", params.restarts}};
+    pfc::add_orientation_params(pj, orient);
     m.stage = "sigma2";
     m.pairs = kept;
     m.rejected = dropped;
