@@ -1,6 +1,8 @@
 // Tests of common/persistence.h against a brute-force boundary-matrix reduction.
 #include <catch2/catch.hpp>
 
+#include "envelope.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -413,6 +415,7 @@ TEST_CASE("persistence: pfc.critical round trip keeps the pairs", "[persistence]
       INFO(s.name << " field " << name);
       const MorseResult m = process_lower_stars(c, field);
       nlohmann::json doc = nlohmann::json::object();
+      doc["mesh"] = pfc::to_json(pfc::mesh_info(mesh));
       add_critical_payload(doc, c, m, field, name, mesh);
       const CriticalDocument back = critical_from_json(nlohmann::json::parse(doc.dump()), "x");
       CHECK(back.field == field);
