@@ -10,7 +10,8 @@ DEMO ?= out/demo
 
 all: $(DEMO)/creature0.off $(DEMO)/creature2.off
 	$(MAKE) -f $(PIPELINES)match.mk A=$(DEMO)/creature0.off B=$(DEMO)/creature2.off OUT=$(DEMO) EVALUATE=1
-	@$(BIN)/pfc-info $(DEMO)/evaluation.json | head -20
+	@$(BIN)/pfc-info $(DEMO)/evaluation.json | grep -E "^(C|n_correspondences|n_correct|n_symmetric|n_mismatch|geodesic_diameter):"
+	@echo "demo: every intermediate file is in $(DEMO)/ (pfc-info FILE); the picture: $(DEMO)/correspondences.png"
 .PHONY: all
 
 $(DEMO)/creature%.off:
