@@ -89,8 +89,7 @@ MCMD := $(MESH_DIR)/.cmd
 HAS_TRUTH := $(if $(SYM)$(TRUTH)$(EVALUATE),1)
 all: $(OUT)/correspondences.json $(if $(HAS_TRUTH),$(OUT)/evaluation.json) \
      $(if $(filter 1,$(RENDER)),$(OUT)/correspondences.png)
-.PHONY: all FORCE
-FORCE:
+.PHONY: all
 
 $(sort $(OUT) $(MESH_DIR) $(CMD) $(MCMD)):
 	mkdir -p $@
@@ -98,11 +97,17 @@ $(sort $(OUT) $(MESH_DIR) $(CMD) $(MCMD)):
 # A rule also depends on its program, so a rebuilt stage reruns.
 tool = $(wildcard $(firstword $(PFC_$(1))))
 
-$(CMD)/%: FORCE | $(CMD)
-	@printf '%s\n' '$(CMD_$*)' | cmp -s - $@ 2>/dev/null || printf '%s\n' '$(CMD_$*)' > $@
+# Stamps are brought up to date while the Makefile is read (so `make -q`
+# tells the truth): a stamp is rewritten only when its command changed.
+define refresh_stamp
+ifneq ($$(file <$(1)),$$($(2)))
+$$(shell mkdir -p $(dir $(1)))
+$$(file >$(1),$$($(2)))
+endif
+endef
+$(foreach s,$(STAGES),$(eval $(call refresh_stamp,$(CMD)/$(s),CMD_$(s))))
 ifneq ($(MCMD),$(CMD))
-$(MCMD)/%: FORCE | $(MCMD)
-	@printf '%s\n' '$(CMD_$*)' | cmp -s - $@ 2>/dev/null || printf '%s\n' '$(CMD_$*)' > $@
+$(foreach s,curvature critical persistence sample features,$(eval $(call refresh_stamp,$(MCMD)/$(s),CMD_$(s))))
 endif
 
 # The per-mesh chain, for side $(1) = name, $(2) = mesh file.

@@ -13,4 +13,4 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 cmake -S . -B "$BUILD" -DPFC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$BUILD" -j"$(nproc)"
 if [ $# -eq 0 ]; then set -- '~[slow]'; fi
-"$BUILD/tests/pfc_tests" "$@"
+"$BUILD/bin/pfc_tests" "$@"
