@@ -442,7 +442,22 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   if (ext == "ply" && bytes.find("format binary") != std::string::npos &&
       bytes.find("format binary") < bytes.find("end_header"))
     opt += OpenMesh::IO::Options::Binary;
-  std::istringstream in(bytes);
+  // OpenMesh's OFF reader stumbles over comment lines (it reads them as
+  // counts and then scans the file for nothing): drop whole-line comments of
+  // text OFF, which check_off has already validated around.
+  std::string off_text;
+  const bool strip_comments = ext == "off" && bytes.find('#') != std::string::npos &&
+                              bytes.find("BINARY") == std::string::npos;
+  if (strip_comments) {
+    std::istringstream lines(bytes);
+    for (std::string line; std::getline(lines, line);) {
+      const size_t first = line.find_first_not_of(" \t\r");
+      if (first != std::string::npos && line[first] == '#') continue;
+      off_text += line;
+      off_text += '\n';
+    }
+  }
+  std::istringstream in(strip_comments ? off_text : bytes);
   bool ok;
   {
     // OpenMesh's readers report to its own logger; keep stderr to one line.
