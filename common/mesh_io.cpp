@@ -357,14 +357,28 @@ void check_obj(const std::string& bytes, const std::string& name) {
   }
 }
 
+// Where the line "end_header" starts, or npos: a whole line, not a substring.
+size_t find_end_header(const std::string& bytes) {
+  for (size_t at = bytes.find("\nend_header"); at != std::string::npos; at = bytes.find("\nend_header", at + 1)) {
+    const size_t after = at + 11;
+    if (after == bytes.size() || bytes[after] == '\n' || bytes[after] == '\r' || bytes[after] == ' ')
+      return at + 1;
+  }
+  return std::string::npos;
+}
+
 void check_ply(const std::string& bytes, const std::string& name) {
-  const size_t end = bytes.find("end_header");
-  if (end == std::string::npos) throw Error(name + " is truncated or not PLY: no end_header");
+  const size_t end = find_end_header(bytes);
+  if (end == std::string::npos) throw Error(name + " is truncated or not PLY: no end_header line");
   Lines in(bytes);
   std::vector<std::string> tok;
   bool ascii = false, have_element = false;
   long long total = 0;
   while (in.pos <= end && in.next_content(tok)) {
+    static const char* const keywords[] = {"ply", "format", "comment", "element", "property", "obj_info",
+                                           "end_header"};
+    if (std::find(std::begin(keywords), std::end(keywords), tok[0]) == std::end(keywords))
+      bad_line(name, in.line_no, "unknown PLY header keyword '" + tok[0].substr(0, 20) + "'");
     if (tok[0] == "format" && tok.size() > 1) ascii = tok[1] == "ascii";
     if (tok[0] == "property" && !have_element)  // OpenMesh's PLY reader crashes on it
       bad_line(name, in.line_no, "a property before any element");
@@ -440,7 +454,7 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   if (ext == "ply") check_ply(bytes, name);
   if (ext == "stl") check_stl(bytes, name, stl_binary);
   if (ext == "ply" && bytes.find("format binary") != std::string::npos &&
-      bytes.find("format binary") < bytes.find("end_header"))
+      bytes.find("format binary") < find_end_header(bytes))
     opt += OpenMesh::IO::Options::Binary;
   // OpenMesh's OFF reader stumbles over comment lines (it reads them as
   // counts and then scans the file for nothing): drop whole-line comments of
