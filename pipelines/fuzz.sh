@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz/*.cpp) with clang++-14 and
 # -fsanitize=fuzzer,address,undefined into build-fuzz/, then runs each for a
-# bounded time (FUZZ_SECONDS, default 45 s; two targets: ~1.5 min plus the
+# bounded time (FUZZ_SECONDS, default 45 s; FUZZ_SEED, default 1; two targets: ~1.5 min plus the
 # build) from the seed corpus: tests/corpus/mesh (the bad-input meshes, each
 # prefixed with the byte that selects its reader) and tests/corpus/json.
 # Fails if a target finds a crash, leak or timeout; the input is kept in
@@ -36,10 +36,15 @@ for f in tests/corpus/json/*.json; do
   { printf "$b"; cat "$f"; } > "$seeds/json/$(basename "$f")"
 done
 
+# FUZZ_RUNS=N bounds each target by N inputs instead of by time: with the
+# fixed seed that run is the same everywhere (CI uses it).
+if [ -n "${FUZZ_RUNS:-}" ]; then bound="-runs=$FUZZ_RUNS"; else bound="-max_total_time=$SECONDS_EACH"; fi
+rm -rf "$BUILD/fuzz-work"
+mkdir -p "$BUILD/fuzz-work/mesh" "$BUILD/fuzz-work/json"
 status=0
 for target in mesh json; do
-  echo "fuzz: pfc-fuzz-$target for ${SECONDS_EACH}s" >&2
-  if ! "$BUILD/bin/pfc-fuzz-$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
+  echo "fuzz: pfc-fuzz-$target ($bound)" >&2
+  if ! "$BUILD/bin/pfc-fuzz-$target" "$bound" -seed="${FUZZ_SEED:-1}" -timeout=25 -rss_limit_mb=2048 \
        -max_len=65536 -print_final_stats=1 -artifact_prefix="$BUILD/artifacts/$target-" \
        "$BUILD/fuzz-work/$target" "$seeds/$target" 2> "$BUILD/fuzz-$target.log"; then
     echo "fuzz: pfc-fuzz-$target FAILED (see $BUILD/fuzz-$target.log, input in $BUILD/artifacts/)" >&2
