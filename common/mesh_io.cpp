@@ -380,6 +380,17 @@ void check_ply(const std::string& bytes, const std::string& name) {
     if (std::find(std::begin(keywords), std::end(keywords), tok[0]) == std::end(keywords))
       bad_line(name, in.line_no, "unknown PLY header keyword '" + tok[0].substr(0, 20) + "'");
     if (tok[0] == "format" && tok.size() > 1) ascii = tok[1] == "ascii";
+    if (tok[0] == "property") {  // OpenMesh misreads unknown types (a 2 GB allocation, found by fuzzing)
+      static const char* const types[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                          "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32",
+                                          "float64"};
+      auto known = [&](const std::string& t) {
+        return std::find(std::begin(types), std::end(types), t) != std::end(types);
+      };
+      const bool list = tok.size() > 1 && tok[1] == "list";
+      const bool ok = list ? tok.size() == 5 && known(tok[2]) && known(tok[3]) : tok.size() == 3 && known(tok[1]);
+      if (!ok) bad_line(name, in.line_no, "malformed property line (expected 'property TYPE NAME' or 'property list TYPE TYPE NAME')");
+    }
     if (tok[0] == "property" && !have_element)  // OpenMesh's PLY reader crashes on it
       bad_line(name, in.line_no, "a property before any element");
     if (tok[0] == "element") {
