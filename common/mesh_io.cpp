@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cerrno>
@@ -372,14 +373,34 @@ void check_ply(const std::string& bytes, const std::string& name) {
   if (end == std::string::npos) throw Error(name + " is truncated or not PLY: no end_header line");
   Lines in(bytes);
   std::vector<std::string> tok;
-  bool ascii = false, have_element = false;
+  bool ascii = false, have_element = false, have_format = false;
+  std::string element;  // the element whose properties follow
+  std::vector<std::string> vertex_props;
   long long total = 0;
+  auto identifier = [](const std::string& t) {
+    return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+  };
   while (in.pos <= end && in.next_content(tok)) {
     static const char* const keywords[] = {"ply", "format", "comment", "element", "property", "obj_info",
                                            "end_header"};
     if (std::find(std::begin(keywords), std::end(keywords), tok[0]) == std::end(keywords))
       bad_line(name, in.line_no, "unknown PLY header keyword '" + tok[0].substr(0, 20) + "'");
-    if (tok[0] == "format" && tok.size() > 1) ascii = tok[1] == "ascii";
+    if (tok[0] == "format") {  // OpenMesh hangs on some malformed headers (found by fuzzing): be strict
+      if (tok.size() != 3 || (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian") ||
+          tok[2] != "1.0")
+        bad_line(name, in.line_no, "malformed format line (expected 'format ascii|binary_little_endian|binary_big_endian 1.0')");
+      ascii = tok[1] == "ascii";
+      have_format = true;
+    }
+    if (tok[0] == "element" && (tok.size() != 3 || !identifier(tok[1])))
+      bad_line(name, in.line_no, "malformed element line (expected 'element NAME COUNT')");
+    if (tok[0] == "element") element = tok[1];
+    if (tok[0] == "property" && tok.size() > 2 && !identifier(tok.back()))
+      bad_line(name, in.line_no, "malformed property name");
+    if (tok[0] == "property" && element == "vertex") {
+      if (tok.size() > 1 && tok[1] == "list") bad_line(name, in.line_no, "a list property on vertices");
+      vertex_props.push_back(tok.back());
+    }
     if (tok[0] == "property") {  // OpenMesh misreads unknown types (a 2 GB allocation, found by fuzzing)
       static const char* const types[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
                                           "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32",
@@ -405,6 +426,10 @@ void check_ply(const std::string& bytes, const std::string& name) {
       total += n;
     }
   }
+  if (!have_format) throw Error(name + " has no PLY format line");
+  for (const char* c : {"x", "y", "z"})
+    if (std::find(vertex_props.begin(), vertex_props.end(), c) == vertex_props.end())
+      throw Error(name + ": the PLY vertex element has no property '" + c + "'");
   if (!ascii) return;
   size_t body = bytes.find('\n', end);
   long long lines = 0;
