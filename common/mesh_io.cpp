@@ -322,6 +322,8 @@ void check_off(const std::string& bytes, const std::string& name) {
     long long k = -1;
     if (!parse_long(tok[0], k) || k < 0)
       bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + tok[0] + "' is not a vertex count");
+    if (k < 3)  // OpenMesh's reader runs away on such faces (found by fuzzing)
+      bad_line(name, in.line_no, "face " + std::to_string(f) + " has " + std::to_string(k) + " vertices (at least 3)");
     if (static_cast<long long>(tok.size()) < k + 1)
       bad_line(name, in.line_no, "face " + std::to_string(f) + " lists fewer than " + std::to_string(k) +
                                      " vertices (truncated?)");
