@@ -378,6 +378,12 @@ void check_ply(const std::string& bytes, const std::string& name) {
   bool ascii = false, have_element = false, have_format = false;
   std::string element;  // the element whose properties follow
   std::vector<std::string> vertex_props;
+  struct ElementLayout {
+    std::string name;
+    long long count;
+    std::vector<bool> lists;  // per property: a list?
+  };
+  std::vector<ElementLayout> layout;
   long long total = 0;
   auto identifier = [](const std::string& t) {
     return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
@@ -396,7 +402,11 @@ void check_ply(const std::string& bytes, const std::string& name) {
     }
     if (tok[0] == "element" && (tok.size() != 3 || !identifier(tok[1])))
       bad_line(name, in.line_no, "malformed element line (expected 'element NAME COUNT')");
-    if (tok[0] == "element") element = tok[1];
+    if (tok[0] == "element") {
+      element = tok[1];
+      layout.push_back({tok[1], 0, {}});
+    }
+    if (tok[0] == "property" && !layout.empty()) layout.back().lists.push_back(tok.size() > 1 && tok[1] == "list");
     if (tok[0] == "property" && tok.size() > 2 && !identifier(tok.back()))
       bad_line(name, in.line_no, "malformed property name");
     if (tok[0] == "property" && element == "vertex") {
@@ -426,6 +436,7 @@ void check_ply(const std::string& bytes, const std::string& name) {
         bad_line(name, in.line_no, "the header announces " + std::to_string(n) + " " + tok[1] +
                                        " elements, more than the file can hold (truncated?)");
       total += n;
+      layout.back().count = n;
     }
   }
   if (!have_format) throw Error(name + " has no PLY format line");
@@ -443,6 +454,46 @@ void check_ply(const std::string& bytes, const std::string& name) {
   if (lines < total)
     throw Error(name + " is truncated: the header announces " + std::to_string(total) +
                 " elements, the body has " + std::to_string(lines) + " lines");
+  // ASCII body: one element per line with exactly its properties (OpenMesh's
+  // reader runs away on misaligned lines and on empty lists; found by fuzzing).
+  if (body == std::string::npos) return;
+  Lines rest(bytes);
+  rest.pos = body + 1;
+  rest.line_no = static_cast<decltype(rest.line_no)>(std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(body + 1), '\n'));
+  long long n_vertices = 0;
+  for (const auto& e : layout)
+    if (e.name == "vertex") n_vertices = e.count;
+  for (const auto& e : layout) {
+    for (long long i = 0; i < e.count; ++i) {
+      if (!rest.next_content(tok)) throw Error(name + " is truncated in its " + e.name + " elements");
+      size_t t = 0;
+      for (bool list : e.lists) {
+        if (t >= tok.size()) bad_line(name, rest.line_no, e.name + " " + std::to_string(i) + " has too few values");
+        if (!list) {
+          ++t;
+          continue;
+        }
+        long long k = -1;
+        if (!parse_long(tok[t], k) || k < 0)
+          bad_line(name, rest.line_no, e.name + " " + std::to_string(i) + ": '" + tok[t] + "' is not a list length");
+        if (e.name == "face" && k < 3)
+          bad_line(name, rest.line_no, "face " + std::to_string(i) + " has " + std::to_string(k) + " vertices (at least 3)");
+        if (t + 1 + static_cast<size_t>(k) > tok.size())
+          bad_line(name, rest.line_no, e.name + " " + std::to_string(i) + " has too few values");
+        if (e.name == "face")
+          for (long long j = 1; j <= k; ++j) {
+            long long v = -1;
+            if (!parse_long(tok[t + j], v) || v < 0 || v >= n_vertices)
+              bad_line(name, rest.line_no, "face " + std::to_string(i) + " refers to vertex '" + tok[t + j] +
+                                               "' but the file has " + std::to_string(n_vertices) + " vertices");
+          }
+        t += 1 + static_cast<size_t>(k);
+      }
+      if (t != tok.size())
+        bad_line(name, rest.line_no, e.name + " " + std::to_string(i) + " has " + std::to_string(tok.size()) +
+                                         " values, its properties take " + std::to_string(t));
+    }
+  }
 }
 
 void check_stl(const std::string& bytes, const std::string& name, bool binary) {
