@@ -538,6 +538,26 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
                                             bytes.size() >= 84 && sniff_extension(bytes) == "stl" &&
                                             bytes.size() % 50 == 34));
   if (stl_binary) opt += OpenMesh::IO::Options::Binary;
+  if (ext == "ply") {  // the header is text whatever the body
+    const size_t header_end = std::min(bytes.size(), find_end_header(bytes));
+    for (size_t i = 0; i < header_end; ++i) {
+      const unsigned char c = static_cast<unsigned char>(bytes[i]);
+      if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+        throw Error(name + " has a control character (byte " + std::to_string(c) + ") in its PLY header at offset " +
+                    std::to_string(i));
+    }
+  }
+  if (ext == "off" || ext == "obj") {
+    // Text formats: stray control characters make OpenMesh's readers see other
+    // numbers than pfc's checks (an 8 GB reserve, found by fuzzing).
+    if (bytes.find("BINARY") == std::string::npos)
+      for (size_t i = 0; i < bytes.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(bytes[i]);
+        if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+          throw Error(name + " has a control character (byte " + std::to_string(c) + ") at offset " +
+                      std::to_string(i) + "; not a text mesh");
+      }
+  }
   if (ext == "off") check_off(bytes, name);
   if (ext == "obj") check_obj(bytes, name);
   if (ext == "ply") check_ply(bytes, name);
