@@ -565,22 +565,34 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   if (ext == "ply" && bytes.find("format binary") != std::string::npos &&
       bytes.find("format binary") < find_end_header(bytes))
     opt += OpenMesh::IO::Options::Binary;
-  // OpenMesh's OFF reader stumbles over comment lines (it reads them as
-  // counts and then scans the file for nothing): drop whole-line comments of
-  // text OFF, which check_off has already validated around.
+  // Text OFF is handed to OpenMesh in a normal form, which check_off has
+  // validated: no whole-line comments (OpenMesh reads them as counts and scans
+  // the file for nothing), the keyword alone on the first line and the counts
+  // on the next (OpenMesh misreads counts on the keyword line; a crash found
+  // by fuzzing).
   std::string off_text;
-  const bool strip_comments = ext == "off" && bytes.find('#') != std::string::npos &&
-                              bytes.find("BINARY") == std::string::npos;
-  if (strip_comments) {
+  const bool normalize_off = ext == "off" && bytes.find("BINARY") == std::string::npos;
+  if (normalize_off) {
     std::istringstream lines(bytes);
+    bool keyword_done = false;
     for (std::string line; std::getline(lines, line);) {
       const size_t first = line.find_first_not_of(" \t\r");
-      if (first != std::string::npos && line[first] == '#') continue;
+      if (first == std::string::npos || line[first] == '#') continue;
+      if (!keyword_done) {
+        keyword_done = true;
+        const size_t kw_end = line.find_first_of(" \t\r", first);
+        off_text += line.substr(first, kw_end == std::string::npos ? std::string::npos : kw_end - first);
+        off_text += '\n';
+        if (kw_end == std::string::npos) continue;
+        const size_t rest = line.find_first_not_of(" \t\r", kw_end);
+        if (rest == std::string::npos) continue;
+        line = line.substr(rest);
+      }
       off_text += line;
       off_text += '\n';
     }
   }
-  std::istringstream in(strip_comments ? off_text : bytes);
+  std::istringstream in(normalize_off ? off_text : bytes);
   bool ok;
   {
     // OpenMesh's readers report to its own logger; keep stderr to one line.
