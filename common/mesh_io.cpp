@@ -27,6 +27,19 @@ namespace {
 
 using Tri = std::array<int, 3>;
 
+// Sends a stream to `sink` for its lifetime.
+class StreamSilencer {
+ public:
+  StreamSilencer(std::ostream& stream, std::ostream& sink) : stream_(stream), old_(stream.rdbuf(sink.rdbuf())) {}
+  ~StreamSilencer() { stream_.rdbuf(old_); }
+  StreamSilencer(const StreamSilencer&) = delete;
+  StreamSilencer& operator=(const StreamSilencer&) = delete;
+
+ private:
+  std::ostream& stream_;
+  std::streambuf* old_;
+};
+
 // Collects the faces OpenMesh's readers deliver instead of adding them, so
 // they can be oriented before the mesh is built. Vertices (and PLY custom
 // vertex properties) go straight into the mesh, keeping the file's ids.
@@ -294,7 +307,8 @@ void check_off(const std::string& bytes, const std::string& name) {
   std::string kw = tok[0];
   if (kw.size() < 3 || kw.compare(kw.size() - 3, 3, "OFF") != 0)
     bad_line(name, in.line_no, "no OFF header (found '" + kw.substr(0, 20) + "')");
-  if (kw.find('4') != std::string::npos || kw.find('n') != std::string::npos) return;  // 4D / nD: OpenMesh refuses
+  if (kw.find('4') != std::string::npos || kw.find('n') != std::string::npos)
+    bad_line(name, in.line_no, "'" + kw.substr(0, 20) + "': 4D and nD OFF are not surfaces pfc reads");
   if (tok.size() > 1 && tok[1] == "BINARY") return;  // binary OFF: left to OpenMesh
   std::vector<std::string> counts(tok.begin() + 1, tok.end());
   if (counts.empty()) {
@@ -596,12 +610,17 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   bool ok;
   {
     // OpenMesh's readers report to its own logger; keep stderr to one line.
+    // The guard restores the streams even when a reader throws (else a later
+    // message would go to a destroyed buffer: a crash found by fuzzing).
     std::ostringstream sink;
-    std::streambuf* old = std::cerr.rdbuf(sink.rdbuf());
-    std::streambuf* old_log = std::clog.rdbuf(sink.rdbuf());
-    ok = OpenMesh::IO::IOManager().read(in, ext, importer, opt);
-    std::cerr.rdbuf(old);
-    std::clog.rdbuf(old_log);
+    StreamSilencer quiet_err(std::cerr, sink), quiet_log(std::clog, sink);
+    try {
+      ok = OpenMesh::IO::IOManager().read(in, ext, importer, opt);
+    } catch (const std::bad_alloc&) {
+      throw Error("cannot read " + name + ": its counts need more memory than there is (malformed?)");
+    } catch (const std::exception& e) {
+      throw Error("cannot read " + name + " as " + ext + ": " + e.what());
+    }
   }
   if (!importer.error_.empty()) throw Error(name + ": " + importer.error_);
   if (!ok) throw Error("cannot read " + name + " as " + ext + ": malformed or truncated mesh file");
@@ -628,18 +647,16 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   for (auto vh : raw.vertices()) mesh.add_vertex(raw.point(vh));
   {
     std::ostringstream sink;
-    std::streambuf* old = std::cerr.rdbuf(sink.rdbuf());
+    StreamSilencer quiet_err(std::cerr, sink);
     for (size_t f = 0; f < tris.size(); ++f) {
       auto fh = mesh.add_face(Mesh::VertexHandle(tris[f][0]), Mesh::VertexHandle(tris[f][1]),
                               Mesh::VertexHandle(tris[f][2]));
       if (!fh.is_valid()) {
-        std::cerr.rdbuf(old);
         throw Error(name + " has a non-manifold vertex (face " + std::to_string(f) + " with vertices " +
                     std::to_string(tris[f][0]) + ", " + std::to_string(tris[f][1]) + ", " +
                     std::to_string(tris[f][2]) + " cannot be added); pfc needs a manifold surface");
       }
     }
-    std::cerr.rdbuf(old);
   }
   for (auto vh : mesh.vertices())
     if (mesh.is_isolated(vh)) ++out.report.n_unused_vertices;
