@@ -8,25 +8,12 @@
 
 #include "envelope.h"
 #include "error.h"
+#include "union_find.h"
 
 namespace pfc {
 
 namespace {
 
-// Union-find over 0-based ids with path halving.
-struct DisjointSets {
-  std::vector<int> parent;
-  explicit DisjointSets(int n) : parent(static_cast<size_t>(n)) {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  int find(int x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-};
 
 // Builds a CSR incidence (vertex -> cells) from per-cell vertex lists.
 template <size_t N>

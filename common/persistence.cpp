@@ -6,25 +6,12 @@
 #include <string>
 
 #include "error.h"
+#include "union_find.h"
 
 namespace pfc {
 
 namespace {
 
-// Union-find with path halving; the caller decides which root survives.
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(static_cast<size_t>(n)) {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  int find(int x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-};
 
 void sort_pairs(std::vector<PersistencePair>& pairs) {
   std::sort(pairs.begin(), pairs.end(), [](const PersistencePair& a, const PersistencePair& b) {
@@ -73,7 +60,7 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
   std::vector<char> edge_used(static_cast<size_t>(ne), 0);  // killed a 0- or dual 0-class
 
   // Minima: sublevel sets.
-  UnionFind vsets(nv);
+  DisjointSets vsets(nv);
   std::vector<int> oldest(static_cast<size_t>(nv)), highest(static_cast<size_t>(nv));
   std::iota(oldest.begin(), oldest.end(), 0);
   std::iota(highest.begin(), highest.end(), 0);
@@ -113,7 +100,7 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
   }
 
   // Maxima: superlevel sets over triangles; node nt is "outside", older than all.
-  UnionFind tsets(nt + 1);
+  DisjointSets tsets(nt + 1);
   std::vector<int> t_oldest(static_cast<size_t>(nt) + 1);
   std::iota(t_oldest.begin(), t_oldest.end(), 0);
   auto elder = [&](int x, int y) {  // true if triangle node x is older than y
@@ -167,7 +154,7 @@ PersistenceResult compute_persistence(const MorseResult& morse) {
   const int outside = n;
   // Critical cells are in increasing key order: a smaller index is an older
   // minimum, a larger index an older maximum; the outside node is the oldest maximum.
-  UnionFind sets(n + 1);
+  DisjointSets sets(n + 1);
   std::vector<int> oldest(static_cast<size_t>(n) + 1);
   std::iota(oldest.begin(), oldest.end(), 0);
   std::vector<char> used(static_cast<size_t>(n), 0);

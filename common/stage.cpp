@@ -1,9 +1,21 @@
 #include "stage.h"
 
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 
 namespace pfc {
+
+CLI::Validator open_unit_interval() {
+  return CLI::Validator(
+      [](std::string& v) {
+        char* end = nullptr;
+        const double t = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != 0) return std::string("not a number: " + v);
+        return (t > 0 && t < 1) ? std::string() : std::string("must lie in (0, 1)");
+      },
+      "(0, 1)");
+}
 
 Stage::Stage(const std::string& name, const std::string& description, int argc, char** argv)
     : tool_("pfc-" + name), app_(description, "pfc-" + name), argc_(argc), argv_raw_(argv) {

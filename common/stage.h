@@ -25,6 +25,9 @@
 
 namespace pfc {
 
+// A CLI11 check for a number strictly between 0 and 1 (e.g. tau).
+CLI::Validator open_unit_interval();
+
 class Stage {
  public:
   // `name` without the "pfc-" prefix.

@@ -27,14 +27,7 @@ int main(int argc, char** argv) {
   stage.app().add_option("--tau", tau,
                          "REAL in (0, 1): stretching tolerance (default: the kernel's tau recorded in\n"
                          "the input, else " + std::to_string(params.tau) + ")")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            char* end = nullptr;
-            const double t = std::strtod(v.c_str(), &end);
-            if (end == v.c_str() || *end != 0) return std::string("not a number: " + v);
-            return (t > 0 && t < 1) ? std::string() : std::string("must lie in (0, 1)");
-          },
-          "(0, 1)"));
+      ->check(pfc::open_unit_interval());
   auto* mixed_opt = stage.app().add_flag(
       "--allow-mixed-types,!--no-allow-mixed-types", mixed,
       "let a minimum match a maximum (default: as recorded by pfc-assign in the input, else no)");

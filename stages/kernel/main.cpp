@@ -25,14 +25,7 @@ int main(int argc, char** argv) {
   stage.add_output(output, "pfc.matches (sigma2)");
   stage.app().add_option("--tau", params.tau,
                          "REAL in (0, 1): stretching tolerance; pairs i, j consistent iff c_ij >= tau")
-      ->capture_default_str()->check(CLI::Validator(
-          [](std::string& v) {
-            char* end = nullptr;
-            const double t = std::strtod(v.c_str(), &end);
-            if (end == v.c_str() || *end != 0) return std::string("not a number: " + v);
-            return (t > 0 && t < 1) ? std::string() : std::string("must lie in (0, 1)");
-          },
-          "(0, 1)"));
+      ->capture_default_str()->check(pfc::open_unit_interval());
   stage.app().add_option("--weight", weight,
                          "entry of M for c_ij >= tau: ratio (c_ij) | linear ((c_ij - tau)/(1 - tau))")
       ->capture_default_str()->check(CLI::IsMember({"ratio", "linear"}));
