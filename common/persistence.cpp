@@ -163,23 +163,26 @@ PersistenceResult compute_persistence(const MorseResult& morse) {
     return ce.max_value - ce.min_value;
   };
   PersistenceResult result;
+  // The pair of extremum `birth` killed by saddle `death`; type 0 = minimum, 1 = maximum.
+  auto record = [&](int type, const CriticalCell& birth, const CriticalCell& death) {
+    PersistencePair p;
+    p.type = type;
+    p.birth_cell = birth.id;
+    p.birth_vertex = birth.vertex;
+    p.death_cell = death.id;
+    p.death_vertex = death.vertex;
+    p.birth_value = birth.value;
+    p.death_value = death.value;
+    p.persistence = type == 0 ? p.death_value - p.birth_value : p.birth_value - p.death_value;
+    result.pairs.push_back(p);
+  };
   for (int s = 0; s < n; ++s) {
     if (cc[s].dim != 1) continue;
     int a = sets.find(cc[s].down[0]), b = sets.find(cc[s].down[1]);
     if (a == b) continue;
     if (oldest[a] > oldest[b]) std::swap(a, b);
     used[s] = 1;
-    const CriticalCell& m = cc[oldest[b]];
-    PersistencePair p;
-    p.type = 0;
-    p.birth_cell = m.id;
-    p.birth_vertex = m.vertex;
-    p.death_cell = cc[s].id;
-    p.death_vertex = cc[s].vertex;
-    p.birth_value = m.value;
-    p.death_value = cc[s].value;
-    p.persistence = p.death_value - p.birth_value;
-    result.pairs.push_back(p);
+    record(0, cc[oldest[b]], cc[s]);
     sets.parent[b] = a;
   }
   for (int s = n - 1; s >= 0; --s) {
@@ -189,17 +192,7 @@ PersistenceResult compute_persistence(const MorseResult& morse) {
     if (a == b) continue;
     if (oldest[a] < oldest[b]) std::swap(a, b);  // outside (index n) is the oldest
     used[s] = 1;
-    const CriticalCell& m = cc[oldest[b]];
-    PersistencePair p;
-    p.type = 1;
-    p.birth_cell = m.id;
-    p.birth_vertex = m.vertex;
-    p.death_cell = cc[s].id;
-    p.death_vertex = cc[s].vertex;
-    p.birth_value = m.value;
-    p.death_value = cc[s].value;
-    p.persistence = p.birth_value - p.death_value;
-    result.pairs.push_back(p);
+    record(1, cc[oldest[b]], cc[s]);
     sets.parent[b] = a;
   }
   for (int i = 0; i < n; ++i) {
