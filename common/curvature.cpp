@@ -1,12 +1,15 @@
 #include "curvature.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <thread>
 
 #include <Eigen/Dense>
 
 #include "error.h"
+#include "union_find.h"
 
 namespace pfc {
 
@@ -64,36 +67,130 @@ void angle_defect(const Mesh& mesh, CurvatureResult& out) {
   }
 }
 
-// Points of the surface around vertex v: those within `r` reached through
-// edges whose endpoints are within `r`, grown by whole rings until at least
-// `min_points` are found.
-void gather_neighbourhood(const Mesh& mesh, Mesh::VertexHandle v, double r, int min_points,
-                          std::vector<int>& stamp, int tag, std::vector<Mesh::VertexHandle>& out) {
+// The points a fit may use: the vertices themselves, or, on a mesh so dense
+// that a ball would hold far more vertices than a fit needs, the centroids of
+// connected clusters of vertices sharing a grid cell (so the work per vertex
+// stays bounded and the whole pass linear in the vertex count).
+struct FitGraph {
+  std::vector<Eigen::Vector3d> pos;   // node positions
+  std::vector<int> offset, adj;       // CSR adjacency between nodes
+  std::vector<int> node_of_vertex;    // vertex -> node
+  bool clustered = false;
+};
+
+FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points) {
+  FitGraph g;
+  const int nv = static_cast<int>(mesh.n_vertices());
+  std::vector<Eigen::Vector3d> vpos(static_cast<size_t>(nv));
+  for (int i = 0; i < nv; ++i) vpos[static_cast<size_t>(i)] = to_eigen(mesh.point(Mesh::VertexHandle(i)));
+  // Expected vertices in a ball: pi r^2 / (area per vertex).
+  const double area = surface_area(mesh);
+  const double expected = nv > 0 && area > 0 ? M_PI * radius * radius * nv / area : 0;
+  std::vector<std::pair<int, int>> edges;  // node pairs
+  edges.reserve(mesh.n_edges());
+  if (max_ball_points > 0 && expected > max_ball_points) {
+    g.clustered = true;
+    // Cell side so that a ball holds about max_ball_points / 2 cells' worth of surface.
+    const double cell = radius * std::sqrt(M_PI / (0.5 * max_ball_points));
+    auto cell_of = [&](const Eigen::Vector3d& p) {
+      return std::array<long long, 3>{static_cast<long long>(std::floor(p[0] / cell)),
+                                      static_cast<long long>(std::floor(p[1] / cell)),
+                                      static_cast<long long>(std::floor(p[2] / cell))};
+    };
+    std::vector<std::array<long long, 3>> vc(static_cast<size_t>(nv));
+    for (int i = 0; i < nv; ++i) vc[static_cast<size_t>(i)] = cell_of(vpos[static_cast<size_t>(i)]);
+    DisjointSets sets(nv);
+    for (auto eh : mesh.edges()) {
+      auto heh = mesh.halfedge_handle(eh, 0);
+      int a = mesh.from_vertex_handle(heh).idx(), b = mesh.to_vertex_handle(heh).idx();
+      if (vc[static_cast<size_t>(a)] != vc[static_cast<size_t>(b)]) continue;
+      int ra = sets.find(a), rb = sets.find(b);
+      if (ra != rb) sets.parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+    g.node_of_vertex.assign(static_cast<size_t>(nv), -1);
+    std::vector<int> count;
+    for (int i = 0; i < nv; ++i) {
+      const int r = sets.find(i);
+      if (g.node_of_vertex[static_cast<size_t>(r)] < 0) {
+        g.node_of_vertex[static_cast<size_t>(r)] = static_cast<int>(g.pos.size());
+        g.pos.push_back(Eigen::Vector3d::Zero());
+        count.push_back(0);
+      }
+      const int node = g.node_of_vertex[static_cast<size_t>(r)];
+      g.node_of_vertex[static_cast<size_t>(i)] = node;
+      g.pos[static_cast<size_t>(node)] += vpos[static_cast<size_t>(i)];
+      ++count[static_cast<size_t>(node)];
+    }
+    for (size_t k = 0; k < g.pos.size(); ++k) g.pos[k] /= count[k];
+    for (auto eh : mesh.edges()) {
+      auto heh = mesh.halfedge_handle(eh, 0);
+      int a = g.node_of_vertex[static_cast<size_t>(mesh.from_vertex_handle(heh).idx())];
+      int b = g.node_of_vertex[static_cast<size_t>(mesh.to_vertex_handle(heh).idx())];
+      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  } else {
+    g.pos = std::move(vpos);
+    g.node_of_vertex.resize(static_cast<size_t>(nv));
+    std::iota(g.node_of_vertex.begin(), g.node_of_vertex.end(), 0);
+    for (auto eh : mesh.edges()) {
+      auto heh = mesh.halfedge_handle(eh, 0);
+      edges.emplace_back(mesh.from_vertex_handle(heh).idx(), mesh.to_vertex_handle(heh).idx());
+    }
+  }
+  // CSR, neighbours of a node in the order OpenMesh would not guarantee anyway: by id.
+  const size_t nn = g.pos.size();
+  g.offset.assign(nn + 1, 0);
+  for (const auto& e : edges) {
+    ++g.offset[static_cast<size_t>(e.first) + 1];
+    ++g.offset[static_cast<size_t>(e.second) + 1];
+  }
+  for (size_t k = 0; k < nn; ++k) g.offset[k + 1] += g.offset[k];
+  g.adj.resize(static_cast<size_t>(g.offset[nn]));
+  std::vector<int> fill(g.offset.begin(), g.offset.end() - 1);
+  for (const auto& e : edges) {
+    g.adj[static_cast<size_t>(fill[static_cast<size_t>(e.first)]++)] = e.second;
+    g.adj[static_cast<size_t>(fill[static_cast<size_t>(e.second)]++)] = e.first;
+  }
+  for (size_t k = 0; k < nn; ++k) std::sort(g.adj.begin() + g.offset[k], g.adj.begin() + g.offset[k + 1]);
+  return g;
+}
+
+// Nodes around the point c (node `start` holds it): those within `r` reached
+// through edges whose endpoints are within `r`, grown by whole rings until at
+// least `min_points` are found.
+void gather_neighbourhood(const FitGraph& g, int start, const Eigen::Vector3d& c, double r, int min_points,
+                          std::vector<int>& stamp, int tag, std::vector<int>& out, std::vector<int>& outside,
+                          std::vector<int>& ring) {
   out.clear();
-  const Eigen::Vector3d c = to_eigen(mesh.point(v));
+  outside.clear();
   const double r2 = r * r;
-  out.push_back(v);
-  stamp[v.idx()] = tag;
-  std::vector<Mesh::VertexHandle> outside;  // reached but beyond r: the next ring if needed
+  out.push_back(start);
+  stamp[static_cast<size_t>(start)] = tag;
   for (size_t qi = 0; qi < out.size(); ++qi) {
-    for (auto w : mesh.vv_range(out[qi])) {
-      if (stamp[w.idx()] == tag) continue;
-      stamp[w.idx()] = tag;
-      if ((to_eigen(mesh.point(w)) - c).squaredNorm() <= r2) out.push_back(w);
+    const int u = out[qi];
+    for (int k = g.offset[static_cast<size_t>(u)]; k < g.offset[static_cast<size_t>(u) + 1]; ++k) {
+      const int w = g.adj[static_cast<size_t>(k)];
+      if (stamp[static_cast<size_t>(w)] == tag) continue;
+      stamp[static_cast<size_t>(w)] = tag;
+      if ((g.pos[static_cast<size_t>(w)] - c).squaredNorm() <= r2) out.push_back(w);
       else outside.push_back(w);
     }
   }
   // Too few: add whole rings of what lies just outside.
   while (static_cast<int>(out.size()) < min_points && !outside.empty()) {
-    std::vector<Mesh::VertexHandle> ring;
     ring.swap(outside);
-    for (auto w : ring) out.push_back(w);
-    for (auto w : ring)
-      for (auto u : mesh.vv_range(w))
-        if (stamp[u.idx()] != tag) {
-          stamp[u.idx()] = tag;
+    outside.clear();
+    for (int w : ring) out.push_back(w);
+    for (int w : ring)
+      for (int k = g.offset[static_cast<size_t>(w)]; k < g.offset[static_cast<size_t>(w) + 1]; ++k) {
+        const int u = g.adj[static_cast<size_t>(k)];
+        if (stamp[static_cast<size_t>(u)] != tag) {
+          stamp[static_cast<size_t>(u)] = tag;
           outside.push_back(u);
         }
+      }
   }
 }
 
@@ -101,32 +198,25 @@ struct FitValues {
   double gauss = 0, mean = 0;
 };
 
-FitValues fit_quadric(const Mesh& mesh, Mesh::VertexHandle v, const std::vector<Mesh::VertexHandle>& nbh,
+// The fit at point c with outward direction `up` (sum of face normals) over
+// the points `pts`.
+FitValues fit_quadric(const Eigen::Vector3d& c, const Eigen::Vector3d& up, const std::vector<Eigen::Vector3d>& pts,
                       int jet_degree, bool isotropic_quartic) {
   FitValues out;
-  const int n = static_cast<int>(nbh.size());
+  const int n = static_cast<int>(pts.size());
   if (n < 3) return out;
-  const Eigen::Vector3d c = to_eigen(mesh.point(v));
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (auto w : nbh) centroid += to_eigen(mesh.point(w));
+  for (const auto& p : pts) centroid += p;
   centroid /= n;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (auto w : nbh) {
-    Eigen::Vector3d d = to_eigen(mesh.point(w)) - centroid;
+  for (const auto& p : pts) {
+    Eigen::Vector3d d = p - centroid;
     cov += d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   // Orient the frame with the (consistently oriented) face normals.
-  Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();
-  for (auto fh : mesh.vf_range(v)) {
-    auto it = mesh.cfv_iter(fh);
-    Eigen::Vector3d p0 = to_eigen(mesh.point(*it));
-    Eigen::Vector3d p1 = to_eigen(mesh.point(*++it));
-    Eigen::Vector3d p2 = to_eigen(mesh.point(*++it));
-    face_normal += (p1 - p0).cross(p2 - p0);
-  }
-  if (face_normal.dot(normal) < 0) normal = -normal;
+  if (up.dot(normal) < 0) normal = -normal;
   Eigen::Vector3d t1 = eig.eigenvectors().col(2);
   t1 = (t1 - t1.dot(normal) * normal).normalized();
   Eigen::Vector3d t2 = normal.cross(t1);
@@ -137,24 +227,34 @@ FitValues fit_quadric(const Mesh& mesh, Mesh::VertexHandle v, const std::vector<
   const bool quartic = isotropic_quartic && degree < 4;  // extra column (x² + y²)²
   const int n_coef = n_poly + (quartic ? 1 : 0);
   if (n < n_coef) return out;
-  Eigen::MatrixXd A(n, n_coef);
-  Eigen::VectorXd b(n);
+  // Normal equations accumulated row by row (at most 16 unknowns).
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 16, 16>;
+  using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1>;
+  Small AtA = Small::Zero(n_coef, n_coef);
+  SmallVec Atb = SmallVec::Zero(n_coef);
   double scale2 = 0;
-  for (int i = 0; i < n; ++i) scale2 = std::max(scale2, (to_eigen(mesh.point(nbh[i])) - c).squaredNorm());
+  for (const auto& p : pts) scale2 = std::max(scale2, (p - c).squaredNorm());
   const double s = scale2 > 0 ? std::sqrt(scale2) : 1.0;  // coordinates scaled to ~1 for conditioning
+  double row[16];
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d d = (to_eigen(mesh.point(nbh[i])) - c) / s;
-    double x = d.dot(t1), y = d.dot(t2), z = d.dot(normal);
+    Eigen::Vector3d d = (pts[static_cast<size_t>(i)] - c) / s;
+    const double x = d.dot(t1), y = d.dot(t2), z = d.dot(normal);
     int col = 0;
+    double xp[5] = {1, x, x * x, x * x * x, x * x * x * x};
+    double yp[5] = {1, y, y * y, y * y * y, y * y * y * y};
     for (int total = 0; total <= degree; ++total)
-      for (int j = 0; j <= total; ++j) A(i, col++) = std::pow(x, total - j) * std::pow(y, j);
-    if (quartic) A(i, col++) = (x * x + y * y) * (x * x + y * y);
-    b(i) = z;
+      for (int j = 0; j <= total; ++j) row[col++] = xp[total - j] * yp[j];
+    if (quartic) row[col++] = (x * x + y * y) * (x * x + y * y);
+    for (int r = 0; r < n_coef; ++r) {
+      const double rv = row[r];
+      for (int q = r; q < n_coef; ++q) AtA(r, q) += rv * row[q];
+      Atb(r) += rv * z;
+    }
   }
-  Eigen::MatrixXd AtA = A.transpose() * A;
-  Eigen::VectorXd Atb = A.transpose() * b;
+  for (int r = 0; r < n_coef; ++r)
+    for (int q = 0; q < r; ++q) AtA(r, q) = AtA(q, r);
   AtA.diagonal().array() += 1e-10 * std::max(1.0, AtA.diagonal().maxCoeff());
-  Eigen::VectorXd coef = AtA.ldlt().solve(Atb);
+  SmallVec coef = AtA.ldlt().solve(Atb);
   if (!coef.allFinite()) return out;
   // Columns: 0:1 1:x 2:y 3:x² 4:xy 5:y². Back to mesh units: z = s h(x/s, y/s),
   // so second derivatives scale by 1/s and first derivatives stay.
@@ -181,15 +281,34 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
   out.radius_mesh_units = params.radius * std::sqrt(out.area);
   out.gauss.assign(nv, 0.0);
   out.mean.assign(nv, 0.0);
-  const int n_threads = std::max(1, std::min(2, static_cast<int>(std::thread::hardware_concurrency())));
+  const FitGraph graph = build_fit_graph(mesh, out.radius_mesh_units, params.max_ball_points);
+  out.clustered = graph.clustered;
+  std::vector<Eigen::Vector3d> up(nv, Eigen::Vector3d::Zero());  // area-weighted face normal sums
+  for (auto fh : mesh.faces()) {
+    auto it = mesh.cfv_iter(fh);
+    const int i0 = it->idx(), i1 = (++it)->idx(), i2 = (++it)->idx();
+    const Eigen::Vector3d p0 = to_eigen(mesh.point(Mesh::VertexHandle(i0)));
+    const Eigen::Vector3d n = (to_eigen(mesh.point(Mesh::VertexHandle(i1))) - p0)
+                                  .cross(to_eigen(mesh.point(Mesh::VertexHandle(i2))) - p0);
+    up[static_cast<size_t>(i0)] += n;
+    up[static_cast<size_t>(i1)] += n;
+    up[static_cast<size_t>(i2)] += n;
+  }
+  const int n_threads =
+      params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   auto work = [&](int t) {
-    std::vector<int> stamp(nv, -1);
-    std::vector<Mesh::VertexHandle> nbh;
+    std::vector<int> stamp(graph.pos.size(), -1), nodes, outside, ring;
+    std::vector<Eigen::Vector3d> pts;
     for (size_t i = static_cast<size_t>(t); i < nv; i += static_cast<size_t>(n_threads)) {
       Mesh::VertexHandle v(static_cast<int>(i));
       if (mesh.is_isolated(v)) continue;
-      gather_neighbourhood(mesh, v, out.radius_mesh_units, params.min_points, stamp, static_cast<int>(i), nbh);
-      FitValues fv = fit_quadric(mesh, v, nbh, params.degree, params.isotropic_quartic);
+      const Eigen::Vector3d c = to_eigen(mesh.point(v));
+      gather_neighbourhood(graph, graph.node_of_vertex[i], c, out.radius_mesh_units, params.min_points, stamp,
+                           static_cast<int>(i), nodes, outside, ring);
+      pts.clear();
+      if (graph.clustered) pts.push_back(c);
+      for (int k : nodes) pts.push_back(graph.pos[static_cast<size_t>(k)]);
+      FitValues fv = fit_quadric(c, up[i], pts, params.degree, params.isotropic_quartic);
       out.gauss[i] = fv.gauss;
       out.mean[i] = fv.mean;
     }

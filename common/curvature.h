@@ -32,6 +32,11 @@ struct CurvatureParams {
   int min_points = 24;    // fewer points in the ball: grow by rings of neighbours until reached
   int degree = 2;         // degree of the fitted polynomial (2..4); curvature from its order-2 part
   bool isotropic_quartic = true;  // add the term (x² + y²)² (removes a ball's bias on spheres)
+  // A mesh so dense that a ball would hold more than this many vertices is
+  // fitted through cluster centroids (connected vertices sharing a grid cell,
+  // about half this many per ball), keeping the pass linear; 0 = never.
+  int max_ball_points = 400;
+  int threads = 0;  // worker threads; 0 = all cores (the result does not depend on it)
 };
 
 struct CurvatureResult {
@@ -39,6 +44,7 @@ struct CurvatureResult {
   std::vector<double> mean;   // #V mean curvature, 1 / mesh units (QuadricFit; 0 for AngleDefect)
   double radius_mesh_units = 0;  // the neighbourhood radius actually used
   double area = 0;               // total surface area, mesh units²
+  bool clustered = false;        // fitted through cluster centroids (see max_ball_points)
 };
 
 // Isolated vertices get K = 0. Never NaN.

@@ -1,6 +1,9 @@
 #include "evaluation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -49,11 +52,16 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
   ev.geodesic_diameter = diameter;
   ev.has_symmetric = !sym.empty();
   const double close = params.threshold * diameter;
-  double sum_truth = 0, sum_sym = 0;
-  for (const auto& [va, vb] : pairs) {
-    PairEvaluation pe;
-    pe.vertex_a = va;
-    pe.vertex_b = vb;
+  // First the ground truth of every pair, then the distance fields (one per
+  // evaluated pair, on params.threads threads: each field is the same
+  // whichever thread computes it), then the classification in pair order.
+  std::vector<PairEvaluation> pes(pairs.size());
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    PairEvaluation& pe = pes[i];
+    pe.vertex_a = pairs[i].first;
+    pe.vertex_b = pairs[i].second;
+    const int vb = pe.vertex_b;
     if (!truth.empty()) {
       if (vb < 0 || vb >= static_cast<int>(truth.size()))
         throw Error("evaluation: vertex " + std::to_string(vb) + " of mesh b outside the truth map");
@@ -61,27 +69,59 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
     } else {
       pe.truth = vb;
     }
-    if (pe.truth < 0) {
-      pe.cls = PairClass::NoTruth;
-      ++ev.n_no_truth;
-      ev.pairs.push_back(pe);
-      continue;
-    }
-    const std::vector<double> d = field(va);
-    const int nv = static_cast<int>(d.size());
-    if (va < 0 || va >= nv || pe.truth >= nv)
-      throw Error("evaluation: vertex id out of range of mesh a (" + std::to_string(nv) +
-                  " vertices)");
-    auto dist = [&](int v) { return std::isfinite(d[v]) ? d[v] : diameter; };
-    pe.g_truth = dist(pe.truth);
+    if (pe.truth < 0) continue;  // no ground truth: left out
     if (ev.has_symmetric) {
       if (pe.truth >= static_cast<int>(sym.size()))
         throw Error("evaluation: vertex " + std::to_string(pe.truth) + " outside the symmetric map");
       pe.symmetric = sym[pe.truth] >= 0 ? sym[pe.truth] : pe.truth;
-      if (pe.symmetric >= nv) throw Error("evaluation: symmetric map entry out of range");
-      pe.g_symmetric = dist(pe.symmetric);
-    } else {
-      pe.g_symmetric = pe.g_truth;
+    }
+    todo.push_back(i);
+  }
+  std::vector<std::string> errors(todo.size());
+  auto measure = [&](size_t k) {
+    PairEvaluation& pe = pes[todo[k]];
+    const std::vector<double> d = field(pe.vertex_a);
+    const int nv = static_cast<int>(d.size());
+    if (pe.vertex_a < 0 || pe.vertex_a >= nv || pe.truth >= nv) {
+      errors[k] = "evaluation: vertex id out of range of mesh a (" + std::to_string(nv) + " vertices)";
+      return;
+    }
+    if (ev.has_symmetric && pe.symmetric >= nv) {
+      errors[k] = "evaluation: symmetric map entry out of range";
+      return;
+    }
+    auto dist = [&](int v) { return std::isfinite(d[v]) ? d[v] : diameter; };
+    pe.g_truth = dist(pe.truth);
+    pe.g_symmetric = ev.has_symmetric ? dist(pe.symmetric) : pe.g_truth;
+  };
+  const int n_threads = static_cast<int>(std::min<size_t>(
+      todo.size(), static_cast<size_t>(params.threads > 0 ? params.threads
+                                                          : std::max(1u, std::thread::hardware_concurrency()))));
+  if (n_threads <= 1) {
+    for (size_t k = 0; k < todo.size(); ++k) measure(k);
+  } else {
+    std::vector<std::thread> pool;
+    std::vector<std::exception_ptr> thrown(static_cast<size_t>(n_threads));
+    for (int t = 0; t < n_threads; ++t)
+      pool.emplace_back([&, t] {
+        try {
+          for (size_t k = static_cast<size_t>(t); k < todo.size(); k += static_cast<size_t>(n_threads)) measure(k);
+        } catch (...) {
+          thrown[static_cast<size_t>(t)] = std::current_exception();
+        }
+      });
+    for (auto& th : pool) th.join();
+    for (auto& e : thrown)
+      if (e) std::rethrow_exception(e);
+  }
+  for (const auto& e : errors)
+    if (!e.empty()) throw Error(e);
+  double sum_truth = 0, sum_sym = 0;
+  for (PairEvaluation& pe : pes) {
+    if (pe.truth < 0) {
+      ++ev.n_no_truth;
+      ev.pairs.push_back(pe);
+      continue;
     }
     if (pe.g_truth < close) {
       pe.cls = PairClass::Correct;

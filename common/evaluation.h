@@ -60,6 +60,7 @@ struct PairEvaluation {
 
 struct EvaluationParams {
   double threshold = 0.05;  // "close" = geodesic distance < threshold * d_g (paper: 0.05)
+  int threads = 0;          // threads for the distance fields; 0 = all cores (same result)
 };
 
 struct Evaluation {

@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
-#include <queue>
 #include <utility>
 
 #include "error.h"
@@ -55,6 +54,48 @@ Vec2 unfold_right(Vec2 X, Vec2 Y, double lx, double ly) {
 
 }  // namespace
 
+// A monotone priority queue of (32-bit key, vertex): bucket b > 0 holds the
+// items whose key first differs from the last popped key in bit b - 1
+// (bucket 0: equal keys), so a push is O(1) and a pop redistributes one
+// bucket at most once per bit. Items of equal key come out last in, first out.
+class RadixHeap {
+ public:
+  void clear() {
+    for (auto& b : buckets_) b.clear();
+    last_ = 0;
+    size_ = 0;
+  }
+  bool empty() const { return size_ == 0; }
+  void push(std::uint32_t key, int v) {  // key >= the last popped key
+    buckets_[bucket_of(key)].push_back({key, v});
+    ++size_;
+  }
+  void pop(std::uint32_t& key, int& v) {  // !empty()
+    if (buckets_[0].empty()) {
+      int b = 1;
+      while (buckets_[b].empty()) ++b;
+      std::uint32_t lo = buckets_[b][0].first;
+      for (const auto& it : buckets_[b]) lo = std::min(lo, it.first);
+      last_ = lo;
+      for (const auto& it : buckets_[b]) buckets_[bucket_of(it.first)].push_back(it);
+      buckets_[b].clear();
+    }
+    key = buckets_[0].back().first;
+    v = buckets_[0].back().second;
+    buckets_[0].pop_back();
+    --size_;
+  }
+
+ private:
+  int bucket_of(std::uint32_t key) const {
+    const std::uint32_t x = key ^ last_;
+    return x == 0 ? 0 : 32 - __builtin_clz(x);
+  }
+  std::vector<std::pair<std::uint32_t, int>> buckets_[33];
+  std::uint32_t last_ = 0;
+  size_t size_ = 0;
+};
+
 // One way to update vertex `v` once vertex `u` (the owner of the entry) is
 // final: by the edge u-v (length lu), and, when `o` >= 0 is final too, by
 // the planar point source consistent with the distances at u and o. The
@@ -83,6 +124,7 @@ struct GeodesicSolver::Impl {
   struct Scratch {
     std::vector<Slot> slot;  // #V
     std::vector<int> touched;
+    RadixHeap heap;
   };
 
   void build(const Mesh& mesh);
@@ -231,16 +273,15 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
       }
     }
   }
-  std::stable_sort(all.begin(), all.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  // Grouped by owner, keeping the order within each owner (a counting sort).
   first.assign(n + 1, 0);
-  entries.clear();
-  entries.reserve(all.size());
-  for (const auto& [u, e] : all) {
-    ++first[u + 1];
-    entries.push_back(e);
-  }
+  for (const auto& ue : all) ++first[ue.first + 1];
   for (int i = 0; i < n; ++i) first[i + 1] += first[i];
+  entries.assign(all.size(), Entry{});
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (const auto& [u, e] : all) entries[fill[u]++] = e;
+  }
 
   // Connected components of the edge graph (an isolated vertex is its own).
   comp.assign(n, -1);
@@ -271,33 +312,35 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
   thread_local Scratch s;
   if (static_cast<int>(s.slot.size()) < n) s.slot.assign(n, Slot{});
   Slot* slot = s.slot.data();
-  // Heap items: the distance rounded to float (its bits order like the
-  // value, being >= 0) above the vertex id; the exact value is in the slot.
-  using Item = std::uint64_t;
-  auto item = [](double d, int v) {
+  // A radix heap over the distance rounded to float (its bits order like the
+  // value, being >= 0); the exact value is in the slot. Keys never go below
+  // the last one popped (a key that would, from rounding, is raised to it).
+  RadixHeap& heap = s.heap;
+  heap.clear();
+  auto key_of = [](double d) {
     const float f = static_cast<float>(d);
     std::uint32_t bits;
     std::memcpy(&bits, &f, sizeof bits);
-    return (static_cast<Item>(bits) << 32) | static_cast<std::uint32_t>(v);
+    return bits;
   };
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   for (int seed : seeds) {
     if (slot[seed].value != 0) {
       slot[seed].value = 0;
       s.touched.push_back(seed);
-      heap.push(item(0.0, seed));
+      heap.push(0u, seed);
     }
   }
   // Every vertex beyond `limit` is no closer to the seeds than `dist` says:
   // stopping there leaves exactly min(dist, full field), since a vertex's
   // value depends only on vertices accepted before it, and the vertices
   // accepted are a prefix of those of the full run.
-  const Item stop = item(limit, 0) >> 32;
+  const std::uint32_t stop = key_of(limit);
   const bool fmm = params.method != GeodesicMethod::Dijkstra;
   while (!heap.empty()) {
-    if ((heap.top() >> 32) > stop) break;
-    const int u = static_cast<int>(heap.top() & 0xffffffffu);
-    heap.pop();
+    std::uint32_t key;
+    int u;
+    heap.pop(key, u);
+    if (key > stop) break;
     if (slot[u].done) continue;  // an older, larger entry of a vertex already final
     const double du = slot[u].value;
     slot[u].done = true;
@@ -313,7 +356,7 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
       if (cand < sv.value) {
         if (sv.value == kUnreachable) s.touched.push_back(e.v);
         sv.value = cand;
-        heap.push(item(cand, e.v));
+        heap.push(std::max(key, key_of(cand)), e.v);
       }
     }
   }

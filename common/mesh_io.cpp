@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
+#include <string_view>
 #include <cmath>
 #include <cstdint>
 #include <cerrno>
@@ -121,42 +123,57 @@ bool has_directed_edge(const Tri& t, int a, int b) {
 // component is consistently oriented, and outward where it encloses volume.
 void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& report,
                       const std::string& name) {
-  std::vector<Tri> kept;
-  kept.reserve(tris.size());
-  std::set<Tri> seen;
-  for (const Tri& t : tris) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      ++report.n_dropped_faces;
-      continue;
+  // Degenerate and duplicate faces (the first of equal faces is kept).
+  {
+    std::vector<std::pair<Tri, int>> sorted;
+    sorted.reserve(tris.size());
+    std::vector<char> drop(tris.size(), 0);
+    for (size_t f = 0; f < tris.size(); ++f) {
+      const Tri& t = tris[f];
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+        drop[f] = 1;
+        continue;
+      }
+      Tri s = t;
+      std::sort(s.begin(), s.end());
+      sorted.emplace_back(s, static_cast<int>(f));
     }
-    Tri s = t;
-    std::sort(s.begin(), s.end());
-    if (!seen.insert(s).second) {
-      ++report.n_dropped_faces;
-      continue;
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t i = 1; i < sorted.size(); ++i)
+      if (sorted[i].first == sorted[i - 1].first) drop[static_cast<size_t>(sorted[i].second)] = 1;
+    std::vector<Tri> kept;
+    kept.reserve(tris.size());
+    for (size_t f = 0; f < tris.size(); ++f) {
+      if (drop[f]) ++report.n_dropped_faces;
+      else kept.push_back(tris[f]);
     }
-    kept.push_back(t);
+    tris.swap(kept);
   }
-  tris.swap(kept);
   const int nf = static_cast<int>(tris.size());
 
-  // Edge -> faces.
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
-  edge_faces.reserve(static_cast<size_t>(nf) * 2);
+  // Across each face side (f, k) = edge tris[f][k] -> tris[f][k+1]: the other
+  // face on that edge, or -1.
   EdgeKey key;
-  for (int f = 0; f < nf; ++f) {
-    for (int k = 0; k < 3; ++k) {
-      int a = tris[f][k], b = tris[f][(k + 1) % 3];
-      auto it = edge_faces.find(key(a, b));
-      if (it == edge_faces.end()) {
-        edge_faces.emplace(key(a, b), std::array<int, 2>{f, -1});
-      } else if (it->second[1] < 0) {
-        it->second[1] = f;
-      } else {
-        throw Error(name + " has a non-manifold edge (vertices " + std::to_string(std::min(a, b)) +
-                    " and " + std::to_string(std::max(a, b)) +
-                    " are shared by more than two faces); pfc needs a manifold surface");
+  std::vector<int> across(static_cast<size_t>(nf) * 3, -1);
+  {
+    std::vector<std::pair<std::uint64_t, int>> sides;  // edge key, 3 f + k
+    sides.reserve(across.size());
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) sides.emplace_back(key(tris[f][k], tris[f][(k + 1) % 3]), 3 * f + k);
+    std::sort(sides.begin(), sides.end());
+    for (size_t i = 0; i < sides.size();) {
+      size_t j = i + 1;
+      while (j < sides.size() && sides[j].first == sides[i].first) ++j;
+      if (j - i > 2) {
+        const int a = static_cast<int>(sides[i].first >> 32), b = static_cast<int>(sides[i].first & 0xffffffffu);
+        throw Error(name + " has a non-manifold edge (vertices " + std::to_string(a) + " and " +
+                    std::to_string(b) + " are shared by more than two faces); pfc needs a manifold surface");
       }
+      if (j - i == 2) {
+        across[static_cast<size_t>(sides[i].second)] = sides[i + 1].second / 3;
+        across[static_cast<size_t>(sides[i + 1].second)] = sides[i].second / 3;
+      }
+      i = j;
     }
   }
 
@@ -178,13 +195,13 @@ void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& 
       members.push_back(f);
       for (int k = 0; k < 3; ++k) {
         int a = tris[f][k], b = tris[f][(k + 1) % 3];
-        const auto& ef = edge_faces[key(a, b)];
-        int g = ef[0] == f ? ef[1] : ef[0];
+        const int g = across[static_cast<size_t>(3 * f + k)];
         if (g < 0) continue;
         if (component[g] < 0) {
           component[g] = c;
           if (has_directed_edge(tris[g], a, b)) {
-            std::swap(tris[g][1], tris[g][2]);
+            std::swap(tris[g][1], tris[g][2]);  // sides 0 and 2 trade places
+            std::swap(across[static_cast<size_t>(3 * g)], across[static_cast<size_t>(3 * g + 2)]);
             ++report.n_flipped_faces;
           }
           queue.push_back(g);
@@ -202,7 +219,10 @@ void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& 
       vol += OpenMesh::dot(p0, OpenMesh::cross(p1, p2));
     }
     if (vol < 0) {
-      for (int f : members) std::swap(tris[f][1], tris[f][2]);
+      for (int f : members) {
+        std::swap(tris[f][1], tris[f][2]);
+        std::swap(across[static_cast<size_t>(3 * f)], across[static_cast<size_t>(3 * f + 2)]);
+      }
     }
   }
   report.n_components = n_comp;
@@ -270,21 +290,24 @@ struct Lines {
   }
 };
 
-bool parse_long(const std::string& t, long long& v) {
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtoll(t.c_str(), &end, 10);
-  return end != t.c_str() && *end == 0 && errno == 0;
-}
-
-bool parse_real(const std::string& t, double& v) {
-  char* end = nullptr;
-  v = std::strtod(t.c_str(), &end);
-  return end != t.c_str() && *end == 0;
-}
-
 [[noreturn]] void bad_line(const std::string& name, int line_no, const std::string& what) {
   throw Error(name + " line " + std::to_string(line_no) + ": " + what);
+}
+
+bool parse_long(std::string_view t, long long& v) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+bool parse_real(std::string_view t, double& v) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (r.ec == std::errc::result_out_of_range) {  // tiny (denormal) or huge: strtod's reading
+    v = std::strtod(std::string(t).c_str(), nullptr);
+    return true;
+  }
+  return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size();
 }
 
 void check_coordinates(const std::vector<std::string>& tok, size_t first, const std::string& name,
@@ -300,56 +323,121 @@ void check_coordinates(const std::vector<std::string>& tok, size_t first, const 
   }
 }
 
-void check_off(const std::string& bytes, const std::string& name) {
-  Lines in(bytes);
-  std::vector<std::string> tok;
-  if (!in.next_content(tok)) throw Error(name + " is empty");
-  std::string kw = tok[0];
+// A text OFF file read and validated in one pass: the vertices' first three
+// coordinates and the faces (fan-triangulated), or an error naming the line.
+// Extra values on a line (colours, normals) are ignored.
+struct OffData {
+  std::vector<OpenMesh::Vec3d> points;
+  std::vector<Tri> tris;
+  int n_short = 0;
+};
+
+// Whitespace-separated tokens of one line at a time, comments removed,
+// without copying the bytes.
+struct FastLines {
+  const std::string& s;
+  size_t pos = 0;
+  int line_no = 0;
+  std::vector<std::string_view> tok;
+  explicit FastLines(const std::string& bytes) : s(bytes) {}
+  bool next_content() {
+    const char* base = s.data();
+    const size_t n = s.size();
+    while (pos < n) {
+      size_t end = s.find('\n', pos);
+      if (end == std::string::npos) end = n;
+      ++line_no;
+      tok.clear();
+      size_t i = pos;
+      pos = end + 1;
+      while (i < end) {
+        char c = base[i];
+        if (c == '#') break;
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f') {
+          ++i;
+          continue;
+        }
+        size_t j = i;
+        while (j < end && base[j] != ' ' && base[j] != '\t' && base[j] != '\r' && base[j] != '#' &&
+               base[j] != '\v' && base[j] != '\f')
+          ++j;
+        tok.emplace_back(base + i, j - i);
+        i = j;
+      }
+      if (!tok.empty()) return true;
+    }
+    return false;
+  }
+};
+
+// Text OFF: false if the file is binary OFF (left to OpenMesh), else fills
+// `out`; throws pfc::Error on anything malformed.
+bool parse_off(const std::string& bytes, const std::string& name, OffData& out) {
+  FastLines in(bytes);
+  if (!in.next_content()) throw Error(name + " is empty");
+  std::string kw(in.tok[0]);
   if (kw.size() < 3 || kw.compare(kw.size() - 3, 3, "OFF") != 0)
     bad_line(name, in.line_no, "no OFF header (found '" + kw.substr(0, 20) + "')");
   if (kw.find('4') != std::string::npos || kw.find('n') != std::string::npos)
     bad_line(name, in.line_no, "'" + kw.substr(0, 20) + "': 4D and nD OFF are not surfaces pfc reads");
-  if (tok.size() > 1 && tok[1] == "BINARY") return;  // binary OFF: left to OpenMesh
-  std::vector<std::string> counts(tok.begin() + 1, tok.end());
+  if (in.tok.size() > 1 && in.tok[1] == "BINARY") return false;
+  std::vector<std::string_view> counts(in.tok.begin() + 1, in.tok.end());
   if (counts.empty()) {
-    if (!in.next_content(counts)) throw Error(name + " is truncated: no vertex and face counts after the OFF header");
+    if (!in.next_content()) throw Error(name + " is truncated: no vertex and face counts after the OFF header");
+    counts = in.tok;
   }
   long long nv = -1, nf = -1;
   if (counts.size() < 2 || !parse_long(counts[0], nv) || !parse_long(counts[1], nf))
-    bad_line(name, in.line_no, "expected the vertex and face counts, found '" + counts[0] + "'");
+    bad_line(name, in.line_no, "expected the vertex and face counts, found '" + std::string(counts[0]) + "'");
   if (nv < 0 || nf < 0) bad_line(name, in.line_no, "negative vertex or face count");
   // Every vertex takes at least 6 bytes ("0 0 0\n"), every face 8 ("3 0 1 2\n").
   if (nv > static_cast<long long>(bytes.size()) / 6 || nf > static_cast<long long>(bytes.size()) / 8)
     bad_line(name, in.line_no, "the header announces " + std::to_string(nv) + " vertices and " +
                                    std::to_string(nf) + " faces, more than the file can hold (truncated?)");
-  const size_t first = 0;
+  out.points.resize(static_cast<size_t>(nv));
   for (long long i = 0; i < nv; ++i) {
-    if (!in.next_content(tok))
+    if (!in.next_content())
       throw Error(name + " is truncated: " + std::to_string(nv) + " vertices announced, " +
                   std::to_string(i) + " found");
-    check_coordinates(tok, first, name, in.line_no, i);
+    if (in.tok.size() < 3)
+      bad_line(name, in.line_no, "vertex " + std::to_string(i) + " has fewer than 3 coordinates (truncated?)");
+    for (int k = 0; k < 3; ++k) {
+      double x;
+      if (!parse_real(in.tok[k], x))
+        bad_line(name, in.line_no, "vertex " + std::to_string(i) + ": '" + std::string(in.tok[k]) + "' is not a number");
+      if (!std::isfinite(x))
+        bad_line(name, in.line_no, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+      out.points[static_cast<size_t>(i)][k] = x;
+    }
   }
+  out.tris.reserve(static_cast<size_t>(nf));
+  std::vector<int> ids;
   for (long long f = 0; f < nf; ++f) {
-    if (!in.next_content(tok))
+    if (!in.next_content())
       throw Error(name + " is truncated: " + std::to_string(nf) + " faces announced, " +
                   std::to_string(f) + " found");
     long long k = -1;
-    if (!parse_long(tok[0], k) || k < 0)
-      bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + tok[0] + "' is not a vertex count");
-    if (k < 3)  // OpenMesh's reader runs away on such faces (found by fuzzing)
+    if (!parse_long(in.tok[0], k) || k < 0)
+      bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + std::string(in.tok[0]) + "' is not a vertex count");
+    if (k < 3)
       bad_line(name, in.line_no, "face " + std::to_string(f) + " has " + std::to_string(k) + " vertices (at least 3)");
-    if (static_cast<long long>(tok.size()) < k + 1)
+    if (static_cast<long long>(in.tok.size()) < k + 1)
       bad_line(name, in.line_no, "face " + std::to_string(f) + " lists fewer than " + std::to_string(k) +
                                      " vertices (truncated?)");
+    ids.clear();
     for (long long j = 1; j <= k; ++j) {
       long long v = -1;
-      if (!parse_long(tok[j], v))
-        bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + tok[j] + "' is not a vertex id");
+      if (!parse_long(in.tok[static_cast<size_t>(j)], v))
+        bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + std::string(in.tok[static_cast<size_t>(j)]) +
+                                       "' is not a vertex id");
       if (v < 0 || v >= nv)
         bad_line(name, in.line_no, "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
                                        " but the file has " + std::to_string(nv) + " vertices");
+      ids.push_back(static_cast<int>(v));
     }
+    for (size_t j = 1; j + 1 < ids.size(); ++j) out.tris.push_back({ids[0], ids[j], ids[j + 1]});
   }
+  return true;
 }
 
 void check_obj(const std::string& bytes, const std::string& name) {
@@ -572,58 +660,40 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
                       std::to_string(i) + "; not a text mesh");
       }
   }
-  if (ext == "off") check_off(bytes, name);
+  OffData off;
+  const bool native_off = ext == "off" && parse_off(bytes, name, off);
   if (ext == "obj") check_obj(bytes, name);
   if (ext == "ply") check_ply(bytes, name);
   if (ext == "stl") check_stl(bytes, name, stl_binary);
   if (ext == "ply" && bytes.find("format binary") != std::string::npos &&
       bytes.find("format binary") < find_end_header(bytes))
     opt += OpenMesh::IO::Options::Binary;
-  // Text OFF is handed to OpenMesh in a normal form, which check_off has
-  // validated: no whole-line comments (OpenMesh reads them as counts and scans
-  // the file for nothing), the keyword alone on the first line and the counts
-  // on the next (OpenMesh misreads counts on the keyword line; a crash found
-  // by fuzzing).
-  std::string off_text;
-  const bool normalize_off = ext == "off" && bytes.find("BINARY") == std::string::npos;
-  if (normalize_off) {
-    std::istringstream lines(bytes);
-    bool keyword_done = false;
-    for (std::string line; std::getline(lines, line);) {
-      const size_t first = line.find_first_not_of(" \t\r");
-      if (first == std::string::npos || line[first] == '#') continue;
-      if (!keyword_done) {
-        keyword_done = true;
-        const size_t kw_end = line.find_first_of(" \t\r", first);
-        off_text += line.substr(first, kw_end == std::string::npos ? std::string::npos : kw_end - first);
-        off_text += '\n';
-        if (kw_end == std::string::npos) continue;
-        const size_t rest = line.find_first_not_of(" \t\r", kw_end);
-        if (rest == std::string::npos) continue;
-        line = line.substr(rest);
+  if (native_off) {
+    // Text OFF is read by pfc itself (parse_off validated it in the same pass).
+    raw.reserve(off.points.size(), 0, 0);
+    for (const auto& p : off.points) raw.add_vertex(p);
+    importer.soup_ = std::move(off.tris);
+    off = OffData{};
+  } else {
+    std::istringstream in(bytes);
+    bool ok;
+    {
+      // OpenMesh's readers report to its own logger; keep stderr to one line.
+      // The guard restores the streams even when a reader throws (else a later
+      // message would go to a destroyed buffer: a crash found by fuzzing).
+      std::ostringstream sink;
+      StreamSilencer quiet_err(std::cerr, sink), quiet_log(std::clog, sink);
+      try {
+        ok = OpenMesh::IO::IOManager().read(in, ext, importer, opt);
+      } catch (const std::bad_alloc&) {
+        throw Error("cannot read " + name + ": its counts need more memory than there is (malformed?)");
+      } catch (const std::exception& e) {
+        throw Error("cannot read " + name + " as " + ext + ": " + e.what());
       }
-      off_text += line;
-      off_text += '\n';
     }
+    if (!importer.error_.empty()) throw Error(name + ": " + importer.error_);
+    if (!ok) throw Error("cannot read " + name + " as " + ext + ": malformed or truncated mesh file");
   }
-  std::istringstream in(normalize_off ? off_text : bytes);
-  bool ok;
-  {
-    // OpenMesh's readers report to its own logger; keep stderr to one line.
-    // The guard restores the streams even when a reader throws (else a later
-    // message would go to a destroyed buffer: a crash found by fuzzing).
-    std::ostringstream sink;
-    StreamSilencer quiet_err(std::cerr, sink), quiet_log(std::clog, sink);
-    try {
-      ok = OpenMesh::IO::IOManager().read(in, ext, importer, opt);
-    } catch (const std::bad_alloc&) {
-      throw Error("cannot read " + name + ": its counts need more memory than there is (malformed?)");
-    } catch (const std::exception& e) {
-      throw Error("cannot read " + name + " as " + ext + ": " + e.what());
-    }
-  }
-  if (!importer.error_.empty()) throw Error(name + ": " + importer.error_);
-  if (!ok) throw Error("cannot read " + name + " as " + ext + ": malformed or truncated mesh file");
   const int nv = static_cast<int>(raw.n_vertices());
   if (nv == 0) throw Error(name + " has no vertices");
   for (auto vh : raw.vertices()) {

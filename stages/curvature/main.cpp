@@ -23,6 +23,13 @@ int main(int argc, char** argv) {
   stage.app().add_option("--min-points", params.min_points,
                          "INT >= 6: grow the neighbourhood by rings until it has this many points")
       ->capture_default_str()->check(CLI::Range(6, 100000));
+  stage.app().add_option("--max-ball-points", params.max_ball_points,
+                         "INT >= 0: a mesh so dense that a ball holds more vertices is fitted through\n"
+                         "cluster centroids (keeps the pass linear); 0 = never")
+      ->capture_default_str()->check(CLI::Range(0, 100000000));
+  stage.app().add_option("--threads", params.threads,
+                         "INT >= 0: worker threads, 0 = all cores (does not change the output)")
+      ->capture_default_str()->check(CLI::Range(0, 1024));
   stage.app().add_flag("--ascii", ascii, "write ASCII PLY instead of binary");
   return stage.run([&] {
     params.method = pfc::parse_curvature_method(method);
@@ -32,7 +39,7 @@ int main(int argc, char** argv) {
                 std::to_string(file.report.n_dropped_faces) + " degenerate or duplicate faces");
     pfc::CurvatureResult res = pfc::compute_curvature(file.mesh, params);
     stage.debug("radius " + std::to_string(res.radius_mesh_units) + " mesh units, area " +
-                std::to_string(res.area));
+                std::to_string(res.area) + (res.clustered ? ", fitted through cluster centroids" : ""));
     pfc::write_mesh_ply(output, file.mesh, {{"gauss_curv", res.gauss}, {"mean_curv", res.mean}},
                         "gauss_curv", ascii);
   });

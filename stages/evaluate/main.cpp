@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   stage.app().add_option("--threshold", params.threshold,
                          "REAL > 0: 'close' = geodesic distance < threshold * d_g")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  stage.app().add_option("--threads", params.threads,
+                         "INT >= 0: threads for the distance fields, 0 = all cores (same result)")
+      ->capture_default_str()->check(CLI::Range(0, 1024));
   stage.app().add_option("--diameter", diameter,
                          "REAL > 0, mesh units: use this d_g instead of estimating it")
       ->check(CLI::PositiveNumber);
