@@ -1,0 +1,104 @@
+// pfc-remesh: a resolution series of a mesh that keeps the vertex-id ground
+// truth: Loop subdivision (finer), quadric decimation with a vertex map
+// (coarser), and transfer of a decimated connectivity to another pose.
+#include "remesh.h"
+
+#include "atomic_file.h"
+#include "degrade.h"
+#include "evaluation.h"
+#include "mesh_io.h"
+#include "stage.h"
+
+namespace {
+
+void add_io(CLI::App* app, std::string& input, std::string& output, const std::string& what) {
+  app->add_option("input", input, what + "; '-' = stdin")->capture_default_str()->type_name("FILE");
+  app->add_option("-o,--output", output,
+                  "mesh, format by extension (.off .obj .ply .stl); '-' = OFF on stdout (written atomically)")
+      ->capture_default_str()->type_name("FILE");
+}
+
+std::string counts(const pfc::Mesh& m) {
+  return std::to_string(m.n_vertices()) + " vertices, " + std::to_string(m.n_faces()) +
+         " faces, Euler characteristic " + std::to_string(pfc::euler_characteristic(m));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  pfc::Stage stage(
+      "remesh",
+      "A resolution series of a mesh that keeps vertex ids comparable across poses.\n"
+      "  loop:      Loop subdivision, --levels times (x4 faces each). Input vertices keep their\n"
+      "             ids (moved by the even rule), edge vertices follow, numbered from the face\n"
+      "             list alone: poses with one face list stay in identity correspondence.\n"
+      "             Boundaries are creases (cubic B-spline curves).\n"
+      "  decimate:  quadric-error halfedge collapses down to --vertices vertices; survivors keep\n"
+      "             their positions; --map writes line i = 0-based input id of output vertex i\n"
+      "             (the format of pfc-degrade --map and pfc-evaluate --truth).\n"
+      "  transfer:  the faces of --like (a decimated pose 0) with the positions of the input\n"
+      "             pose at the --map ids: pose k at the decimated resolution, identity\n"
+      "             correspondence with the decimated pose 0.",
+      argc, argv);
+  CLI::App& app = stage.app();
+  app.require_subcommand(1);
+  app.fallthrough();  // -q / -v after the subcommand too
+
+  // loop
+  std::string l_input = "-", l_output = "-";
+  pfc::LoopParams loop_params;
+  CLI::App* loop = app.add_subcommand("loop", "Loop subdivision");
+  add_io(loop, l_input, l_output, "mesh (OFF, OBJ, PLY, STL)");
+  loop->add_option("-l,--levels", loop_params.levels, "INT in 0..8: subdivision levels (V' = V + E each)")
+      ->capture_default_str()->check(CLI::Range(0, 8));
+  loop->add_option("--max-vertices", loop_params.max_vertices,
+                   "INT >= 1: refuse (exit 1) a result with more vertices")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+
+  // decimate
+  std::string d_input = "-", d_output = "-", d_map;
+  pfc::DecimateParams dec_params;
+  CLI::App* dec = app.add_subcommand("decimate", "quadric decimation to a vertex count, with the vertex map");
+  add_io(dec, d_input, d_output, "mesh (OFF, OBJ, PLY, STL)");
+  dec->add_option("-n,--vertices", dec_params.target_vertices, "INT >= 4: vertices wanted")
+      ->required()->check(CLI::Range(4, 2147483647));
+  dec->add_option("--map", d_map, "FILE: vertex map output ('-' = stdout if -o is a file)")->type_name("FILE");
+  dec->callback([&] {
+    if (d_map == "-" && d_output == "-")
+      throw CLI::ValidationError("--map", "mesh and map cannot both go to stdout");
+  });
+
+  // transfer
+  std::string t_input = "-", t_output = "-", t_like, t_map;
+  CLI::App* tr = app.add_subcommand("transfer", "the decimated connectivity of --like on another pose");
+  add_io(tr, t_input, t_output, "pose with the vertex ids of the mesh --like was decimated from");
+  tr->add_option("--like", t_like, "FILE: decimated mesh (pfc-remesh decimate -o)")->required()->type_name("FILE");
+  tr->add_option("--map", t_map, "FILE: its vertex map (pfc-remesh decimate --map)")->required()->type_name("FILE");
+
+  return stage.run([&] {
+    if (loop->parsed()) {
+      const pfc::Mesh mesh = pfc::read_mesh(l_input);
+      const pfc::Mesh out = pfc::loop_subdivide(mesh, loop_params);
+      stage.log("loop x" + std::to_string(loop_params.levels) + ": " + counts(mesh) + " -> " + counts(out));
+      pfc::write_mesh(l_output, out);
+    } else if (dec->parsed()) {
+      const pfc::Mesh mesh = pfc::read_mesh(d_input);
+      const pfc::Decimated out = pfc::decimate(mesh, dec_params);
+      stage.log("decimate: " + counts(mesh) + " -> " + counts(out.mesh));
+      pfc::write_mesh(d_output, out.mesh);
+      if (!d_map.empty()) pfc::write_file_atomic(d_map, pfc::format_vertex_map(out.vertex_map));
+    } else {
+      const pfc::Mesh like = pfc::read_mesh(t_like);
+      const pfc::Mesh pose = pfc::read_mesh(t_input);
+      const std::vector<int> map = pfc::read_vertex_map(t_map, static_cast<int>(like.n_vertices()),
+                                                        static_cast<int>(pose.n_vertices()));
+      for (size_t i = 0; i < map.size(); ++i)
+        if (map[i] < 0)
+          throw pfc::Error("'" + t_map + "' entry " + std::to_string(i) + " is -1: vertex " + std::to_string(i) +
+                           " of '" + t_like + "' has no original to take the position from");
+      const pfc::Mesh out = pfc::transfer_connectivity(like, map, pose);
+      stage.log("transfer: " + counts(out));
+      pfc::write_mesh(t_output, out);
+    }
+  });
+}
