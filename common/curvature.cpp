@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <thread>
 
@@ -75,6 +76,7 @@ struct FitGraph {
   std::vector<Eigen::Vector3d> pos;   // node positions
   std::vector<int> offset, adj;       // CSR adjacency between nodes
   std::vector<int> node_of_vertex;    // vertex -> node
+  std::vector<double> weight;         // clustered: members per node (least-squares weight)
   bool clustered = false;
 };
 
@@ -122,6 +124,7 @@ FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points) {
       ++count[static_cast<size_t>(node)];
     }
     for (size_t k = 0; k < g.pos.size(); ++k) g.pos[k] /= count[k];
+    g.weight.assign(count.begin(), count.end());  // a centroid stands for its members
     for (auto eh : mesh.edges()) {
       auto heh = mesh.halfedge_handle(eh, 0);
       int a = g.node_of_vertex[static_cast<size_t>(mesh.from_vertex_handle(heh).idx())];
@@ -201,17 +204,24 @@ struct FitValues {
 // The fit at point c with outward direction `up` (sum of face normals) over
 // the points `pts`.
 FitValues fit_quadric(const Eigen::Vector3d& c, const Eigen::Vector3d& up, const std::vector<Eigen::Vector3d>& pts,
-                      int jet_degree, bool isotropic_quartic) {
+                      const std::vector<double>& wts, int jet_degree, bool isotropic_quartic) {
   FitValues out;
   const int n = static_cast<int>(pts.size());
   if (n < 3) return out;
+  // Points weigh `wts` (empty: all 1).
+  const bool weighted = !wts.empty();
+  auto w_of = [&](size_t i) { return weighted ? wts[i] : 1.0; };
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : pts) centroid += p;
-  centroid /= n;
+  double w_sum = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    centroid += w_of(i) * pts[i];
+    w_sum += w_of(i);
+  }
+  centroid /= w_sum;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) {
-    Eigen::Vector3d d = p - centroid;
-    cov += d * d.transpose();
+  for (size_t i = 0; i < pts.size(); ++i) {
+    Eigen::Vector3d d = pts[i] - centroid;
+    cov += w_of(i) * (d * d.transpose());
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
@@ -246,7 +256,7 @@ FitValues fit_quadric(const Eigen::Vector3d& c, const Eigen::Vector3d& up, const
       for (int j = 0; j <= total; ++j) row[col++] = xp[total - j] * yp[j];
     if (quartic) row[col++] = (x * x + y * y) * (x * x + y * y);
     for (int r = 0; r < n_coef; ++r) {
-      const double rv = row[r];
+      const double rv = row[r] * w_of(static_cast<size_t>(i));
       for (int q = r; q < n_coef; ++q) AtA(r, q) += rv * row[q];
       Atb(r) += rv * z;
     }
@@ -299,6 +309,7 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
   auto work = [&](int t) {
     std::vector<int> stamp(graph.pos.size(), -1), nodes, outside, ring;
     std::vector<Eigen::Vector3d> pts;
+    std::vector<double> wts;
     for (size_t i = static_cast<size_t>(t); i < nv; i += static_cast<size_t>(n_threads)) {
       Mesh::VertexHandle v(static_cast<int>(i));
       if (mesh.is_isolated(v)) continue;
@@ -306,9 +317,16 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
       gather_neighbourhood(graph, graph.node_of_vertex[i], c, out.radius_mesh_units, params.min_points, stamp,
                            static_cast<int>(i), nodes, outside, ring);
       pts.clear();
-      if (graph.clustered) pts.push_back(c);
-      for (int k : nodes) pts.push_back(graph.pos[static_cast<size_t>(k)]);
-      FitValues fv = fit_quadric(c, up[i], pts, params.degree, params.isotropic_quartic);
+      wts.clear();
+      if (graph.clustered) {
+        pts.push_back(c);
+        wts.push_back(1.0);
+      }
+      for (int k : nodes) {
+        pts.push_back(graph.pos[static_cast<size_t>(k)]);
+        if (graph.clustered) wts.push_back(graph.weight[static_cast<size_t>(k)]);
+      }
+      FitValues fv = fit_quadric(c, up[i], pts, wts, params.degree, params.isotropic_quartic);
       out.gauss[i] = fv.gauss;
       out.mean[i] = fv.mean;
     }

@@ -131,6 +131,7 @@ struct GeodesicSolver::Impl {
   std::vector<int> comp_first;     // #components+1 offsets into comp_vertices
   std::vector<int> comp_vertices;  // vertex ids grouped by connected component
   std::vector<int> comp;           // #V component ids (0-based)
+  std::vector<int> order, rank;    // solver id -> mesh id, and back (see build)
 
   // Runs the propagation from `seeds` (distance 0) up to distance `limit`,
   // lowering `dist` (#V values) to the new distances where smaller.
@@ -273,16 +274,6 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
       }
     }
   }
-  // Grouped by owner, keeping the order within each owner (a counting sort).
-  first.assign(n + 1, 0);
-  for (const auto& ue : all) ++first[ue.first + 1];
-  for (int i = 0; i < n; ++i) first[i + 1] += first[i];
-  entries.assign(all.size(), Entry{});
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (const auto& [u, e] : all) entries[fill[u]++] = e;
-  }
-
   // Connected components of the edge graph (an isolated vertex is its own).
   comp.assign(n, -1);
   comp_first.assign(1, 0);
@@ -305,6 +296,27 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
     }
     comp_first.push_back(static_cast<int>(comp_vertices.size()));
   }
+
+  // The solver numbers vertices in that breadth-first order (`order`: solver
+  // id -> mesh id, `rank`: the inverse), so that a propagation front touches
+  // nearby memory whatever the file's numbering.
+  order = comp_vertices;
+  rank.assign(n, 0);
+  for (int k = 0; k < n; ++k) rank[order[k]] = k;
+  for (auto& ue : all) {
+    ue.first = rank[ue.first];
+    ue.second.v = rank[ue.second.v];
+    if (ue.second.o >= 0) ue.second.o = rank[ue.second.o];
+  }
+  // Grouped by owner, keeping the order within each owner (a counting sort).
+  first.assign(n + 1, 0);
+  for (const auto& ue : all) ++first[ue.first + 1];
+  for (int i = 0; i < n; ++i) first[i + 1] += first[i];
+  entries.assign(all.size(), Entry{});
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (const auto& [u, e] : all) entries[fill[u]++] = e;
+  }
 }
 
 void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit,
@@ -323,7 +335,8 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     std::memcpy(&bits, &f, sizeof bits);
     return bits;
   };
-  for (int seed : seeds) {
+  for (int seed_mesh : seeds) {
+    const int seed = rank[seed_mesh];
     if (slot[seed].value != 0) {
       slot[seed].value = 0;
       s.touched.push_back(seed);
@@ -344,7 +357,8 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     if (slot[u].done) continue;  // an older, larger entry of a vertex already final
     const double du = slot[u].value;
     slot[u].done = true;
-    if (du < dist[u]) dist[u] = du;
+    double& du_out = dist[order[u]];
+    if (du < du_out) du_out = du;
     for (int k = first[u]; k < first[u + 1]; ++k) {
       const Entry& e = entries[k];
       Slot& sv = slot[e.v];

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -251,6 +252,138 @@ Mesh loop_subdivide(const Mesh& mesh, const LoopParams& params) {
   for (int l = 0; l < params.levels; ++l) s = loop_level(s);
   const Edges edges = number_edges(static_cast<int>(s.pts.size()), s.tris, "loop");
   return mesh_of_edges(s, edges, "loop");
+}
+
+std::vector<int> loop_subdivide_map(const Mesh& mesh, const std::vector<int>& map, int levels) {
+  if (levels < 0) throw Error("loop: levels must be >= 0, not " + std::to_string(levels));
+  if (map.size() != mesh.n_vertices())
+    throw Error("loop: the vertex map has " + std::to_string(map.size()) + " entries for " +
+                std::to_string(mesh.n_vertices()) + " vertices");
+  std::vector<int> m = map;
+  std::vector<Tri> tris = soup_of(mesh, "loop").tris;
+  int nv = static_cast<int>(mesh.n_vertices());
+  for (int l = 0; l < levels; ++l) {
+    for (int x : m)
+      if (x < -1 || x >= nv) throw Error("loop: vertex map entry " + std::to_string(x) + " out of range");
+    const Edges edges = number_edges(nv, tris, "loop");
+    const int ne = static_cast<int>(edges.end.size());
+    // Edge by its endpoints: bucketed by the smaller one (counting sort).
+    std::vector<int> start(static_cast<size_t>(nv) + 1, 0);
+    for (const auto& e : edges.end) ++start[static_cast<size_t>(std::min(e[0], e[1])) + 1];
+    for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<int> fill(start.begin(), start.end() - 1), other(static_cast<size_t>(ne)), id(static_cast<size_t>(ne));
+    for (int e = 0; e < ne; ++e) {
+      const int lo = std::min(edges.end[e][0], edges.end[e][1]), hi = std::max(edges.end[e][0], edges.end[e][1]);
+      other[static_cast<size_t>(fill[lo])] = hi;
+      id[static_cast<size_t>(fill[lo]++)] = e;
+    }
+    auto find_edge = [&](int a, int b) {
+      const int lo = std::min(a, b), hi = std::max(a, b);
+      for (int k = start[lo]; k < start[lo + 1]; ++k)
+        if (other[static_cast<size_t>(k)] == hi) return id[static_cast<size_t>(k)];
+      return -1;
+    };
+    std::vector<int> next(static_cast<size_t>(nv + ne), -1);
+    for (int v = 0; v < nv; ++v) next[static_cast<size_t>(v)] = m[static_cast<size_t>(v)];
+    for (int e = 0; e < ne; ++e) {
+      const int a = m[static_cast<size_t>(edges.end[e][0])], b = m[static_cast<size_t>(edges.end[e][1])];
+      const int f = a >= 0 && b >= 0 && a != b ? find_edge(a, b) : -1;
+      next[static_cast<size_t>(nv + e)] = f >= 0 ? nv + f : -1;
+    }
+    std::vector<Tri> finer(tris.size() * 4);
+    for (size_t f = 0; f < tris.size(); ++f) {
+      const Tri& t = tris[f];
+      const int m01 = nv + edges.face_edge[3 * f], m12 = nv + edges.face_edge[3 * f + 1],
+                m20 = nv + edges.face_edge[3 * f + 2];
+      finer[4 * f] = {t[0], m01, m20};
+      finer[4 * f + 1] = {t[1], m12, m01};
+      finer[4 * f + 2] = {t[2], m20, m12};
+      finer[4 * f + 3] = {m01, m12, m20};
+    }
+    tris.swap(finer);
+    m.swap(next);
+    nv += ne;
+  }
+  return m;
+}
+
+std::vector<int> restrict_map_nearest(const Mesh& mesh, const std::vector<int>& map,
+                                      const std::vector<int>& kept) {
+  if (map.size() != mesh.n_vertices())
+    throw Error("the vertex map has " + std::to_string(map.size()) + " entries for " +
+                std::to_string(mesh.n_vertices()) + " vertices");
+  const int nv = static_cast<int>(mesh.n_vertices());
+  std::vector<int> new_id(static_cast<size_t>(nv), -1);
+  for (size_t i = 0; i < kept.size(); ++i) {
+    if (kept[i] < 0 || kept[i] >= nv) throw Error("kept vertex " + std::to_string(kept[i]) + " out of range");
+    new_id[static_cast<size_t>(kept[i])] = static_cast<int>(i);
+  }
+  // A uniform grid over the kept vertices for the nearest-vertex queries.
+  const size_t nk = kept.size();
+  Point lo = mesh.point(Mesh::VertexHandle(kept.empty() ? 0 : kept[0])), hi = lo;
+  for (int k : kept) {
+    lo.minimize(mesh.point(Mesh::VertexHandle(k)));
+    hi.maximize(mesh.point(Mesh::VertexHandle(k)));
+  }
+  const double cell = std::max(1e-300, std::cbrt(std::max(1e-300, (hi[0] - lo[0] + 1e-12) * (hi[1] - lo[1] + 1e-12) *
+                                                                      (hi[2] - lo[2] + 1e-12) / std::max<size_t>(1, nk))));
+  const int gx = static_cast<int>((hi[0] - lo[0]) / cell) + 1, gy = static_cast<int>((hi[1] - lo[1]) / cell) + 1,
+            gz = static_cast<int>((hi[2] - lo[2]) / cell) + 1;
+  auto cell_of = [&](const Point& p, int& x, int& y, int& z) {
+    x = std::clamp(static_cast<int>((p[0] - lo[0]) / cell), 0, gx - 1);
+    y = std::clamp(static_cast<int>((p[1] - lo[1]) / cell), 0, gy - 1);
+    z = std::clamp(static_cast<int>((p[2] - lo[2]) / cell), 0, gz - 1);
+  };
+  const size_t n_cells = static_cast<size_t>(gx) * gy * gz;
+  std::vector<int> start(n_cells + 1, 0), items(nk);
+  std::vector<size_t> cell_id(nk);
+  for (size_t i = 0; i < nk; ++i) {
+    int x, y, z;
+    cell_of(mesh.point(Mesh::VertexHandle(kept[i])), x, y, z);
+    cell_id[i] = (static_cast<size_t>(z) * gy + y) * gx + x;
+    ++start[cell_id[i] + 1];
+  }
+  for (size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < nk; ++i) items[static_cast<size_t>(fill[cell_id[i]]++)] = static_cast<int>(i);
+  }
+  auto nearest = [&](const Point& p) {
+    int x, y, z;
+    cell_of(p, x, y, z);
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (int r = 0; r <= std::max({gx, gy, gz}); ++r) {
+      // Shell r of cells around (x, y, z); stop once no closer point can lie further out.
+      for (int dz = -r; dz <= r; ++dz)
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dx = -r; dx <= r; ++dx) {
+            if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != r) continue;
+            const int cx = x + dx, cy = y + dy, cz = z + dz;
+            if (cx < 0 || cy < 0 || cz < 0 || cx >= gx || cy >= gy || cz >= gz) continue;
+            const size_t c = (static_cast<size_t>(cz) * gy + cy) * gx + cx;
+            for (int k = start[c]; k < start[c + 1]; ++k) {
+              const int i = items[static_cast<size_t>(k)];
+              const double d2 = (mesh.point(Mesh::VertexHandle(kept[static_cast<size_t>(i)])) - p).sqrnorm();
+              if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
+                best_d2 = d2;
+                best = i;
+              }
+            }
+          }
+      if (best >= 0 && best_d2 <= (r * cell) * (r * cell)) break;
+    }
+    return best;
+  };
+  std::vector<int> out(nk, -1);
+  for (size_t i = 0; i < nk; ++i) {
+    const int target = map[static_cast<size_t>(kept[i])];
+    if (target < 0) continue;
+    if (target >= nv) throw Error("vertex map entry " + std::to_string(target) + " out of range");
+    out[i] = new_id[static_cast<size_t>(target)] >= 0 ? new_id[static_cast<size_t>(target)]
+                                                      : nearest(mesh.point(Mesh::VertexHandle(target)));
+  }
+  return out;
 }
 
 Decimated decimate(const Mesh& mesh, const DecimateParams& params) {

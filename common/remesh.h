@@ -31,6 +31,19 @@ struct LoopParams {
 // params.max_vertices, or an edge with more than two faces.
 Mesh loop_subdivide(const Mesh& mesh, const LoopParams& params);
 
+// A map between vertices of `mesh` (e.g. its left/right symmetry; line i =
+// image of vertex i or -1) carried through `levels` Loop levels: original
+// vertices keep their image, the vertex of edge (a, b) maps to the vertex of
+// edge (map a, map b), or -1 where that is not an edge. Same numbering as
+// loop_subdivide. Throws pfc::Error on a map of the wrong size or range.
+std::vector<int> loop_subdivide_map(const Mesh& mesh, const std::vector<int>& map, int levels);
+
+// The same map restricted to the vertices `kept` (ids of `mesh`, e.g. a
+// decimation's vertex map): entry i is the new id of the image of kept[i],
+// or, when that image was not kept, of the kept vertex nearest to it (ties:
+// the lower new id); -1 stays -1.
+std::vector<int> restrict_map_nearest(const Mesh& mesh, const std::vector<int>& map, const std::vector<int>& kept);
+
 // Vertex count after `levels` Loop levels (V + E, repeated), without subdividing.
 std::int64_t loop_vertex_count(const Mesh& mesh, int levels);
 

@@ -354,6 +354,79 @@ TEST_CASE("remesh: decimation reaches the target, keeps positions, Euler charact
   CHECK_THROWS_AS(pfc::decimate(ico, p), pfc::Error);
 }
 
+namespace {
+// The mirror x -> -x of a mesh symmetric under it, by brute force: vertex i -> j.
+std::vector<int> mirror_map(const Mesh& m) {
+  std::vector<int> out(m.n_vertices(), -1);
+  for (auto a : m.vertices()) {
+    Mesh::Point q = m.point(a);
+    q[0] = -q[0];
+    double best = 1e300;
+    for (auto b : m.vertices()) {
+      const double d = (m.point(b) - q).sqrnorm();
+      if (d < best) {
+        best = d;
+        out[static_cast<size_t>(a.idx())] = b.idx();
+      }
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("remesh: a symmetry map carried through Loop maps every vertex to its mirror image", "[remesh]") {
+  const Mesh ico = pfc::make_icosphere(1.0, 2);
+  const std::vector<int> sym = mirror_map(ico);
+  for (size_t i = 0; i < sym.size(); ++i) {
+    const auto p = ico.point(Mesh::VertexHandle(static_cast<int>(i)));
+    const auto q = ico.point(Mesh::VertexHandle(sym[i]));
+    REQUIRE(std::abs(p[0] + q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) < 1e-9);  // really symmetric
+  }
+  pfc::LoopParams lp;
+  lp.levels = 2;
+  const Mesh fine = pfc::loop_subdivide(ico, lp);
+  const std::vector<int> fine_sym = pfc::loop_subdivide_map(ico, sym, 2);
+  REQUIRE(fine_sym.size() == fine.n_vertices());
+  for (size_t i = 0; i < fine_sym.size(); ++i) {
+    INFO("vertex " << i);
+    REQUIRE(fine_sym[i] >= 0);
+    const auto p = fine.point(Mesh::VertexHandle(static_cast<int>(i)));
+    const auto q = fine.point(Mesh::VertexHandle(fine_sym[i]));
+    REQUIRE(std::abs(p[0] + q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) < 1e-9);
+  }
+  // The identity stays the identity; -1 stays -1 and spreads to the edges it touches.
+  std::vector<int> id(ico.n_vertices());
+  for (size_t i = 0; i < id.size(); ++i) id[i] = static_cast<int>(i);
+  const std::vector<int> fine_id = pfc::loop_subdivide_map(ico, id, 1);
+  for (size_t i = 0; i < fine_id.size(); ++i) REQUIRE(fine_id[i] == static_cast<int>(i));
+  id[0] = -1;
+  const std::vector<int> holed = pfc::loop_subdivide_map(ico, id, 1);
+  CHECK(std::count(holed.begin(), holed.end(), -1) == 1 + static_cast<long>(ico.valence(Mesh::VertexHandle(0))));
+  CHECK_THROWS_AS(pfc::loop_subdivide_map(ico, std::vector<int>(3, 0), 1), pfc::Error);
+}
+
+TEST_CASE("remesh: a symmetry map restricted to decimated vertices takes the kept image or the nearest", "[remesh]") {
+  const Mesh ico = pfc::make_icosphere(1.0, 3);
+  const std::vector<int> sym = mirror_map(ico);
+  pfc::DecimateParams dp;
+  dp.target_vertices = 150;
+  const pfc::Decimated d = pfc::decimate(ico, dp);
+  const std::vector<int> out = pfc::restrict_map_nearest(ico, sym, d.vertex_map);
+  REQUIRE(out.size() == d.vertex_map.size());
+  int n_exact = 0;
+  for (size_t i = 0; i < out.size(); ++i) {
+    const auto target = ico.point(Mesh::VertexHandle(sym[static_cast<size_t>(d.vertex_map[i])]));
+    double best = 1e300;
+    for (size_t k = 0; k < d.vertex_map.size(); ++k)
+      best = std::min(best, (ico.point(Mesh::VertexHandle(d.vertex_map[k])) - target).sqrnorm());
+    REQUIRE(out[i] >= 0);
+    REQUIRE((ico.point(Mesh::VertexHandle(d.vertex_map[static_cast<size_t>(out[i])])) - target).sqrnorm() == best);
+    if (d.vertex_map[static_cast<size_t>(out[i])] == sym[static_cast<size_t>(d.vertex_map[i])]) ++n_exact;
+  }
+  INFO(n_exact << " of " << out.size() << " images kept exactly");
+  CHECK(n_exact > 0);
+}
+
 TEST_CASE("remesh: transfer puts the decimated connectivity on another pose", "[remesh]") {
   const Mesh a = pfc::make_creature(0, 4), b = pfc::make_creature(2, 4);
   pfc::DecimateParams p;

@@ -51,6 +51,12 @@ int main(int argc, char** argv) {
   add_io(loop, l_input, l_output, "mesh (OFF, OBJ, PLY, STL)");
   loop->add_option("-l,--levels", loop_params.levels, "INT in 0..8: subdivision levels (V' = V + E each)")
       ->capture_default_str()->check(CLI::Range(0, 8));
+  std::string l_sym, l_sym_out;
+  loop->add_option("--sym", l_sym, "FILE: a vertex map of the input to itself (e.g. TOSCA's cat.sym.txt)")
+      ->type_name("FILE");
+  loop->add_option("--sym-out", l_sym_out,
+                   "FILE: that map carried to the output (edge (a, b) -> edge (sym a, sym b); -1 if none)")
+      ->type_name("FILE");
   loop->add_option("--max-vertices", loop_params.max_vertices,
                    "INT >= 1: refuse (exit 1) a result with more vertices")
       ->capture_default_str()->check(CLI::PositiveNumber);
@@ -63,6 +69,12 @@ int main(int argc, char** argv) {
   dec->add_option("-n,--vertices", dec_params.target_vertices, "INT >= 4: vertices wanted")
       ->required()->check(CLI::Range(4, 2147483647));
   dec->add_option("--map", d_map, "FILE: vertex map output ('-' = stdout if -o is a file)")->type_name("FILE");
+  std::string d_sym, d_sym_out;
+  dec->add_option("--sym", d_sym, "FILE: a vertex map of the input to itself (e.g. TOSCA's cat.sym.txt)")
+      ->type_name("FILE");
+  dec->add_option("--sym-out", d_sym_out,
+                  "FILE: that map on the output (the image's output vertex, or the one nearest to it)")
+      ->type_name("FILE");
   dec->callback([&] {
     if (d_map == "-" && d_output == "-")
       throw CLI::ValidationError("--map", "mesh and map cannot both go to stdout");
@@ -78,15 +90,28 @@ int main(int argc, char** argv) {
   return stage.run([&] {
     if (loop->parsed()) {
       const pfc::Mesh mesh = pfc::read_mesh(l_input);
+      if (l_sym.empty() != l_sym_out.empty()) throw pfc::Error("give --sym and --sym-out together");
+      std::vector<int> sym;
+      if (!l_sym.empty()) {
+        const int n = static_cast<int>(mesh.n_vertices());
+        sym = pfc::loop_subdivide_map(mesh, pfc::read_vertex_map(l_sym, n, n), loop_params.levels);
+      }
       const pfc::Mesh out = pfc::loop_subdivide(mesh, loop_params);
+      if (!sym.empty()) pfc::write_file_atomic(l_sym_out, pfc::format_vertex_map(sym));
       stage.log("loop x" + std::to_string(loop_params.levels) + ": " + counts(mesh) + " -> " + counts(out));
       pfc::write_mesh(l_output, out);
     } else if (dec->parsed()) {
       const pfc::Mesh mesh = pfc::read_mesh(d_input);
+      if (d_sym.empty() != d_sym_out.empty()) throw pfc::Error("give --sym and --sym-out together");
       const pfc::Decimated out = pfc::decimate(mesh, dec_params);
       stage.log("decimate: " + counts(mesh) + " -> " + counts(out.mesh));
       pfc::write_mesh(d_output, out.mesh);
       if (!d_map.empty()) pfc::write_file_atomic(d_map, pfc::format_vertex_map(out.vertex_map));
+      if (!d_sym.empty()) {
+        const int n = static_cast<int>(mesh.n_vertices());
+        pfc::write_file_atomic(d_sym_out, pfc::format_vertex_map(pfc::restrict_map_nearest(
+                                              mesh, pfc::read_vertex_map(d_sym, n, n), out.vertex_map)));
+      }
     } else {
       const pfc::Mesh like = pfc::read_mesh(t_like);
       const pfc::Mesh pose = pfc::read_mesh(t_input);
