@@ -787,6 +787,30 @@ void write_mesh(const std::string& path, const Mesh& mesh) {
   if (path == "-" || ext.empty()) ext = "off";
   if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
     throw Error("cannot write '" + path + "': unknown mesh format '." + ext + "' (use .off .obj .ply .stl)");
+  if (ext == "off") {  // written here: OpenMesh's stream writer is slow on millions of vertices
+    std::string text = "OFF\n" + std::to_string(mesh.n_vertices()) + " " + std::to_string(mesh.n_faces()) + " 0\n";
+    text.reserve(text.size() + mesh.n_vertices() * 40 + mesh.n_faces() * 24);
+    char buf[32];
+    for (auto vh : mesh.vertices()) {
+      const auto& p = mesh.point(vh);
+      for (int k = 0; k < 3; ++k) {
+        auto r = std::to_chars(buf, buf + sizeof buf, p[k]);  // shortest text that reads back exactly
+        text.append(buf, r.ptr);
+        text += k < 2 ? ' ' : '\n';
+      }
+    }
+    for (auto fh : mesh.faces()) {
+      text += std::to_string(mesh.valence(fh));
+      for (auto vh : mesh.fv_range(fh)) {
+        text += ' ';
+        auto r = std::to_chars(buf, buf + sizeof buf, vh.idx());
+        text.append(buf, r.ptr);
+      }
+      text += '\n';
+    }
+    write_file_atomic(path, text);
+    return;
+  }
   OpenMesh::IO::Options opt;
   if (ext == "ply" || ext == "stl") opt += OpenMesh::IO::Options::Binary;
   std::ostringstream os;
