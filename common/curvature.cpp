@@ -92,8 +92,9 @@ FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points) {
   edges.reserve(mesh.n_edges());
   if (max_ball_points > 0 && expected > max_ball_points) {
     g.clustered = true;
-    // Cell side so that a ball holds about max_ball_points / 2 cells' worth of surface.
-    const double cell = radius * std::sqrt(M_PI / (0.5 * max_ball_points));
+    // Cell side so that a ball of radius sqrt(2) r (see compute_curvature)
+    // holds about max_ball_points / 2 cells' worth of surface.
+    const double cell = std::sqrt(2.0) * radius * std::sqrt(M_PI / (0.5 * max_ball_points));
     auto cell_of = [&](const Eigen::Vector3d& p) {
       return std::array<long long, 3>{static_cast<long long>(std::floor(p[0] / cell)),
                                       static_cast<long long>(std::floor(p[1] / cell)),
@@ -292,6 +293,9 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
   out.gauss.assign(nv, 0.0);
   out.mean.assign(nv, 0.0);
   const FitGraph graph = build_fit_graph(mesh, out.radius_mesh_units, params.max_ball_points);
+  // Clustered: a tapered ball of radius sqrt(2) r, as wide (mean squared
+  // distance) as the uniform ball of radius r.
+  const double gather_radius = graph.clustered ? std::sqrt(2.0) * out.radius_mesh_units : out.radius_mesh_units;
   out.clustered = graph.clustered;
   std::vector<Eigen::Vector3d> up(nv, Eigen::Vector3d::Zero());  // area-weighted face normal sums
   for (auto fh : mesh.faces()) {
@@ -314,7 +318,7 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
       Mesh::VertexHandle v(static_cast<int>(i));
       if (mesh.is_isolated(v)) continue;
       const Eigen::Vector3d c = to_eigen(mesh.point(v));
-      gather_neighbourhood(graph, graph.node_of_vertex[i], c, out.radius_mesh_units, params.min_points, stamp,
+      gather_neighbourhood(graph, graph.node_of_vertex[i], c, gather_radius, params.min_points, stamp,
                            static_cast<int>(i), nodes, outside, ring);
       pts.clear();
       wts.clear();
@@ -322,9 +326,18 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
         pts.push_back(c);
         wts.push_back(1.0);
       }
+      const double r2 = gather_radius * gather_radius;
       for (int k : nodes) {
-        pts.push_back(graph.pos[static_cast<size_t>(k)]);
-        if (graph.clustered) wts.push_back(graph.weight[static_cast<size_t>(k)]);
+        const Eigen::Vector3d& q = graph.pos[static_cast<size_t>(k)];
+        pts.push_back(q);
+        if (graph.clustered) {
+          // A centroid's weight: its member count, tapered to 0 at the ball's
+          // edge so the fit, and the field, change smoothly from vertex to
+          // vertex (a hard cut-off makes steps where a centroid enters the
+          // ball, and the steps make spurious extrema).
+          const double t = std::max(0.0, 1.0 - (q - c).squaredNorm() / r2);
+          wts.push_back(graph.weight[static_cast<size_t>(k)] * std::max(1e-3, t * t));
+        }
       }
       FitValues fv = fit_quadric(c, up[i], pts, wts, params.degree, params.isotropic_quartic);
       out.gauss[i] = fv.gauss;

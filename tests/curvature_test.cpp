@@ -136,3 +136,36 @@ TEST_CASE("curvature: scale-free: a scaled mesh gives K scaled by 1/s^2", "[curv
   auto kb = pfc::compute_curvature(b).gauss;
   for (size_t i = 0; i < ka.size(); i += 97) CHECK(kb[i] * 37.0 * 37.0 == Approx(ka[i]).margin(1e-9).epsilon(1e-6));
 }
+
+TEST_CASE("curvature: a dense mesh fitted through cluster centroids matches the analytic field and the direct fit",
+          "[curvature][slow]") {
+  // Level 7 (163,842 vertices): about 400 vertices per default ball, so the
+  // fit goes through cluster centroids (max_ball_points 160). Measured: mean
+  // 0.10 %, max 1.5 % of max |K| against the ellipsoid's K.
+  const double a = 1.5, b = 1.0, c = 0.7;
+  const pfc::Mesh mesh = pfc::make_ellipsoid(a, b, c, 7);
+  auto exact = [&](int id) {
+    const auto p = mesh.point(pfc::Mesh::VertexHandle(id));
+    const double q = p[0] * p[0] / (a * a * a * a) + p[1] * p[1] / (b * b * b * b) + p[2] * p[2] / (c * c * c * c);
+    return 1.0 / (a * a * b * b * c * c * q * q);
+  };
+  double max_abs = 0;
+  for (auto vh : mesh.vertices()) max_abs = std::max(max_abs, std::abs(exact(vh.idx())));
+  pfc::CurvatureParams p;
+  const pfc::CurvatureResult clustered = pfc::compute_curvature(mesh, p);
+  REQUIRE(clustered.clustered);
+  const ErrorStats s = relative_errors(mesh, clustered.gauss, exact, max_abs);
+  INFO("clustered: mean " << s.mean << " max " << s.max);
+  CHECK(s.mean <= 0.005);
+  CHECK(s.max <= 0.03);
+  p.max_ball_points = 0;
+  const pfc::CurvatureResult direct = pfc::compute_curvature(mesh, p);
+  REQUIRE(!direct.clustered);
+  const ErrorStats d = relative_errors(mesh, direct.gauss, exact, max_abs);
+  INFO("direct: mean " << d.mean << " max " << d.max);
+  CHECK(d.mean <= 0.005);
+  // The thread count does not change a bit.
+  pfc::CurvatureParams one;
+  one.threads = 1;
+  CHECK(pfc::compute_curvature(mesh, one).gauss == clustered.gauss);
+}
