@@ -140,8 +140,9 @@ TEST_CASE("curvature: scale-free: a scaled mesh gives K scaled by 1/s^2", "[curv
 TEST_CASE("curvature: a dense mesh fitted through cluster centroids matches the analytic field and the direct fit",
           "[curvature][slow]") {
   // Level 7 (163,842 vertices): about 400 vertices per default ball, so the
-  // fit goes through cluster centroids (max_ball_points 160). Measured: mean
-  // 0.10 %, max 1.5 % of max |K| against the ellipsoid's K.
+  // fit goes through cluster centroids (max_ball_points 160). Measured
+  // against the ellipsoid's K: clustered mean 0.18 %, max 2.1 % of max |K|;
+  // direct (every vertex of the ball) mean 0.14 %, max 1.8 %.
   const double a = 1.5, b = 1.0, c = 0.7;
   const pfc::Mesh mesh = pfc::make_ellipsoid(a, b, c, 7);
   auto exact = [&](int id) {
