@@ -48,12 +48,53 @@ std::vector<CompletionPair> complete_correspondences(
                                   types_b, scale_a, scale_b, params, off);
 }
 
+namespace {
+
+std::vector<CompletionPair> complete_impl(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
+    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
+    double scale_a, double scale_b, const CompletionParams& params,
+    const OrientationParams& orientation, ObserverCheck& check);
+
+}  // namespace
+
 std::vector<CompletionPair> complete_correspondences(
     const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
     const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
     const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
     double scale_a, double scale_b, const CompletionParams& params,
     const OrientationParams& orientation) {
+  const FeatureSide none;
+  ObserverParams off;
+  off.enabled = false;
+  ObserverCheck check(none, none, off);
+  return complete_impl(sigma2, geo_a, geo_b, bear_a, bear_b, types_a, types_b, scale_a, scale_b,
+                       params, orientation, check);
+}
+
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const FeatureSide& a, const FeatureSide& b,
+    const CompletionParams& params, const OrientationParams& orientation,
+    const ObserverParams& observers) {
+  std::vector<FeatureType> types_a, types_b;
+  for (const Feature& x : a.features) types_a.push_back(x.type);
+  for (const Feature& x : b.features) types_b.push_back(x.type);
+  ObserverParams obs = observers;
+  obs.enabled = observers.enabled && orientation.enabled;
+  ObserverCheck check(a, b, obs);
+  return complete_impl(sigma2, a.geodesics, b.geodesics, a.bearings, b.bearings, types_a, types_b,
+                       a.scale, b.scale, params, orientation, check);
+}
+
+namespace {
+
+std::vector<CompletionPair> complete_impl(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
+    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
+    double scale_a, double scale_b, const CompletionParams& params,
+    const OrientationParams& orientation, ObserverCheck& check) {
   if (!(params.tau > 0 && params.tau < 1))
     throw Error("complete: tau must lie in (0, 1), got " + std::to_string(params.tau));
   if (!(scale_a > 0) || !(scale_b > 0)) throw Error("complete: scales must be > 0");
@@ -70,6 +111,7 @@ std::vector<CompletionPair> complete_correspondences(
     if (p.a < 0 || p.a >= n_a || p.b < 0 || p.b >= n_b)
       throw Error("complete: pair index out of range");
     matched_a[p.a] = matched_b[p.b] = 1;
+    check.add(p);
     anchors_a.push_back(p.a);
     anchors_b.push_back(p.b);
   }
@@ -107,7 +149,9 @@ std::vector<CompletionPair> complete_correspondences(
       if (pair_consistency(geo_a(cand.pair.a, p.a), geo_b(cand.pair.b, p.b)) < params.tau) return;
     if (orientation_rejects(orientation_votes(cand.pair, kept, bear_a, bear_b, orientation), orientation))
       return;
+    if (check.available() && check.rejects(cand.pair)) return;
     kept.push_back(cand.pair);
+    check.add(cand.pair);
     added.push_back(cand);
     matched_a[cand.pair.a] = matched_b[cand.pair.b] = 1;
   };
@@ -150,5 +194,7 @@ std::vector<CompletionPair> complete_correspondences(
   }
   return added;
 }
+
+}  // namespace
 
 }  // namespace pfc

@@ -20,6 +20,7 @@
 
 #include "matches.h"
 #include "orientation.h"
+#include "orientation_observers.h"
 
 namespace pfc {
 
@@ -54,5 +55,14 @@ std::vector<CompletionPair> complete_correspondences(
     const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
     double scale_a, double scale_b, const CompletionParams& params,
     const OrientationParams& orientation);
+
+// The same on two sides (geodesics, bearings and observers of `a` and `b`),
+// and a candidate is also refused when the observers located by Σ2 and the
+// pairs added before see it mirrored (orientation_observers.h; when
+// orientation and observers are enabled and both sides have observers).
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const FeatureSide& a, const FeatureSide& b,
+    const CompletionParams& params, const OrientationParams& orientation,
+    const ObserverParams& observers);
 
 }  // namespace pfc

@@ -105,6 +105,11 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
   out.bearings.assign(nx, std::vector<double>(nx, kUnreachable));
   std::vector<TangentFrame> frames(nx);
   for (int i = 0; i < nx; ++i) frames[i] = tangent_frame(mesh, features[i]);
+  const int m = std::max(0, std::min(params.observers, r));
+  std::vector<TangentFrame> observer_frames(m);
+  for (int k = 0; k < m; ++k) observer_frames[k] = tangent_frame(mesh, samples[k]);
+  out.observer_distances.assign(nx, std::vector<double>(m, kUnreachable));
+  out.observer_bearings.assign(nx, std::vector<double>(m, kUnreachable));
 
   auto row = [&](int i) {
     const auto d = solver.distances({features[i]});
@@ -118,6 +123,11 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
     // Row i writes column i of the bearings: distinct cells per thread.
     for (int j = 0; j < nx; ++j)
       if (j != i) out.bearings[j][i] = bearing(mesh, frames[j], features[j], d);
+    for (int k = 0; k < m; ++k) {
+      out.observer_distances[i][k] = d[samples[k]];
+      if (samples[k] != features[i])
+        out.observer_bearings[i][k] = bearing(mesh, observer_frames[k], samples[k], d);
+    }
   };
 
   int threads = params.threads > 0 ? params.threads

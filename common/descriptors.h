@@ -11,7 +11,8 @@
 namespace pfc {
 
 struct DescriptorParams {
-  int threads = 0;  // worker threads for the |X| distance fields; 0 = all cores
+  int threads = 0;     // worker threads for the |X| distance fields; 0 = all cores
+  int observers = 256;  // observers: the first this many samples (all if fewer), see below
 };
 
 // (Named apart from pfc::Descriptors of matches.h, the reader of pfc.descriptors files.)
@@ -31,6 +32,18 @@ struct DescriptorResult {
   // something: they are intrinsic, and change sign under a mirror map.
   // kUnreachable where undefined (i = j, x_j next to x_i, unreachable).
   std::vector<std::vector<double>> bearings;
+  // Observers: the first m = min(params.observers, R) samples (farthest-point
+  // order, so they cover the surface evenly), points from which the feature
+  // points are seen. |X| rows of m entries each:
+  // observer_distances[i][k] = g(x_i, y_k), mesh units (kUnreachable between
+  // components); observer_bearings[i][k] = the direction at y_k in which the
+  // geodesic to x_i leaves, in a frame at y_k with the outward normal, as for
+  // `bearings` (kUnreachable where undefined: y_k next to x_i, unreachable).
+  // Unlike bearings at the feature points (often limb tips, where every
+  // geodesic leaves the same way), observers on the torso see the limbs in
+  // well separated directions.
+  std::vector<std::vector<double>> observer_distances;
+  std::vector<std::vector<double>> observer_bearings;
 };
 
 // s = sqrt(sum of face areas), mesh units.

@@ -52,6 +52,24 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
                             const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
                             const Eigen::MatrixXd& bear_b, const KernelParams& params,
                             const OrientationParams& orientation) {
+  FeatureSide a, b;  // no observers: the check is unavailable
+  ObserverParams off;
+  off.enabled = false;
+  return extract_kernel(pairs, geo_a, geo_b, bear_a, bear_b, a, b, params, orientation, off);
+}
+
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const FeatureSide& a,
+                            const FeatureSide& b, const KernelParams& params,
+                            const OrientationParams& orientation, const ObserverParams& observers) {
+  return extract_kernel(pairs, a.geodesics, b.geodesics, a.bearings, b.bearings, a, b, params,
+                        orientation, observers);
+}
+
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                            const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
+                            const Eigen::MatrixXd& bear_b, const FeatureSide& side_a,
+                            const FeatureSide& side_b, const KernelParams& params,
+                            const OrientationParams& orientation, const ObserverParams& observers) {
   if (!(params.tau > 0 && params.tau < 1))
     throw Error("kernel: tau must lie in (0, 1), got " + std::to_string(params.tau));
   const int n = static_cast<int>(pairs.size());
@@ -93,25 +111,46 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   // Greedy acceptance by decreasing eigenvector entry; run k forces the k-th
   // best pair first (the first pairs fix the map's orientation, so a bad
   // start cannot decide it), and the run that keeps the most pairs wins.
-  auto greedy = [&](int first) {
+  const bool orient_on = orientation.enabled && bear_a.size() > 0 && bear_b.size() > 0;
+  struct Run {
     std::vector<int> accepted;
-    std::vector<char> used_a(geo_a.rows(), 0), used_b(geo_b.rows(), 0);
-    std::vector<FeaturePair> kept_pairs;
-    auto try_add = [&](int i) {
-      if (used_a[pairs[i].a] || used_b[pairs[i].b]) return;
-      for (int k : accepted)
-        if (c(i, k) < params.tau) return;
-      if (orientation.enabled && kept_pairs.size() >= 2 &&
-          orientation_rejects(orientation_votes(pairs[i], kept_pairs, bear_a, bear_b, orientation),
+    std::vector<char> used_a, used_b;
+    ObserverCheck check;
+  };
+  auto new_run = [&]() {
+    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0),
+            ObserverCheck(side_a, side_b, observers)};
+    return run;
+  };
+  auto try_add = [&](Run& run, int i) {
+    if (run.used_a[pairs[i].a] || run.used_b[pairs[i].b]) return;
+    for (int k : run.accepted)
+      if (c(i, k) < params.tau) return;
+    if (orient_on && run.accepted.size() >= 2) {
+      std::vector<FeaturePair> kept_pairs;
+      for (int k : run.accepted) kept_pairs.push_back(pairs[k]);
+      if (orientation_rejects(orientation_votes(pairs[i], kept_pairs, bear_a, bear_b, orientation),
                               orientation))
         return;
-      accepted.push_back(i);
-      kept_pairs.push_back(pairs[i]);
-      used_a[pairs[i].a] = used_b[pairs[i].b] = 1;
-    };
-    try_add(order[first]);
-    for (int i : order) try_add(i);
-    return accepted;
+    }
+    if (orientation.enabled && run.check.available() && run.check.rejects(pairs[i]))
+      return;
+    run.accepted.push_back(i);
+    run.check.add(pairs[i]);
+    run.used_a[pairs[i].a] = run.used_b[pairs[i].b] = 1;
+  };
+  auto greedy = [&](int first) {
+    Run run = new_run();
+    try_add(run, order[first]);
+    // Passes over the order until one adds nothing: a pair refused while the
+    // kernel was small (its orientation votes and observers few) is judged
+    // again against the larger kernel.
+    for (int pass = 0; pass < params.passes; ++pass) {
+      const size_t before = run.accepted.size();
+      for (int i : order) try_add(run, i);
+      if (run.accepted.size() == before) break;
+    }
+    return run.accepted;
   };
   const int runs = std::max(1, std::min(params.restarts, n));
   for (int r = 0; r < runs; ++r) {

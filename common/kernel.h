@@ -24,6 +24,7 @@
 
 #include "matches.h"
 #include "orientation.h"
+#include "orientation_observers.h"
 
 namespace pfc {
 
@@ -45,8 +46,9 @@ struct KernelParams {
   KernelWeight weight = KernelWeight::Ratio;  // entry of M for a consistent pair
   int max_iterations = 10000;                // power iteration: most iterations
   double tolerance = 1e-12;                  // power iteration: stop when the L2 change is below
-  int restarts = 8;                          // greedy runs, run k first accepting the k-th best pair;
+  int restarts = 32;                         // greedy runs, run k first accepting the k-th best pair;
                                              // the largest result wins (ties: first run)
+  int passes = 4;                            // greedy passes over the pairs per run (until one adds nothing)
 };
 
 // The n x n matrix of c_ij for `pairs` (n entries, indices into the rows and
@@ -76,5 +78,20 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
                             const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
                             const Eigen::MatrixXd& bear_b, const KernelParams& params,
                             const OrientationParams& orientation);
+
+// The same on two sides (their geodesics and bearings), and greedy
+// acceptance also refuses a pair that the observers of the pairs kept see
+// mirrored (orientation_observers.h; when both sides have observers and
+// orientation and observers are enabled).
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const FeatureSide& a,
+                            const FeatureSide& b, const KernelParams& params,
+                            const OrientationParams& orientation, const ObserverParams& observers);
+
+// The general form: geodesics and bearings as given, observers of the sides.
+KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                            const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
+                            const Eigen::MatrixXd& bear_b, const FeatureSide& side_a,
+                            const FeatureSide& side_b, const KernelParams& params,
+                            const OrientationParams& orientation, const ObserverParams& observers);
 
 }  // namespace pfc

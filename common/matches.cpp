@@ -86,6 +86,36 @@ Eigen::MatrixXd square_from_json(const json& arr, size_t n, const std::string& k
   return m;
 }
 
+// rows x (any common length) matrix; null entries are +inf.
+Eigen::MatrixXd rows_from_json(const json& arr, size_t rows, const std::string& key,
+                               const std::string& path) {
+  if (!arr.is_array() || arr.size() != rows)
+    bad(path, "\"" + key + "\" must be an array of " + std::to_string(rows) + " rows");
+  const size_t cols = rows == 0 || !arr[0].is_array() ? 0 : arr[0].size();
+  Eigen::MatrixXd m(rows, cols);
+  for (size_t i = 0; i < rows; ++i) {
+    if (!arr[i].is_array() || arr[i].size() != cols)
+      bad(path, "\"" + key + "\" row " + std::to_string(i) + " must have " + std::to_string(cols) +
+                    " entries");
+    for (size_t j = 0; j < cols; ++j)
+      m(i, j) = arr[i][j].is_null() ? std::numeric_limits<double>::infinity()
+                                    : number(arr[i][j], key, path);
+  }
+  return m;
+}
+
+// The optional observer block of a side (descriptors.h): both matrices or none.
+void observers_from_json(const json& doc, FeatureSide& side, const std::string& path) {
+  const bool has_d = doc.contains("observer_distances"), has_b = doc.contains("observer_bearings");
+  if (!has_d && !has_b) return;
+  if (has_d != has_b) bad(path, "\"observer_distances\" and \"observer_bearings\" come together");
+  const size_t n = side.features.size();
+  side.observer_distances = rows_from_json(doc["observer_distances"], n, "observer_distances", path);
+  side.observer_bearings = rows_from_json(doc["observer_bearings"], n, "observer_bearings", path);
+  if (side.observer_distances.cols() != side.observer_bearings.cols())
+    bad(path, "\"observer_distances\" and \"observer_bearings\" have different numbers of observers");
+}
+
 json square_to_json(const Eigen::MatrixXd& m) {
   json arr = json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
@@ -103,6 +133,10 @@ json side_to_json(const FeatureSide& side) {
          {"features", features_to_json(side.features)},
          {"geodesics", square_to_json(side.geodesics)}};
   if (side.bearings.size() > 0) j["bearings"] = square_to_json(side.bearings);
+  if (side.observer_distances.size() > 0) {
+    j["observer_distances"] = square_to_json(side.observer_distances);
+    j["observer_bearings"] = square_to_json(side.observer_bearings);
+  }
   return j;
 }
 
@@ -116,6 +150,7 @@ FeatureSide side_from_json(const json& s, const MeshInfo& mesh, const std::strin
                                     "geodesics", path);
   if (s.contains("bearings"))
     side.bearings = square_from_json(s["bearings"], side.features.size(), "bearings", path);
+  observers_from_json(s, side, path);
   return side;
 }
 
@@ -197,6 +232,7 @@ Descriptors read_descriptors(const std::string& path) {
   const size_t n = d.side.features.size();
   d.side.geodesics = square_from_json(require(doc, "geodesics", path), n, "geodesics", path);
   if (doc.contains("bearings")) d.side.bearings = square_from_json(doc["bearings"], n, "bearings", path);
+  observers_from_json(doc, d.side, path);
   std::string unit = "mesh";
   if (doc.contains("geodesics_unit") && doc["geodesics_unit"].is_string())
     unit = doc["geodesics_unit"].get<std::string>();

@@ -39,6 +39,11 @@ struct FeatureSide {
   double scale = 1;                   // s, mesh units (f = 1/(1 + g/s))
   Eigen::MatrixXd geodesics;          // |X| x |X| geodesic distances, mesh units (inf: unreachable)
   Eigen::MatrixXd bearings;           // |X| x |X| radians (see descriptors.h; inf: undefined); 0 x 0 if absent
+  // Observers (descriptors.h): |X| x m distances from each feature to each
+  // observer (mesh units, inf: unreachable) and bearings at the observers
+  // towards each feature (inf: undefined); 0 x 0 if absent.
+  Eigen::MatrixXd observer_distances;
+  Eigen::MatrixXd observer_bearings;
   std::string source;                 // the file it was read from (informative)
 };
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "orientation.h"
+#include "orientation_observers.h"
 
 namespace pfc {
 
@@ -12,5 +13,9 @@ void add_orientation_options(CLI::App& app, OrientationParams& params);
 
 // {"orientation": ..., "orientation_min_sin": ..., ...} merged into `params_json`.
 void add_orientation_params(nlohmann::json& params_json, const OrientationParams& params);
+
+// Options and echoed parameters of the observer check (orientation_observers.h).
+void add_observer_options(CLI::App& app, ObserverParams& params);
+void add_observer_params(nlohmann::json& params_json, const ObserverParams& params);
 
 }  // namespace pfc

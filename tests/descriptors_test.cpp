@@ -135,3 +135,42 @@ TEST_CASE("descriptors: samples on another component weigh zero") {
   CHECK(d.geodesics[0][1] == pfc::kUnreachable);
   CHECK(d.geodesics[1][1] == 0);
 }
+
+TEST_CASE("descriptors: observers are the first samples, with their distances and bearings") {
+  const Mesh a = bumpy_torus(60, 30);
+  const Mesh b = moved(a, 2.0);
+  const pfc::GeodesicSolver sa(a), sb(b);
+  const auto samples = pfc::farthest_point_samples(sa, a, {40}).samples;
+  pfc::DescriptorParams params;
+  params.observers = 25;
+  const auto da = pfc::compute_descriptors(sa, a, kFeatures, samples, params);
+  const auto db = pfc::compute_descriptors(sb, b, kFeatures, samples, params);
+  REQUIRE(da.observer_distances.size() == kFeatures.size());
+  REQUIRE(da.observer_bearings.size() == kFeatures.size());
+  for (size_t i = 0; i < kFeatures.size(); ++i) {
+    REQUIRE(da.observer_distances[i].size() == 25);
+    REQUIRE(da.observer_bearings[i].size() == 25);
+    const auto field = sa.distances({kFeatures[i]});
+    for (int k = 0; k < 25; ++k) CHECK(da.observer_distances[i][k] == field[samples[k]]);
+  }
+  // Bearing differences at an observer are intrinsic: a rigid motion and
+  // scaling keeps them (the frames themselves may differ).
+  int compared = 0;
+  for (int k = 0; k < 25; ++k)
+    for (size_t i = 0; i < kFeatures.size(); ++i)
+      for (size_t j = i + 1; j < kFeatures.size(); ++j) {
+        const double ai = da.observer_bearings[i][k], aj = da.observer_bearings[j][k];
+        const double bi = db.observer_bearings[i][k], bj = db.observer_bearings[j][k];
+        if (ai == pfc::kUnreachable || aj == pfc::kUnreachable) continue;
+        const double d = std::remainder((bi - bj) - (ai - aj), 2 * M_PI);
+        CHECK(std::abs(d) < 1e-6);
+        ++compared;
+      }
+  CHECK(compared > 300);
+  // More observers than samples: all samples; none: empty rows.
+  params.observers = 1000;
+  CHECK(pfc::compute_descriptors(sa, a, kFeatures, samples, params).observer_bearings[0].size() ==
+        samples.size());
+  params.observers = 0;
+  CHECK(pfc::compute_descriptors(sa, a, kFeatures, samples, params).observer_distances[0].empty());
+}

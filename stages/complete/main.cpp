@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0, 1000));
   pfc::OrientationParams orient;
   pfc::add_orientation_options(stage.app(), orient);
+  pfc::ObserverParams observers;
+  pfc::add_observer_options(stage.app(), observers);
   return stage.run([&] {
     pfc::Matches m = pfc::read_matches(input, "sigma2");
     const pfc::json& h = m.history;
@@ -54,12 +56,8 @@ int main(int argc, char** argv) {
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("tau must lie in (0, 1)");
     std::vector<pfc::FeaturePair> sigma2;
     for (const pfc::MatchPair& p : m.pairs) sigma2.push_back(p.pair);
-    std::vector<pfc::FeatureType> types_a, types_b;
-    for (const pfc::Feature& x : m.a.features) types_a.push_back(x.type);
-    for (const pfc::Feature& x : m.b.features) types_b.push_back(x.type);
-    const std::vector<pfc::CompletionPair> added = pfc::complete_correspondences(
-        sigma2, m.a.geodesics, m.b.geodesics, m.a.bearings, m.b.bearings, types_a, types_b, m.a.scale,
-        m.b.scale, params, orient);
+    const std::vector<pfc::CompletionPair> added =
+        pfc::complete_correspondences(sigma2, m.a, m.b, params, orient, observers);
     for (const pfc::CompletionPair& c : added) {
       pfc::MatchPair p;
       p.pair = c.pair;
@@ -73,6 +71,7 @@ int main(int argc, char** argv) {
                        {"dissimilarity", "mean_absolute_difference"},
                        {"rounds", params.rounds}};
     pfc::add_orientation_params(pj, orient);
+    pfc::add_observer_params(pj, observers);
     m.stage = "sigma3";
     m.rejected.clear();
     m.history["complete"] = pj;

@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   stage.app().add_option("--threads", params.threads,
                          "INT >= 0: worker threads, 0 = all cores (does not change the output)")
       ->capture_default_str()->check(CLI::Range(0, 1024));
+  stage.app().add_option("--observers", params.observers,
+                         "INT >= 0: the first this many samples are observers, from which the distances\n"
+                         "and directions of the geodesics to every feature point are recorded")
+      ->capture_default_str()->check(CLI::Range(0, 1000000));
   return stage.run([&] {
     if (input == "-" && (mesh_path == "-" || samples_path == "-"))
       throw pfc::Error("only one input can be stdin");
@@ -63,7 +67,9 @@ int main(int argc, char** argv) {
     const pfc::DescriptorResult d =
         pfc::compute_descriptors(solver, mesh, feature_vertices, samples, params);
 
-    const pfc::json pj{{"geodesic", method}, {"scale", "sqrt_surface_area"}};
+    const pfc::json pj{{"geodesic", method},
+                       {"scale", "sqrt_surface_area"},
+                       {"observers", params.observers}};
     pfc::json doc = pfc::make_envelope("pfc.descriptors", 1, stage.producer(pj), &info);
     doc["features"] = features;
     doc["scale"] = d.scale;
@@ -76,13 +82,20 @@ int main(int argc, char** argv) {
       geo.push_back(r);
     }
     doc["geodesics"] = geo;
-    pfc::json bear = pfc::json::array();
-    for (const auto& row : d.bearings) {
-      pfc::json r = pfc::json::array();
-      for (double g : row) r.push_back(g == pfc::kUnreachable ? pfc::json(nullptr) : pfc::json(g));
-      bear.push_back(r);
+    auto rows = [](const std::vector<std::vector<double>>& matrix) {
+      pfc::json arr = pfc::json::array();
+      for (const auto& row : matrix) {
+        pfc::json r = pfc::json::array();
+        for (double g : row) r.push_back(g == pfc::kUnreachable ? pfc::json(nullptr) : pfc::json(g));
+        arr.push_back(r);
+      }
+      return arr;
+    };
+    doc["bearings"] = rows(d.bearings);
+    if (!d.observer_distances.empty() && !d.observer_distances.front().empty()) {
+      doc["observer_distances"] = rows(d.observer_distances);
+      doc["observer_bearings"] = rows(d.observer_bearings);
     }
-    doc["bearings"] = bear;
     doc["geodesics_unit"] = "mesh";
     doc["samples"] = samples;
     pfc::write_document(output, doc);

@@ -40,7 +40,12 @@ int main(int argc, char** argv) {
   stage.app().add_option("--restarts", params.restarts,
                          "INT >= 1: greedy runs from the best pairs; the largest kernel wins")
       ->capture_default_str()->check(CLI::Range(1, 100000));
+  stage.app().add_option("--passes", params.passes,
+                         "INT >= 1: greedy passes over the pairs per run, until one adds nothing")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
   pfc::add_orientation_options(stage.app(), orient);
+  pfc::ObserverParams observers;
+  pfc::add_observer_options(stage.app(), observers);
   return stage.run([&] {
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("--tau must lie in (0, 1)");
     params.weight = pfc::parse_kernel_weight(weight);
@@ -50,8 +55,7 @@ int main(int argc, char** argv) {
     std::vector<pfc::MatchPair> pool = m.pairs;
     if (use_alternatives) pool.insert(pool.end(), m.alternatives.begin(), m.alternatives.end());
     for (const pfc::MatchPair& p : pool) pairs.push_back(p.pair);
-    const pfc::KernelResult res = pfc::extract_kernel(pairs, m.a.geodesics, m.b.geodesics, m.a.bearings,
-                                                      m.b.bearings, params, orient);
+    const pfc::KernelResult res = pfc::extract_kernel(pairs, m.a, m.b, params, orient, observers);
     std::vector<pfc::MatchPair> kept, dropped;
     for (int i : res.accepted) {
       kept.push_back(pool[i]);
@@ -67,8 +71,11 @@ int main(int argc, char** argv) {
                        {"max_iterations", params.max_iterations},
                        {"tolerance", params.tolerance},
                        {"alternatives", use_alternatives},
-                       {"restarts", params.restarts}};
+                       {"restarts", params.restarts},
+                       {"passes", params.passes},
+};
     pfc::add_orientation_params(pj, orient);
+    pfc::add_observer_params(pj, observers);
     m.stage = "sigma2";
     m.pairs = kept;
     m.rejected = dropped;

@@ -1,0 +1,132 @@
+#include "orientation_observers.h"
+
+#include <cmath>
+#include <limits>
+
+#include "error.h"
+
+namespace pfc {
+
+double wrap_angle(double x) {
+  const double two_pi = 2 * M_PI;
+  double y = std::fmod(x + M_PI, two_pi);
+  if (y < 0) y += two_pi;
+  return y - M_PI;
+}
+
+double circular_median(const std::vector<double>& angles) {
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  for (double t : angles) {
+    double cost = 0;
+    for (double u : angles) cost += std::abs(wrap_angle(u - t));
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = t;
+    }
+  }
+  return best;
+}
+
+ObserverCheck::ObserverCheck(const FeatureSide& a, const FeatureSide& b, const ObserverParams& params)
+    : a_(a), b_(b), params_(params) {
+  const Eigen::Index ma = a.observer_distances.cols(), mb = b.observer_distances.cols();
+  available_ = params.enabled && ma > 0 && mb > 0 &&
+               a.observer_distances.rows() == static_cast<Eigen::Index>(a.features.size()) &&
+               b.observer_distances.rows() == static_cast<Eigen::Index>(b.features.size()) &&
+               a.observer_bearings.rows() == a.observer_distances.rows() &&
+               a.observer_bearings.cols() == ma && b.observer_bearings.rows() == b.observer_distances.rows() &&
+               b.observer_bearings.cols() == mb;
+  if (!available_) return;
+  sum_ = Eigen::MatrixXd::Zero(ma, mb);
+  count_ = Eigen::MatrixXi::Zero(ma, mb);
+}
+
+void ObserverCheck::add(const FeaturePair& pair) {
+  kept_.push_back(pair);
+  located_ = false;
+  if (!available_) return;
+  if (pair.a < 0 || pair.a >= a_.observer_distances.rows() || pair.b < 0 ||
+      pair.b >= b_.observer_distances.rows())
+    throw Error("observers: pair index out of range");
+  const Eigen::Index ma = sum_.rows(), mb = sum_.cols();
+  for (Eigen::Index k = 0; k < ma; ++k) {
+    const double u = a_.observer_distances(pair.a, k);
+    if (!std::isfinite(u)) continue;
+    for (Eigen::Index q = 0; q < mb; ++q) {
+      const double v = b_.observer_distances(pair.b, q);
+      if (!std::isfinite(v)) continue;
+      sum_(k, q) += std::abs(u - v);
+      ++count_(k, q);
+    }
+  }
+}
+
+void ObserverCheck::locate() {
+  located_ = true;
+  const Eigen::Index ma = sum_.rows(), mb = sum_.cols();
+  partner_.assign(ma, -1);
+  theta_.assign(ma, 0.0);
+  const int n = static_cast<int>(kept_.size());
+  std::vector<double> diffs;
+  for (Eigen::Index k = 0; k < ma; ++k) {
+    double best = std::numeric_limits<double>::infinity();
+    int best_q = -1;
+    for (Eigen::Index q = 0; q < mb; ++q) {
+      if (count_(k, q) < n) continue;  // every pair of K must reach both observers
+      const double cost = sum_(k, q) / count_(k, q);
+      if (cost < best) {
+        best = cost;
+        best_q = static_cast<int>(q);
+      }
+    }
+    if (best_q < 0) continue;
+    diffs.clear();
+    for (const FeaturePair& p : kept_) {
+      const double x = a_.observer_bearings(p.a, k), y = b_.observer_bearings(p.b, best_q);
+      if (std::isfinite(x) && std::isfinite(y)) diffs.push_back(wrap_angle(y - x));
+    }
+    if (static_cast<int>(diffs.size()) < params_.min_kept) continue;
+    partner_[k] = best_q;
+    theta_[k] = circular_median(diffs);
+  }
+}
+
+int ObserverCheck::partner(int k) {
+  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return -1;
+  if (!located_) locate();
+  return partner_.at(k);
+}
+
+double ObserverCheck::rotation(int k) {
+  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return 0.0;
+  if (!located_) locate();
+  return theta_.at(k);
+}
+
+ObserverViews ObserverCheck::views(const FeaturePair& cand) {
+  ObserverViews v;
+  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return v;
+  if (!located_) locate();
+  const double near = params_.min_distance * a_.scale;
+  for (Eigen::Index k = 0; k < sum_.rows(); ++k) {
+    const int q = partner_[k];
+    if (q < 0) continue;
+    if (!(a_.observer_distances(cand.a, k) >= near)) continue;
+    const double x = a_.observer_bearings(cand.a, k), y = b_.observer_bearings(cand.b, q);
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    if (std::abs(wrap_angle(y - x - theta_[k])) <= params_.max_residual)
+      ++v.good;
+    else
+      ++v.bad;
+  }
+  return v;
+}
+
+bool ObserverCheck::rejects(const FeaturePair& cand) {
+  const ObserverViews v = views(cand);
+  const int n = v.good + v.bad;
+  if (n == 0 || n < params_.min_views) return false;
+  return v.bad > params_.max_bad_fraction * n;
+}
+
+}  // namespace pfc

@@ -1,0 +1,90 @@
+#pragma once
+// Orientation seen from observers: a check of correspondences that works
+// where the bearings at the feature points (orientation.h) cannot decide.
+//
+// Feature points are often limb tips; every geodesic leaves a tip up the
+// limb, so the cyclic order of the bearings there says little, and a pair of
+// legs matched to the mirrored legs passes the triple votes. Observers are
+// points spread over the whole surface (descriptors.h: the first samples);
+// from an observer on the torso the limbs lie in well separated directions.
+//
+// Given a set K of pairs believed correct, each observer y of S is located
+// on S̃ by trilateration: ỹ is the observer of S̃ whose distances to the
+// points of K on S̃ are nearest, in mean absolute difference, to those of y
+// to the points of K on S. An orientation-preserving near-isometry maps the
+// directions at y to those at ỹ by a rotation θ_y (the two tangent frames are
+// arbitrary but both have the outward normal): θ_y is the circular median of
+// the differences bearing_ỹ(b_k) - bearing_y(a_k) over K. A candidate pair
+// (x, x̃) is then seen from every located observer farther than
+// `min_distance`·s from x: the view is good when bearing_ỹ(x̃) - bearing_y(x)
+// is within `max_residual` of θ_y, else bad. A mirrored candidate (a left
+// leg matched to the right leg) is seen at the wrong angle from the observers
+// that see the two legs apart.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "matches.h"
+
+namespace pfc {
+
+struct ObserverParams {
+  bool enabled = true;            // use observers when both sides have them
+  double max_residual = 1.0;      // radians: a view farther than this from θ_y is bad
+  double max_bad_fraction = 0.25; // a candidate with more bad views than this fraction is refused
+  int min_kept = 4;               // K needs this many pairs before observers are located
+  int min_views = 8;              // a candidate with fewer views is not judged
+  double min_distance = 0.05;     // views from observers closer than this (fraction of s) are skipped
+};
+
+struct ObserverViews {
+  int good = 0;
+  int bad = 0;
+};
+
+// The observers of S located on S̃ for a growing set K (pairs added one at a
+// time: the distance sums are kept, so adding a pair costs m_a x m_b).
+class ObserverCheck {
+ public:
+  // `a`, `b`: the two sides (FeatureSide::observer_*); no views at all if a
+  // side has no observers or `params.enabled` is false.
+  ObserverCheck(const FeatureSide& a, const FeatureSide& b, const ObserverParams& params);
+
+  // Whether the check can judge (observers on both sides, enabled).
+  bool available() const { return available_; }
+  // Adds a pair to K (indices into the two feature lists).
+  void add(const FeaturePair& pair);
+  const std::vector<FeaturePair>& kept() const { return kept_; }
+
+  // The views of `cand` against K (none while K has fewer than min_kept pairs).
+  ObserverViews views(const FeaturePair& cand);
+  // Whether the views refuse `cand` under the params.
+  bool rejects(const FeaturePair& cand);
+
+  // For observer k of S, its partner on S̃ (-1: none, or K too small) and θ.
+  int partner(int k);
+  double rotation(int k);
+
+ private:
+  void locate();  // partner_ and theta_ for the current K
+
+  const FeatureSide& a_;
+  const FeatureSide& b_;
+  ObserverParams params_;
+  bool available_ = false;
+  std::vector<FeaturePair> kept_;
+  Eigen::MatrixXd sum_;    // m_a x m_b: sum over K of |g_a(a_k, y) - g_b(b_k, ỹ)|
+  Eigen::MatrixXi count_;  // m_a x m_b: the number of finite terms in sum_
+  bool located_ = false;
+  std::vector<int> partner_;
+  std::vector<double> theta_;
+};
+
+// The angle x wrapped into (-pi, pi].
+double wrap_angle(double x);
+
+// The circular median of `angles` (radians): the one of them whose summed
+// wrapped distance to all of them is least (ties: the first). 0 if empty.
+double circular_median(const std::vector<double>& angles);
+
+}  // namespace pfc
