@@ -144,8 +144,7 @@ def whole_match(args, mesh_a, mesh_b, out, jobs, threads, sym=None, truth=None):
     if threads:
         for s in ("CURVATURE", "FEATURES", "EVALUATE"):
             cmd.append("%s_FLAGS=--threads %d" % (s, threads))
-    wall, kib, _ = run(cmd)
-    return wall, kib
+    return run(cmd)
 
 
 def med(xs):
@@ -174,36 +173,40 @@ def cmd_pairs(args):
         for label, jobs, threads in (("1 thread (make -j1, --threads 1)", 1, 1), ("both cores (make -j2)", 2, 0)):
             runs = [whole_match(args, mesh_a, mesh_b, os.path.join(work, "match"), jobs, threads, sym)
                     for _ in range(args.runs)]
-            whole[label] = (med([r[0] for r in runs]), max(r[1] for r in runs), [r[0] for r in runs])
+            whole[label] = (med([r[0] for r in runs]), max(r[1] for r in runs), [r[0] for r in runs],
+                            med([r[2] for r in runs]))
         keys = list(per[1][0].keys())
         rows = []
         for key in keys:
             w1 = med([r[key][0] for r in per[1]])
             w2 = med([r[key][0] for r in per[0]])
             mem = max(max(r[key][1] for r in per[1]), max(r[key][1] for r in per[0])) / 1024
-            rows.append((key[0], key[1], w1, w2, mem))
+            c1 = med([r[key][2] for r in per[1]])
+            rows.append((key[0], key[1], w1, w2, mem, c1))
         lines.append("## %s" % pair)
         lines.append("")
-        lines.append("| stage | mesh | wall, 1 thread | wall, all cores | peak MiB |")
-        lines.append("|---|---|---:|---:|---:|")
-        for st, mesh, w1, w2, mem in rows:
-            lines.append("| %s | %s | %.3f | %.3f | %.0f |" % (st, mesh, w1, w2, mem))
+        lines.append("| stage | mesh | wall, 1 thread | CPU, 1 thread | wall, all cores | peak MiB |")
+        lines.append("|---|---|---:|---:|---:|---:|")
+        for st, mesh, w1, w2, mem, c1 in rows:
+            lines.append("| %s | %s | %.3f | %.3f | %.3f | %.0f |" % (st, mesh, w1, c1, w2, mem))
         s1 = sum(r[2] for r in rows)
         s2 = sum(r[3] for r in rows)
-        lines.append("| all stages, one after the other | | %.3f | %.3f | |" % (s1, s2))
+        sc = sum(r[5] for r in rows)
+        lines.append("| all stages, one after the other | | %.3f | %.3f | %.3f | |" % (s1, sc, s2))
         lines.append("")
         paper = PAPER_SECONDS.get(class_of(a))
-        for label, (w, kib, ws) in whole.items():
+        for label, (w, kib, ws, cpu) in whole.items():
             ratio = " = paper's %.0f s / %.1f" % (paper, paper / w) if paper else ""
-            lines.append("- whole match, %s: **%.2f s** wall (runs: %s), peak %.0f MiB%s" %
-                         (label, w, ", ".join("%.2f" % x for x in ws), kib / 1024, ratio))
+            lines.append("- whole match, %s: **%.2f s** wall (runs: %s), %.2f s CPU, peak %.0f MiB%s" %
+                         (label, w, ", ".join("%.2f" % x for x in ws), cpu, kib / 1024, ratio))
         lines.append("- result: C = %.4f, %d correspondences (%d correct, %d symmetric, %d mismatches)" %
                      (ev["C"], ev["n_correspondences"], ev["n_correct"], ev["n_symmetric"], ev["n_mismatch"]))
         lines.append("")
         report["pairs"].append({"pair": pair, "stages": [
-            {"stage": st, "mesh": m, "wall_1_thread": w1, "wall_all_cores": w2, "peak_mib": mem}
-            for st, m, w1, w2, mem in rows],
-            "whole": {k: {"wall_median": v[0], "walls": v[2], "peak_mib": v[1] / 1024} for k, v in whole.items()},
+            {"stage": st, "mesh": m, "wall_1_thread": w1, "cpu_1_thread": c1, "wall_all_cores": w2, "peak_mib": mem}
+            for st, m, w1, w2, mem, c1 in rows],
+            "whole": {k: {"wall_median": v[0], "walls": v[2], "cpu_median": v[3], "peak_mib": v[1] / 1024}
+                      for k, v in whole.items()},
             "C": ev["C"], "n_correspondences": ev["n_correspondences"], "paper_seconds": paper})
     text = "\n".join(lines)
     print(text)
@@ -282,8 +285,10 @@ def cmd_scaling(args):
             st = key[0]
             if key[1] not in ("pair", na):  # stages of mesh a and the pair stages
                 continue
-            stage_fig[st] = (med([r[key][0] for r in results]), max(r[key][1] for r in results) / 1024)
+            stage_fig[st] = (med([r[key][0] for r in results]), max(r[key][1] for r in results) / 1024,
+                             med([r[key][2] for r in results]))
         rows.append({"size": label, "vertices": n, "stages": stage_fig, "whole_wall": med([w[0] for w in whole]),
+                     "whole_cpu": med([w[2] for w in whole]),
                      "whole_peak_mib": max(w[1] for w in whole) / 1024, "C": ev["C"],
                      "n_correspondences": ev["n_correspondences"], "runs": runs})
         print("scaling: %s (%d vertices) done: whole match %.2f s, C %.4f" %
@@ -293,18 +298,19 @@ def cmd_scaling(args):
              "Machine: " + machine_line(), "",
              "Meshes: pfc-remesh (decN: decimated to N vertices, the deformed pose given the same "
              "connectivity; loopL: L levels of Loop subdivision of both poses), identity ground truth. "
-             "Per stage: wall seconds / peak MiB of mesh a's process (pair stages: the pair); whole match: "
+             "Per stage: wall seconds / CPU seconds / peak MiB of mesh a's process (pair stages: the pair); whole match: "
              "make -j2 from the two OFF files to the evaluation. Growth exponent: least-squares slope of "
              "log(wall) over log(vertices), sizes from 100k vertices up (where start-up no longer dominates).",
              "", "| stage | " + " | ".join("%s (%d)" % (r["size"], r["vertices"]) for r in rows) + " | exponent |",
              "|---|" + "---:|" * (len(rows) + 1)]
     big = [r for r in rows if r["vertices"] >= 100000]
     for st in stages:
-        cells = ["%.2f / %.0f" % r["stages"][st] for r in rows]
+        cells = ["%.2f / %.2f / %.0f" % (r["stages"][st][0], r["stages"][st][2], r["stages"][st][1]) for r in rows]
         e = fit_exponent([r["vertices"] for r in big], [r["stages"][st][0] for r in big])
         lines.append("| %s | %s | %.2f |" % (st, " | ".join(cells), e))
     e = fit_exponent([r["vertices"] for r in big], [r["whole_wall"] for r in big])
-    lines.append("| whole match | %s | %.2f |" % (" | ".join("%.2f / %.0f" % (r["whole_wall"], r["whole_peak_mib"])
+    lines.append("| whole match | %s | %.2f |" % (" | ".join("%.2f / %.2f / %.0f" % (r["whole_wall"], r["whole_cpu"],
+                                                                                     r["whole_peak_mib"])
                                                       for r in rows), e))
     lines.append("| C | %s | |" % " | ".join("%.4f" % r["C"] for r in rows))
     lines.append("| correspondences | %s | |" % " | ".join(str(r["n_correspondences"]) for r in rows))
