@@ -250,23 +250,24 @@ def cmd_scaling(args):
     os.makedirs(meshes, exist_ok=True)
     remesh = args.bin + "/pfc-remesh"
     series = []  # (label, mesh a, mesh b, sym)
+    have_sym = os.path.exists(sym_src)
     for size in args.sizes:
         label = size
         ma, mb = os.path.join(meshes, "%s.%s.off" % (a, label)), os.path.join(meshes, "%s.%s.off" % (b, label))
-        sym = os.path.join(meshes, "%s.%s.sym.txt" % (class_of(a), label))
+        sym = os.path.join(meshes, "%s.%s.sym.txt" % (class_of(a), label)) if have_sym else None
+        sym_args = ["--sym", sym_src, "--sym-out", sym] if have_sym else []
         if size == "orig":
-            ma, mb, sym = src_a, src_b, sym_src
+            ma, mb, sym = src_a, src_b, (sym_src if have_sym else None)
         elif size.startswith("dec"):
             target = size[3:]
             amap = os.path.join(meshes, "%s.%s.map" % (a, label))
             if not os.path.exists(mb):
-                run([remesh, "decimate", "--vertices", target, src_a, "-o", ma, "--map", amap,
-                     "--sym", sym_src, "--sym-out", sym])
+                run([remesh, "decimate", "--vertices", target, src_a, "-o", ma, "--map", amap, *sym_args])
                 run([remesh, "transfer", "--like", ma, "--map", amap, src_b, "-o", mb])
         elif size.startswith("loop"):
             levels = size[4:]
             if not os.path.exists(mb):
-                run([remesh, "loop", "--levels", levels, src_a, "-o", ma, "--sym", sym_src, "--sym-out", sym])
+                run([remesh, "loop", "--levels", levels, src_a, "-o", ma, *sym_args])
                 run([remesh, "loop", "--levels", levels, src_b, "-o", mb])
         else:
             raise SystemExit("benchmark: unknown size '%s' (orig, decN, loopN)" % size)

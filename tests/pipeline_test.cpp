@@ -66,3 +66,38 @@ TEST_CASE("pipeline: the demo pair from pfc-shape matches with a small error", "
   CHECK(e["C"].get<double>() <= 0.05);
   std::system(("rm -rf " + out).c_str());
 }
+
+TEST_CASE("pipeline: the benchmark prints every stage with figures, and the scaling series runs", "[pipeline]") {
+  // Smoke test of pipelines/benchmark.py on a small pfc-shape pair (it times,
+  // it does not judge): every stage row is there with a positive wall time and
+  // peak memory, the whole match was timed both ways, and the JSON agrees.
+  const std::string out = temp_dir("bench");
+  const std::string shape = std::string(PFC_BIN_DIR) + "/pfc-shape creature --subdivisions 3 --pose ";
+  REQUIRE(std::system((shape + "0 -o " + out + "/crea0.off").c_str()) == 0);
+  REQUIRE(std::system((shape + "1 -o " + out + "/crea1.off").c_str()) == 0);
+  const std::string bench = std::string("python3 ") + PFC_SOURCE_DIR + "/pipelines/benchmark.py --bin " + PFC_BIN_DIR +
+                            " --data " + out + " --out " + out + "/bench --runs 1 ";
+  REQUIRE(std::system((bench + "pairs --pairs crea0--crea1 > " + out + "/pairs.md 2> " + out + "/pairs.log").c_str()) ==
+          0);
+  const auto report = load(out + "/bench/benchmark.json");
+  REQUIRE(report["pairs"].size() == 1);
+  const auto& pair = report["pairs"][0];
+  CHECK(pair["stages"].size() == 14);  // 5 per mesh, 4 for the pair
+  for (const auto& s : pair["stages"]) {
+    INFO(s.dump());
+    CHECK(s["wall_1_thread"].get<double>() > 0);
+    CHECK(s["wall_all_cores"].get<double>() > 0);
+    CHECK(s["peak_mib"].get<double>() > 1);
+  }
+  CHECK(pair["whole"].size() == 2);
+  for (const auto& [label, w] : pair["whole"].items()) CHECK(w["wall_median"].get<double>() > 0);
+  // Two sizes of a resolution series: the original and one Loop level (about 4x the vertices).
+  REQUIRE(std::system((bench + "scaling --pair crea0--crea1 --sizes orig loop1 > " + out + "/scaling.md 2> " + out +
+                       "/scaling.log").c_str()) == 0);
+  const auto scaling = load(out + "/bench/scaling/scaling.json");
+  REQUIRE(scaling["rows"].size() == 2);
+  const int n0 = scaling["rows"][0]["vertices"].get<int>(), n1 = scaling["rows"][1]["vertices"].get<int>();
+  CHECK(n1 > 3 * n0);
+  CHECK(n1 < 5 * n0);
+  std::system(("rm -rf " + out).c_str());
+}
