@@ -713,7 +713,7 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
         throw Error(name + ": vertex property '" + kv.first + "' has a non-finite value");
 
   Mesh& mesh = out.mesh;
-  mesh.reserve(nv, tris.size() * 3 / 2, tris.size());
+  mesh.reserve(nv, tris.size() * 3 / 2 + static_cast<size_t>(nv) / 2 + 16, tris.size());  // E <= 3F/2 + boundary/2
   for (auto vh : raw.vertices()) mesh.add_vertex(raw.point(vh));
   {
     std::ostringstream sink;

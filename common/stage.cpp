@@ -1,6 +1,7 @@
 #include "stage.h"
 
 #include <cstdlib>
+#include <malloc.h>
 #include <exception>
 #include <iostream>
 
@@ -26,6 +27,12 @@ Stage::Stage(const std::string& name, const std::string& description, int argc, 
   app_.add_flag("-q,--quiet", quiet_, "Print nothing but errors on stderr");
   app_.add_flag("-v,--verbose", verbose_, "Print details on stderr");
   app_.get_formatter()->column_width(34);
+  // A stage is a short process that builds and drops large arrays: keep freed
+  // memory for reuse instead of returning it to the kernel and faulting it in
+  // again (a fifth of a stage's time went to page faults on TOSCA meshes).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
 }
 
 void Stage::add_input(std::string& input, const std::string& what) {
