@@ -108,13 +108,14 @@ ObserverViews ObserverCheck::views(const FeaturePair& cand) {
   if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return v;
   if (!located_) locate();
   const double near = params_.min_distance * a_.scale;
+  const double limit = strict() ? params_.strict_residual : params_.max_residual;
   for (Eigen::Index k = 0; k < sum_.rows(); ++k) {
     const int q = partner_[k];
     if (q < 0) continue;
     if (!(a_.observer_distances(cand.a, k) >= near)) continue;
     const double x = a_.observer_bearings(cand.a, k), y = b_.observer_bearings(cand.b, q);
     if (!std::isfinite(x) || !std::isfinite(y)) continue;
-    if (std::abs(wrap_angle(y - x - theta_[k])) <= params_.max_residual)
+    if (std::abs(wrap_angle(y - x - theta_[k])) <= limit)
       ++v.good;
     else
       ++v.bad;
@@ -122,11 +123,15 @@ ObserverViews ObserverCheck::views(const FeaturePair& cand) {
   return v;
 }
 
+bool ObserverCheck::strict() const {
+  return params_.strict_min_kept > 0 && static_cast<int>(kept_.size()) >= params_.strict_min_kept;
+}
+
 bool ObserverCheck::rejects(const FeaturePair& cand) {
   const ObserverViews v = views(cand);
   const int n = v.good + v.bad;
   if (n == 0 || n < params_.min_views) return false;
-  return v.bad > params_.max_bad_fraction * n;
+  return v.bad > (strict() ? params_.strict_max_bad : params_.max_bad_fraction) * n;
 }
 
 }  // namespace pfc

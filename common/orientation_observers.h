@@ -35,6 +35,14 @@ struct ObserverParams {
   int min_kept = 4;               // K needs this many pairs before observers are located
   int min_views = 8;              // a candidate with fewer views is not judged
   double min_distance = 0.05;     // views from observers closer than this (fraction of s) are skipped
+  // Two levels: once K has strict_min_kept pairs (0: never), a view is bad
+  // beyond strict_residual and a candidate is refused beyond strict_max_bad.
+  // A small K locates the observers roughly, hence the lenient level while
+  // it grows; a large K locates them well, and a strict residual separates a
+  // swapped pair of legs (seen 0.3-0.6 rad off) from a right one.
+  double strict_residual = 0.5;   // radians
+  double strict_max_bad = 0.35;
+  int strict_min_kept = 20;
 };
 
 struct ObserverViews {
@@ -60,6 +68,8 @@ class ObserverCheck {
   ObserverViews views(const FeaturePair& cand);
   // Whether the views refuse `cand` under the params.
   bool rejects(const FeaturePair& cand);
+  // Whether K is large enough for the strict level.
+  bool strict() const;
 
   // For observer k of S, its partner on S̃ (-1: none, or K too small) and θ.
   int partner(int k);

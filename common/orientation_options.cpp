@@ -47,6 +47,16 @@ void add_observer_options(CLI::App& app, ObserverParams& params) {
   app.add_option("--observer-min-distance", params.min_distance,
                  "REAL >= 0: views from observers nearer than this (fraction of s) are skipped")
       ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  app.add_option("--observer-strict-residual", params.strict_residual,
+                 "REAL in (0, pi]: bad-view residual once --observer-strict-kept pairs are kept")
+      ->capture_default_str()->check(CLI::Range(1e-6, M_PI));
+  app.add_option("--observer-strict-bad", params.strict_max_bad,
+                 "REAL in [0, 1]: largest fraction of bad views once --observer-strict-kept pairs\n"
+                 "are kept")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--observer-strict-kept", params.strict_min_kept,
+                 "INT >= 0: kept pairs from which the strict level applies (0: never)")
+      ->capture_default_str()->check(CLI::Range(0, 1000000));
 }
 
 void add_observer_params(nlohmann::json& params_json, const ObserverParams& params) {
@@ -56,6 +66,9 @@ void add_observer_params(nlohmann::json& params_json, const ObserverParams& para
   params_json["observer_min_kept"] = params.min_kept;
   params_json["observer_min_views"] = params.min_views;
   params_json["observer_min_distance"] = params.min_distance;
+  params_json["observer_strict_residual"] = params.strict_residual;
+  params_json["observer_strict_bad"] = params.strict_max_bad;
+  params_json["observer_strict_kept"] = params.strict_min_kept;
 }
 
 }  // namespace pfc

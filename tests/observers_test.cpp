@@ -124,3 +124,45 @@ TEST_CASE("observers: unavailable without observers or when disabled", "[observe
   for (int i = 0; i < 5; ++i) off.add({i, i});
   CHECK_FALSE(off.rejects({0, 1}));
 }
+
+TEST_CASE("observers: two levels, a lenient residual while K is small, a strict one once it is large",
+          "[observers]") {
+  std::mt19937 rng(11);
+  const int n = 24, m = 40;
+  const World w = random_world(n, m, rng);
+  std::vector<double> turn(m, 0.0);
+  std::vector<int> order(m);
+  for (int k = 0; k < m; ++k) order[k] = k;
+  const pfc::FeatureSide a = side_of(w, turn, order);
+  // S~: the same, and one more point (index n) at feature 0's distances but
+  // seen 0.75 rad off from every observer: between the two residuals.
+  pfc::FeatureSide b = a;
+  b.features.resize(n + 1);
+  b.observer_distances.conservativeResize(n + 1, m);
+  b.observer_bearings.conservativeResize(n + 1, m);
+  b.observer_distances.row(n) = a.observer_distances.row(0);
+  for (int k = 0; k < m; ++k) b.observer_bearings(n, k) = pfc::wrap_angle(a.observer_bearings(0, k) + 0.75);
+
+  pfc::ObserverParams params;
+  params.min_distance = 0;
+  REQUIRE(params.max_residual > 0.75);
+  REQUIRE(params.strict_residual < 0.75);
+  params.strict_min_kept = 20;
+  pfc::ObserverCheck check(a, b, params);
+  for (int i = 1; i < params.strict_min_kept; ++i) check.add({i, i});  // K = 19
+  CHECK_FALSE(check.strict());
+  CHECK(check.views({0, n}).bad == 0);
+  CHECK_FALSE(check.rejects({0, n}));
+  check.add({params.strict_min_kept, params.strict_min_kept});  // K = 20
+  CHECK(check.strict());
+  CHECK(check.views({0, n}).bad == m);
+  CHECK(check.rejects({0, n}));
+  CHECK(check.views({0, 0}).bad == 0);
+  CHECK_FALSE(check.rejects({0, 0}));
+  // strict_min_kept 0: never strict.
+  params.strict_min_kept = 0;
+  pfc::ObserverCheck lenient(a, b, params);
+  for (int i = 1; i < n; ++i) lenient.add({i, i});
+  CHECK_FALSE(lenient.strict());
+  CHECK_FALSE(lenient.rejects({0, n}));
+}
