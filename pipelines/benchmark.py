@@ -301,15 +301,16 @@ def cmd_scaling(args):
              "connectivity; loopL: L levels of Loop subdivision of both poses), identity ground truth. "
              "Per stage: wall seconds / CPU seconds / peak MiB of mesh a's process (pair stages: the pair); whole match: "
              "make -j2 from the two OFF files to the evaluation. Growth exponent: least-squares slope of "
-             "log(wall) over log(vertices), sizes from 100k vertices up (where start-up no longer dominates).",
+             "log(CPU seconds) over log(vertices), sizes from 100k vertices up (start-up no longer dominates; "
+             "CPU rather than wall time, which a shared machine inflates).",
              "", "| stage | " + " | ".join("%s (%d)" % (r["size"], r["vertices"]) for r in rows) + " | exponent |",
              "|---|" + "---:|" * (len(rows) + 1)]
     big = [r for r in rows if r["vertices"] >= 100000]
     for st in stages:
         cells = ["%.2f / %.2f / %.0f" % (r["stages"][st][0], r["stages"][st][2], r["stages"][st][1]) for r in rows]
-        e = fit_exponent([r["vertices"] for r in big], [r["stages"][st][0] for r in big])
+        e = fit_exponent([r["vertices"] for r in big], [r["stages"][st][2] for r in big])
         lines.append("| %s | %s | %.2f |" % (st, " | ".join(cells), e))
-    e = fit_exponent([r["vertices"] for r in big], [r["whole_wall"] for r in big])
+    e = fit_exponent([r["vertices"] for r in big], [r["whole_cpu"] for r in big])
     lines.append("| whole match | %s | %.2f |" % (" | ".join("%.2f / %.2f / %.0f" % (r["whole_wall"], r["whole_cpu"],
                                                                                      r["whole_peak_mib"])
                                                       for r in rows), e))
