@@ -39,7 +39,8 @@ struct ObserverParams {
   // beyond strict_residual and a candidate is refused beyond strict_max_bad.
   // A small K locates the observers roughly, hence the lenient level while
   // it grows; a large K locates them well, and a strict residual separates a
-  // swapped pair of legs (seen 0.3-0.6 rad off) from a right one.
+  // swapped pair of legs from a right one (horse0-horse6, 0.5 rad: 33-37 % of
+  // a swapped pair's views bad, 9-21 % of a right pair's).
   double strict_residual = 0.5;   // radians
   double strict_max_bad = 0.35;
   int strict_min_kept = 20;
