@@ -421,7 +421,7 @@ bool parse_off(const std::string& bytes, const std::string& name, OffData& out) 
       bad_line(name, in.line_no, "face " + std::to_string(f) + ": '" + std::string(in.tok[0]) + "' is not a vertex count");
     if (k < 3)
       bad_line(name, in.line_no, "face " + std::to_string(f) + " has " + std::to_string(k) + " vertices (at least 3)");
-    if (static_cast<long long>(in.tok.size()) < k + 1)
+    if (k > static_cast<long long>(in.tok.size()) - 1)  // (not k + 1: a huge k would overflow)
       bad_line(name, in.line_no, "face " + std::to_string(f) + " lists fewer than " + std::to_string(k) +
                                      " vertices (truncated?)");
     ids.clear();
