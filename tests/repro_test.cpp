@@ -87,7 +87,11 @@ TEST_CASE("repro: every stage gives the same bytes on a rerun and with other thr
     return first;
   };
   for (const std::string s : {"a", "b"}) {
-    twice({"curvature", "-q", s + ".off"}, s + ".curv.ply");
+    const std::string curv = twice({"curvature", "-q", s + ".off"}, s + ".curv.ply");
+    for (const char* threads : {"1", "3"}) {  // PLY has no producer record: the bytes agree
+      INFO("curvature --threads " << threads);
+      CHECK(twice({"curvature", "-q", "--threads", threads, s + ".off"}, s + ".curv.ply") == curv);
+    }
     twice({"critical", "-q", s + ".curv.ply"}, s + ".crit.json");
     twice({"persistence", "-q", s + ".crit.json"}, s + ".pers.json");
     twice({"sample", "-q", "--count", "100", s + ".off"}, s + ".samples.json");
@@ -109,7 +113,16 @@ TEST_CASE("repro: every stage gives the same bytes on a rerun and with other thr
   twice({"assign", "-q", "a.desc.json", "b.desc.json"}, "sigma1.json");
   twice({"kernel", "-q", "sigma1.json"}, "sigma2.json");
   twice({"complete", "-q", "sigma2.json"}, "sigma3.json");
-  twice({"evaluate", "-q", "sigma3.json", "--mesh-a", "a.off"}, "evaluation.json");
+  const std::string ev = twice({"evaluate", "-q", "sigma3.json", "--mesh-a", "a.off"}, "evaluation.json");
+  for (const char* threads : {"1", "3"}) {
+    nlohmann::json x = nlohmann::json::parse(
+        twice({"evaluate", "-q", "--threads", threads, "sigma3.json", "--mesh-a", "a.off"}, "evaluation.json"));
+    nlohmann::json y = nlohmann::json::parse(ev);
+    x.erase("producer");
+    y.erase("producer");
+    INFO("evaluate --threads " << threads);
+    CHECK(x == y);
+  }
   twice({"degrade", "-q", "-t", "noise", "--seed", "7", "a.off"}, "noisy.off");
   twice({"shape", "torus", "--jitter", "0.1"}, "torus.off");
 }
