@@ -35,7 +35,7 @@ struct CurvatureParams {
   // A mesh so dense that a ball would hold more than this many vertices is
   // fitted through cluster centroids (connected vertices sharing a grid cell,
   // about half this many per ball), keeping the pass linear; 0 = never.
-  int max_ball_points = 160;
+  int max_ball_points = 240;
   int threads = 0;  // worker threads; 0 = all cores (the result does not depend on it)
 };
 

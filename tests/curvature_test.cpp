@@ -139,10 +139,10 @@ TEST_CASE("curvature: scale-free: a scaled mesh gives K scaled by 1/s^2", "[curv
 
 TEST_CASE("curvature: a dense mesh fitted through cluster centroids matches the analytic field and the direct fit",
           "[curvature][slow]") {
-  // Level 7 (163,842 vertices): about 400 vertices per default ball, so the
-  // fit goes through cluster centroids (max_ball_points 160). Measured
-  // against the ellipsoid's K: clustered mean 0.18 %, max 2.1 % of max |K|;
-  // direct (every vertex of the ball) mean 0.14 %, max 1.8 %.
+  // Level 7 (163,842 vertices) with a ball of 0.03 sqrt(area): about 500
+  // vertices per ball, so the fit goes through cluster centroids. Measured
+  // against the ellipsoid's K: clustered mean 0.21 %, max 2.1 % of max |K|;
+  // direct (every vertex of the ball) mean 0.18 %, max 1.6 %.
   const double a = 1.5, b = 1.0, c = 0.7;
   const pfc::Mesh mesh = pfc::make_ellipsoid(a, b, c, 7);
   auto exact = [&](int id) {
@@ -153,6 +153,7 @@ TEST_CASE("curvature: a dense mesh fitted through cluster centroids matches the 
   double max_abs = 0;
   for (auto vh : mesh.vertices()) max_abs = std::max(max_abs, std::abs(exact(vh.idx())));
   pfc::CurvatureParams p;
+  p.radius = 0.03;  // about 500 vertices per ball: beyond max_ball_points (240)
   const pfc::CurvatureResult clustered = pfc::compute_curvature(mesh, p);
   REQUIRE(clustered.clustered);
   const ErrorStats s = relative_errors(mesh, clustered.gauss, exact, max_abs);
@@ -167,6 +168,7 @@ TEST_CASE("curvature: a dense mesh fitted through cluster centroids matches the 
   CHECK(d.mean <= 0.005);
   // The thread count does not change a bit.
   pfc::CurvatureParams one;
+  one.radius = p.radius;
   one.threads = 1;
   CHECK(pfc::compute_curvature(mesh, one).gauss == clustered.gauss);
 }
