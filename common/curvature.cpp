@@ -5,11 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <thread>
 
 #include <Eigen/Dense>
 
 #include "error.h"
+#include "parallel.h"
 #include "union_find.h"
 
 namespace pfc {
@@ -308,9 +308,8 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
     up[static_cast<size_t>(i1)] += n;
     up[static_cast<size_t>(i2)] += n;
   }
-  const int n_threads =
-      params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  auto work = [&](int t) {
+  const int n_threads = worker_threads(params.threads, nv);
+  run_threads(n_threads, [&](int t) {
     std::vector<int> stamp(graph.pos.size(), -1), nodes, outside, ring;
     std::vector<Eigen::Vector3d> pts;
     std::vector<double> wts;
@@ -335,19 +334,15 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
           // edge so the fit, and the field, change smoothly from vertex to
           // vertex (a hard cut-off makes steps where a centroid enters the
           // ball, and the steps make spurious extrema).
-          const double t = std::max(0.0, 1.0 - (q - c).squaredNorm() / r2);
-          wts.push_back(graph.weight[static_cast<size_t>(k)] * std::max(1e-3, t * t));
+          const double taper = std::max(0.0, 1.0 - (q - c).squaredNorm() / r2);
+          wts.push_back(graph.weight[static_cast<size_t>(k)] * std::max(1e-3, taper * taper));
         }
       }
       FitValues fv = fit_quadric(c, up[i], pts, wts, params.degree, params.isotropic_quartic);
       out.gauss[i] = fv.gauss;
       out.mean[i] = fv.mean;
     }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < n_threads; ++t) threads.emplace_back(work, t);
-  work(0);
-  for (auto& th : threads) th.join();
+  });
   return out;
 }
 

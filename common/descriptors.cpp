@@ -3,11 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <string>
-#include <thread>
 
 #include "error.h"
+#include "parallel.h"
 
 namespace pfc {
 
@@ -130,29 +129,9 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
     }
   };
 
-  int threads = params.threads > 0 ? params.threads
-                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, nx));
-  if (threads == 1) {
-    for (int i = 0; i < nx; ++i) row(i);
-  } else {
-    // Rows i = t, t + threads, ... on thread t: each row is computed by the
-    // same deterministic code whatever thread runs it.
-    std::vector<std::exception_ptr> errors(threads);
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) {
-      pool.emplace_back([&, t] {
-        try {
-          for (int i = t; i < nx; i += threads) row(i);
-        } catch (...) {
-          errors[t] = std::current_exception();
-        }
-      });
-    }
-    for (auto& th : pool) th.join();
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
+  // Row i is computed by the same deterministic code whatever thread runs it.
+  parallel_strided(static_cast<size_t>(nx), worker_threads(params.threads, static_cast<size_t>(nx)),
+                   [&](size_t i) { row(static_cast<int>(i)); });
 
   out.geodesics.assign(nx, std::vector<double>(nx, 0.0));
   for (int i = 0; i < nx; ++i)

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <thread>
 #include <fstream>
 #include <sstream>
 
 #include "error.h"
+#include "parallel.h"
 
 namespace pfc {
 
@@ -94,26 +93,7 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
     pe.g_truth = dist(pe.truth);
     pe.g_symmetric = ev.has_symmetric ? dist(pe.symmetric) : pe.g_truth;
   };
-  const int n_threads = static_cast<int>(std::min<size_t>(
-      todo.size(), static_cast<size_t>(params.threads > 0 ? params.threads
-                                                          : std::max(1u, std::thread::hardware_concurrency()))));
-  if (n_threads <= 1) {
-    for (size_t k = 0; k < todo.size(); ++k) measure(k);
-  } else {
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> thrown(static_cast<size_t>(n_threads));
-    for (int t = 0; t < n_threads; ++t)
-      pool.emplace_back([&, t] {
-        try {
-          for (size_t k = static_cast<size_t>(t); k < todo.size(); k += static_cast<size_t>(n_threads)) measure(k);
-        } catch (...) {
-          thrown[static_cast<size_t>(t)] = std::current_exception();
-        }
-      });
-    for (auto& th : pool) th.join();
-    for (auto& e : thrown)
-      if (e) std::rethrow_exception(e);
-  }
+  parallel_strided(todo.size(), worker_threads(params.threads, todo.size()), measure);
   for (const auto& e : errors)
     if (!e.empty()) throw Error(e);
   double sum_truth = 0, sum_sym = 0;

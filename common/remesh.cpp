@@ -113,6 +113,22 @@ Edges number_edges(int nv, const std::vector<Tri>& tris, const char* what) {
   return e;
 }
 
+// One Loop level's faces: face f (v0 v1 v2) with edge vertices m01 m12 m20
+// (vertex nv + edge id) becomes faces 4f..4f+3, corners first, then the middle.
+std::vector<Tri> split_faces(const std::vector<Tri>& tris, const Edges& edges, int nv) {
+  std::vector<Tri> out(tris.size() * 4);
+  for (size_t f = 0; f < tris.size(); ++f) {
+    const Tri& t = tris[f];
+    const int m01 = nv + edges.face_edge[3 * f], m12 = nv + edges.face_edge[3 * f + 1],
+              m20 = nv + edges.face_edge[3 * f + 2];
+    out[4 * f] = {t[0], m01, m20};
+    out[4 * f + 1] = {t[1], m12, m01};
+    out[4 * f + 2] = {t[2], m20, m12};
+    out[4 * f + 3] = {m01, m12, m20};
+  }
+  return out;
+}
+
 // The mesh of `s` with its halfedge structure set directly from the edge
 // numbering (linear time, no per-face searches); the same faces, face
 // halfedges and edge order as add_face would give. Falls back to add_face
@@ -213,17 +229,7 @@ Soup loop_level(const Soup& in) {
     out.pts[static_cast<size_t>(nv) + id] =
         d < 0 ? (a + b) * 0.5 : (a + b) * 0.375 + (in.pts[c] + in.pts[d]) * 0.125;
   }
-  // Faces: four per face, corners first, then the middle.
-  out.tris.resize(in.tris.size() * 4);
-  for (size_t f = 0; f < in.tris.size(); ++f) {
-    const Tri& t = in.tris[f];
-    const int m01 = nv + edges.face_edge[3 * f], m12 = nv + edges.face_edge[3 * f + 1],
-              m20 = nv + edges.face_edge[3 * f + 2];
-    out.tris[4 * f] = {t[0], m01, m20};
-    out.tris[4 * f + 1] = {t[1], m12, m01};
-    out.tris[4 * f + 2] = {t[2], m20, m12};
-    out.tris[4 * f + 3] = {m01, m12, m20};
-  }
+  out.tris = split_faces(in.tris, edges, nv);
   return out;
 }
 
@@ -290,17 +296,7 @@ std::vector<int> loop_subdivide_map(const Mesh& mesh, const std::vector<int>& ma
       const int f = a >= 0 && b >= 0 && a != b ? find_edge(a, b) : -1;
       next[static_cast<size_t>(nv + e)] = f >= 0 ? nv + f : -1;
     }
-    std::vector<Tri> finer(tris.size() * 4);
-    for (size_t f = 0; f < tris.size(); ++f) {
-      const Tri& t = tris[f];
-      const int m01 = nv + edges.face_edge[3 * f], m12 = nv + edges.face_edge[3 * f + 1],
-                m20 = nv + edges.face_edge[3 * f + 2];
-      finer[4 * f] = {t[0], m01, m20};
-      finer[4 * f + 1] = {t[1], m12, m01};
-      finer[4 * f + 2] = {t[2], m20, m12};
-      finer[4 * f + 3] = {m01, m12, m20};
-    }
-    tris.swap(finer);
+    tris = split_faces(tris, edges, nv);
     m.swap(next);
     nv += ne;
   }
