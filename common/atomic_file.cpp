@@ -99,10 +99,25 @@ std::string read_file(const std::string& path) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) throw Error("cannot open '" + path + "': " + errno_text());
   if (S_ISDIR(st.st_mode)) throw Error("cannot open '" + path + "': Is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "': " + errno_text());
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error("cannot read '" + path + "': " + errno_text());
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw Error("cannot open '" + path + "': " + errno_text());
+  // Read in one go when the size is known (regular files); pipes and the
+  // like grow the buffer as they go.
+  std::string bytes;
+  size_t size = S_ISREG(st.st_mode) ? static_cast<size_t>(st.st_size) : 0;
+  size_t got = 0;
+  bytes.resize(size + 1);
+  for (;;) {
+    const size_t n = std::fread(&bytes[got], 1, bytes.size() - got, f);
+    got += n;
+    if (got < bytes.size()) break;  // end of file (or an error, checked below)
+    bytes.resize(bytes.size() * 2 + 4096);
+  }
+  const bool failed = std::ferror(f) != 0;
+  const std::string why = failed ? errno_text() : std::string();
+  std::fclose(f);
+  if (failed) throw Error("cannot read '" + path + "': " + why);
+  bytes.resize(got);
   return bytes;
 }
 

@@ -7,6 +7,7 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "json_text.h"
 
 namespace pfc {
 namespace {
@@ -72,7 +73,7 @@ void dump_pretty(const json& v, int depth, std::string& out) {
     size_t i = 0;
     for (auto it = v.begin(); it != v.end(); ++it, ++i) {
       indent(depth + 1);
-      out += json(it.key()).dump();
+      append_json_compact(json(it.key()), out);
       out += ": ";
       dump_pretty(it.value(), depth + 1, out);
       out += i + 1 < v.size() ? ",\n" : "\n";
@@ -81,7 +82,7 @@ void dump_pretty(const json& v, int depth, std::string& out) {
     out += "}";
   } else if (v.is_array()) {
     if (is_flat(v)) {
-      out += v.dump();
+      append_json_compact(v, out);
       return;
     }
     out += "[\n";
@@ -93,9 +94,7 @@ void dump_pretty(const json& v, int depth, std::string& out) {
     indent(depth);
     out += "]";
   } else {
-    if (v.is_number_float() && !std::isfinite(v.get<double>()))
-      throw Error("internal error: a non-finite number in the output (refusing to write null)");
-    out += v.dump();
+    append_json_compact(v, out);
   }
 }
 
@@ -146,9 +145,9 @@ json read_document(const std::string& path, const std::string& format, int major
     throw Error(name + " is empty (expected a " + format + " JSON file)");
   json doc;
   try {
-    doc = json::parse(bytes);
-  } catch (const json::exception& e) {
-    throw Error("cannot parse " + name + " as JSON: " + strip_json_prefix(e.what()));
+    doc = parse_json_text(bytes);
+  } catch (const Error& e) {
+    throw Error("cannot parse " + name + " as JSON: " + e.what());
   }
   if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
     throw Error(name + " is not a pfc file (no \"format\" key); expected " + format);

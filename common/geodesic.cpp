@@ -117,12 +117,11 @@ struct GeodesicSolver::Impl {
 
   // Per-thread scratch: #V tentative distances (kUnreachable when untouched)
   // and accepted flags; restored to that state after each propagation.
-  struct Slot {
-    double value = kUnreachable;  // tentative (or final, when done) distance
-    bool done = false;
-  };
+  // (Two arrays rather than one of structs: 9 bytes a vertex instead of 16
+  // keeps more of the front in cache.)
   struct Scratch {
-    std::vector<Slot> slot;  // #V
+    std::vector<double> value;        // #V tentative (or final, when done) distances
+    std::vector<std::uint8_t> done;   // #V accepted flags
     std::vector<int> touched;
     RadixHeap heap;
   };
@@ -322,10 +321,14 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
 void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit,
                                      std::vector<double>& dist) const {
   thread_local Scratch s;
-  if (static_cast<int>(s.slot.size()) < n) s.slot.assign(n, Slot{});
-  Slot* slot = s.slot.data();
+  if (static_cast<int>(s.value.size()) < n) {
+    s.value.assign(n, kUnreachable);
+    s.done.assign(n, 0);
+  }
+  double* value = s.value.data();
+  std::uint8_t* done = s.done.data();
   // A radix heap over the distance rounded to float (its bits order like the
-  // value, being >= 0); the exact value is in the slot. Keys never go below
+  // value, being >= 0); the exact value is in `value`. Keys never go below
   // the last one popped (a key that would, from rounding, is raised to it).
   RadixHeap& heap = s.heap;
   heap.clear();
@@ -337,8 +340,8 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
   };
   for (int seed_mesh : seeds) {
     const int seed = rank[seed_mesh];
-    if (slot[seed].value != 0) {
-      slot[seed].value = 0;
+    if (value[seed] != 0) {
+      value[seed] = 0;
       s.touched.push_back(seed);
       heap.push(0u, seed);
     }
@@ -349,32 +352,35 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
   // accepted are a prefix of those of the full run.
   const std::uint32_t stop = key_of(limit);
   const bool fmm = params.method != GeodesicMethod::Dijkstra;
+  const Entry* entries_data = entries.data();
+  const int* first_data = first.data();
   while (!heap.empty()) {
     std::uint32_t key;
     int u;
     heap.pop(key, u);
     if (key > stop) break;
-    if (slot[u].done) continue;  // an older, larger entry of a vertex already final
-    const double du = slot[u].value;
-    slot[u].done = true;
+    if (done[u]) continue;  // an older, larger entry of a vertex already final
+    const double du = value[u];
+    done[u] = 1;
     double& du_out = dist[order[u]];
     if (du < du_out) du_out = du;
-    for (int k = first[u]; k < first[u + 1]; ++k) {
-      const Entry& e = entries[k];
-      Slot& sv = slot[e.v];
-      if (sv.done) continue;
-      double cand = du + e.lu;
-      if (fmm && e.o >= 0 && slot[e.o].done) {
-        cand = std::min(cand, planar_update(e, du, slot[e.o].value));
-      }
-      if (cand < sv.value) {
-        if (sv.value == kUnreachable) s.touched.push_back(e.v);
-        sv.value = cand;
-        heap.push(std::max(key, key_of(cand)), e.v);
+    const Entry* e_end = entries_data + first_data[u + 1];
+    for (const Entry* e = entries_data + first_data[u]; e != e_end; ++e) {
+      const int v = e->v;
+      if (done[v]) continue;
+      double cand = du + e->lu;
+      if (fmm && e->o >= 0 && done[e->o]) cand = std::min(cand, planar_update(*e, du, value[e->o]));
+      if (cand < value[v]) {
+        if (value[v] == kUnreachable) s.touched.push_back(v);
+        value[v] = cand;
+        heap.push(std::max(key, key_of(cand)), v);
       }
     }
   }
-  for (int t : s.touched) slot[t] = Slot{};
+  for (int t : s.touched) {
+    value[t] = kUnreachable;
+    done[t] = 0;
+  }
   s.touched.clear();
 }
 

@@ -10,6 +10,7 @@
 #include "curvature.h"
 #include "envelope.h"
 #include "error.h"
+#include "json_text.h"
 #include "mesh_io.h"
 #include "shapes.h"
 
@@ -54,9 +55,9 @@ void summarize(const json& v, const std::string& key, int depth, std::ostringstr
 std::string describe_json(const std::string& path, const std::string& bytes) {
   json doc;
   try {
-    doc = json::parse(bytes);
-  } catch (const json::exception&) {
-    throw Error("cannot parse '" + path + "' as JSON");
+    doc = parse_json_text(bytes);
+  } catch (const Error& e) {
+    throw Error("cannot parse '" + path + "' as JSON: " + e.what());
   }
   std::ostringstream os;
   if (doc.is_object() && doc.contains("format")) {
