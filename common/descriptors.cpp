@@ -95,7 +95,7 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
   for (int v : samples)
     if (v < 0 || v >= n) throw Error("sample vertex " + std::to_string(v) + " out of range [0, " + std::to_string(n) + ")");
   DescriptorResult out;
-  out.scale = descriptor_scale(mesh);
+  out.scale = params.scale > 0 ? params.scale : descriptor_scale(mesh);
   if (!(out.scale > 0)) throw Error("mesh has zero surface area");
   const int nx = static_cast<int>(features.size());
   const int r = static_cast<int>(samples.size());

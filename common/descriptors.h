@@ -13,6 +13,8 @@ namespace pfc {
 struct DescriptorParams {
   int threads = 0;     // worker threads for the |X| distance fields; 0 = all cores
   int observers = 256;  // observers: the first this many samples (all if fewer), see below
+  double scale = 0;     // s, mesh units; 0 = descriptor_scale(mesh) (give the full mesh's when
+                        // `mesh` is a geodesic proxy of it, see proxy.h)
 };
 
 // (Named apart from pfc::Descriptors of matches.h, the reader of pfc.descriptors files.)

@@ -105,10 +105,19 @@ std::string extension_of(const std::string& path) {
   return ext;
 }
 
-struct EdgeKey {
-  std::uint64_t operator()(int a, int b) const {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+// Items (pairs of ints) grouped by a vertex id in [0, nv), in their order within a group
+// (a counting sort: linear, and far lighter than one global sort).
+struct Buckets {
+  std::vector<int> first;  // nv + 1 offsets
+  std::vector<std::pair<int, int>> items;
+  template <class Each>
+  void build(int nv, size_t n_items, Each each) {
+    first.assign(static_cast<size_t>(nv) + 1, 0);
+    each([&](int group, int, int) { ++first[static_cast<size_t>(group) + 1]; });
+    for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+    items.resize(n_items);
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    each([&](int group, int a, int b) { items[static_cast<size_t>(fill[group]++)] = {a, b}; });
   }
 };
 
@@ -123,26 +132,44 @@ bool has_directed_edge(const Tri& t, int a, int b) {
 // component is consistently oriented, and outward where it encloses volume.
 void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& report,
                       const std::string& name) {
-  // Degenerate and duplicate faces (the first of equal faces is kept).
+  const int nv = static_cast<int>(mesh.n_vertices());
+  Buckets buckets;
+
+  // Degenerate and duplicate faces (the first of equal faces is kept):
+  // faces grouped by their smallest vertex, compared within the group.
   {
-    std::vector<std::pair<Tri, int>> sorted;
-    sorted.reserve(tris.size());
     std::vector<char> drop(tris.size(), 0);
+    size_t n_items = 0;
     for (size_t f = 0; f < tris.size(); ++f) {
       const Tri& t = tris[f];
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-        drop[f] = 1;
-        continue;
-      }
-      Tri s = t;
-      std::sort(s.begin(), s.end());
-      sorted.emplace_back(s, static_cast<int>(f));
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) drop[f] = 1;
+      else ++n_items;
     }
-    std::sort(sorted.begin(), sorted.end());
-    for (size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i].first == sorted[i - 1].first) drop[static_cast<size_t>(sorted[i].second)] = 1;
+    buckets.build(nv, n_items, [&](auto&& put) {
+      for (size_t f = 0; f < tris.size(); ++f) {
+        if (drop[f]) continue;
+        Tri t = tris[f];
+        std::sort(t.begin(), t.end());
+        put(t[0], static_cast<int>(f), 0);
+      }
+    });
+    std::vector<std::pair<std::uint64_t, int>> group;  // (other two vertices, face)
+    for (int v = 0; v < nv; ++v) {
+      const int b = buckets.first[v], e = buckets.first[v + 1];
+      if (e - b < 2) continue;
+      group.clear();
+      for (int i = b; i < e; ++i) {
+        const int f = buckets.items[static_cast<size_t>(i)].first;
+        Tri t = tris[static_cast<size_t>(f)];
+        std::sort(t.begin(), t.end());
+        group.emplace_back((static_cast<std::uint64_t>(t[1]) << 32) | static_cast<std::uint32_t>(t[2]), f);
+      }
+      std::sort(group.begin(), group.end());
+      for (size_t i = 1; i < group.size(); ++i)
+        if (group[i].first == group[i - 1].first) drop[static_cast<size_t>(group[i].second)] = 1;
+    }
     std::vector<Tri> kept;
-    kept.reserve(tris.size());
+    kept.reserve(n_items);
     for (size_t f = 0; f < tris.size(); ++f) {
       if (drop[f]) ++report.n_dropped_faces;
       else kept.push_back(tris[f]);
@@ -152,28 +179,35 @@ void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& 
   const int nf = static_cast<int>(tris.size());
 
   // Across each face side (f, k) = edge tris[f][k] -> tris[f][k+1]: the other
-  // face on that edge, or -1.
-  EdgeKey key;
+  // face on that edge, or -1. Sides grouped by their smaller vertex, matched
+  // by the larger one within the group (groups are in increasing order, so
+  // the non-manifold edge reported is the one with the smallest key).
   std::vector<int> across(static_cast<size_t>(nf) * 3, -1);
   {
-    std::vector<std::pair<std::uint64_t, int>> sides;  // edge key, 3 f + k
-    sides.reserve(across.size());
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) sides.emplace_back(key(tris[f][k], tris[f][(k + 1) % 3]), 3 * f + k);
-    std::sort(sides.begin(), sides.end());
-    for (size_t i = 0; i < sides.size();) {
-      size_t j = i + 1;
-      while (j < sides.size() && sides[j].first == sides[i].first) ++j;
-      if (j - i > 2) {
-        const int a = static_cast<int>(sides[i].first >> 32), b = static_cast<int>(sides[i].first & 0xffffffffu);
-        throw Error(name + " has a non-manifold edge (vertices " + std::to_string(a) + " and " +
-                    std::to_string(b) + " are shared by more than two faces); pfc needs a manifold surface");
+    buckets.build(nv, across.size(), [&](auto&& put) {
+      for (int f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k) {
+          const int a = tris[f][k], b = tris[f][(k + 1) % 3];
+          put(std::min(a, b), std::max(a, b), 3 * f + k);
+        }
+    });
+    for (int lo = 0; lo < nv; ++lo) {
+      auto* b = buckets.items.data() + buckets.first[lo];
+      auto* e = buckets.items.data() + buckets.first[lo + 1];
+      std::sort(b, e);
+      for (auto* i = b; i < e;) {
+        auto* j = i + 1;
+        while (j < e && j->first == i->first) ++j;
+        if (j - i > 2) {
+          throw Error(name + " has a non-manifold edge (vertices " + std::to_string(lo) + " and " +
+                      std::to_string(i->first) + " are shared by more than two faces); pfc needs a manifold surface");
+        }
+        if (j - i == 2) {
+          across[static_cast<size_t>(i->second)] = (i + 1)->second / 3;
+          across[static_cast<size_t>((i + 1)->second)] = i->second / 3;
+        }
+        i = j;
       }
-      if (j - i == 2) {
-        across[static_cast<size_t>(sides[i].second)] = sides[i + 1].second / 3;
-        across[static_cast<size_t>(sides[i + 1].second)] = sides[i].second / 3;
-      }
-      i = j;
     }
   }
 

@@ -27,6 +27,11 @@ SHELL := /bin/bash
 PIPELINES := $(dir $(lastword $(MAKEFILE_LIST)))
 include $(PIPELINES)params.mk
 
+# glibc's malloc backs the stages' big arrays with transparent huge pages
+# (fewer page faults and TLB misses: reading a 1.8M-vertex mesh takes a third
+# less CPU). Set GLIBC_TUNABLES yourself to override.
+export GLIBC_TUNABLES ?= glibc.malloc.hugetlb=1
+
 ifndef A
 $(error give the first mesh: A=<mesh>)
 endif

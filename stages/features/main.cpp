@@ -5,6 +5,7 @@
 #include "descriptors.h"
 #include "geodesic.h"
 #include "mesh_io.h"
+#include "proxy.h"
 #include "stage.h"
 
 int main(int argc, char** argv) {
@@ -34,6 +35,13 @@ int main(int argc, char** argv) {
                          "INT >= 0: the first this many samples are observers, from which the distances\n"
                          "and directions of the geodesics to every feature point are recorded")
       ->capture_default_str()->check(CLI::Range(0, 1000000));
+  int proxy_vertices = 50000;
+  stage.app().add_option("--proxy-vertices", proxy_vertices,
+                         "INT >= 0: on a mesh of more vertices than this, the distance fields run on a\n"
+                         "coarser proxy of about this many vertices (edge collapses keeping input\n"
+                         "vertices), and each feature point and sample is represented by its proxy\n"
+                         "vertex; 0 = always on the mesh itself")
+      ->capture_default_str()->check(CLI::Range(0, 1 << 30));
   return stage.run([&] {
     if (input == "-" && (mesh_path == "-" || samples_path == "-"))
       throw pfc::Error("only one input can be stdin");
@@ -63,13 +71,38 @@ int main(int argc, char** argv) {
     }
     if (samples.empty()) throw pfc::Error(samples_path + ": no samples");
 
-    const pfc::GeodesicSolver solver(mesh, gp);
-    const pfc::DescriptorResult d =
-        pfc::compute_descriptors(solver, mesh, feature_vertices, samples, params);
+    for (int v : feature_vertices)
+      if (v < 0 || v >= static_cast<int>(mesh.n_vertices()))
+        throw pfc::Error(input + ": feature vertex " + std::to_string(v) + " out of range [0, " +
+                         std::to_string(mesh.n_vertices()) + ")");
+    for (int v : samples)
+      if (v < 0 || v >= static_cast<int>(mesh.n_vertices()))
+        throw pfc::Error(samples_path + ": sample vertex " + std::to_string(v) + " out of range [0, " +
+                         std::to_string(mesh.n_vertices()) + ")");
+    pfc::DescriptorResult d;
+    pfc::json proxy_info = nullptr;
+    if (proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > proxy_vertices) {
+      const pfc::GeodesicProxy proxy = pfc::make_geodesic_proxy(mesh, std::max(4, proxy_vertices));
+      auto represent = [&](std::vector<int> ids) {
+        for (int& v : ids) v = proxy.represent[v];
+        return ids;
+      };
+      pfc::DescriptorParams pp = params;
+      pp.scale = pfc::descriptor_scale(mesh);
+      const pfc::GeodesicSolver solver(proxy.mesh, gp);
+      d = pfc::compute_descriptors(solver, proxy.mesh, represent(feature_vertices), represent(samples), pp);
+      proxy_info = {{"n_vertices", proxy.mesh.n_vertices()}, {"n_faces", proxy.mesh.n_faces()}};
+      stage.debug("distances on a proxy of " + std::to_string(proxy.mesh.n_vertices()) + " vertices");
+    } else {
+      const pfc::GeodesicSolver solver(mesh, gp);
+      d = pfc::compute_descriptors(solver, mesh, feature_vertices, samples, params);
+    }
 
     const pfc::json pj{{"geodesic", method},
                        {"scale", "sqrt_surface_area"},
-                       {"observers", params.observers}};
+                       {"observers", params.observers},
+                       {"proxy_vertices", proxy_vertices},
+                       {"proxy", proxy_info}};
     pfc::json doc = pfc::make_envelope("pfc.descriptors", 1, stage.producer(pj), &info);
     doc["features"] = features;
     doc["scale"] = d.scale;

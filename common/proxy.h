@@ -1,0 +1,36 @@
+#pragma once
+// A coarser mesh for geodesic distances on big meshes. Distance fields cost
+// time in proportion to the vertex count, but the feature vectors and the
+// farthest-point samples need them only to a fraction of a percent; a mesh of
+// a few tens of thousands of well-shaped triangles gives that (fast marching
+// is ~0.2-0.4 % off the exact distances on the TOSCA meshes at 28k vertices).
+//
+// The proxy is made by collapsing short edges into one of their end points,
+// in passes over all edges with a growing length bound and at most one
+// collapse per vertex neighbourhood in a pass, so it needs no priority queue
+// and takes a few seconds for millions of vertices. Its vertices are input
+// vertices at their exact positions; every input vertex is represented by
+// the proxy vertex it was (transitively) collapsed into, which lies within a
+// few proxy edge lengths of it along the surface.
+#include <vector>
+
+#include "mesh.h"
+
+namespace pfc {
+
+struct GeodesicProxy {
+  Mesh mesh;                    // the coarse mesh
+  std::vector<int> kept;        // #V(proxy): input vertex id of proxy vertex i, increasing
+  std::vector<int> represent;   // #V(input): the proxy vertex standing for input vertex v
+  double target_edge = 0;       // the edge length aimed at (mesh units)
+};
+
+// Collapses edges of `mesh` until at most `target_vertices` vertices are
+// left (fewer collapses if no legal one remains). A collapse must keep the
+// topology (OpenMesh's link condition), keep boundary vertices on the
+// boundary, turn no face normal by more than 60 degrees and make no edge
+// longer than twice the target edge length. Deterministic. Throws
+// pfc::Error on target_vertices < 4.
+GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices);
+
+}  // namespace pfc
