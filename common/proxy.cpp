@@ -50,13 +50,13 @@ bool collapse_keeps_shape(const Mesh& m, Mesh::HalfedgeHandle h, double max_edge
     if (OpenMesh::dot(n0, n1) < 0.5 * l0 * l1) return false;
     // Shape: 2 sqrt(3) |n| / (sum of squared sides) is 1 for an equilateral
     // triangle and 0 for a degenerate one; no collapse makes a face worse
-    // than 0.3 unless it was already.
+    // than 0.2 unless it was already.
     auto quality = [](const OpenMesh::Vec3d* t, double twice_area) {
       const double s = (t[1] - t[0]).sqrnorm() + (t[2] - t[1]).sqrnorm() + (t[0] - t[2]).sqrnorm();
       return s > 0 ? 2 * std::sqrt(3.0) * twice_area / s : 0.0;
     };
     const double q1 = quality(q, l1);
-    if (q1 < 0.3 && q1 < quality(p, l0)) return false;
+    if (q1 < 0.2 && q1 < quality(p, l0)) return false;
   }
   return true;
 }
@@ -155,7 +155,14 @@ GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices) {
           h = w.opposite_halfedge_handle(h);
           std::swap(from, to);
         }
-        if (!collapse_keeps_shape(w, h, max_edge) || !w.is_collapse_ok(h)) continue;
+        if (!collapse_keeps_shape(w, h, max_edge)) {
+          // The other way round, unless that would move the boundary.
+          if (bf != bt || (bf && !straight_boundary(w, to))) continue;
+          h = w.opposite_halfedge_handle(h);
+          std::swap(from, to);
+          if (!collapse_keeps_shape(w, h, max_edge)) continue;
+        }
+        if (!w.is_collapse_ok(h)) continue;
         w.collapse(h);
         parent[from.idx()] = to.idx();
         stamp[to.idx()] = pass;
@@ -166,10 +173,12 @@ GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices) {
       live.erase(std::remove_if(live.begin(), live.end(),
                                 [&](int e) { return w.status(Mesh::EdgeHandle(e)).deleted(); }),
                  live.end());
+      // Up to the target edge length pass by pass; beyond it (towards the
+      // longest edge allowed) only while passes at a bound stop paying.
       if (bound < out.target_edge) {
         bound = std::min(out.target_edge, bound * 1.25);
-      } else if (collapsed == 0) {
-        if (bound >= max_edge) break;  // no legal collapse is left
+      } else if (collapsed < alive / 200) {
+        if (bound >= max_edge && collapsed < alive / 2000) break;  // (almost) no legal collapse left
         bound = std::min(max_edge, bound * 1.25);
       }
     }

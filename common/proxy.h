@@ -10,8 +10,9 @@
 // collapse per vertex neighbourhood in a pass, so it needs no priority queue
 // and takes a few seconds for millions of vertices. Its vertices are input
 // vertices at their exact positions; every input vertex is represented by
-// the proxy vertex it was (transitively) collapsed into, which lies within a
-// few proxy edge lengths of it along the surface.
+// the proxy vertex nearest to it (about a third of a proxy edge away on
+// average), so a distance on the proxy is off by that offset at each end
+// plus the proxy's own error: ~1 % at a quarter of the surface's diameter.
 #include <vector>
 
 #include "mesh.h"
@@ -27,10 +28,13 @@ struct GeodesicProxy {
 
 // Collapses edges of `mesh` until at most `target_vertices` vertices are
 // left (fewer collapses if no legal one remains). A collapse must keep the
-// topology (OpenMesh's link condition), keep boundary vertices on the
-// boundary, turn no face normal by more than 60 degrees and make no edge
-// longer than twice the target edge length. Deterministic. Throws
-// pfc::Error on target_vertices < 4.
+// topology (OpenMesh's link condition), keep the boundary where it is (only
+// a boundary vertex where the boundary is straight may go, along it), turn
+// no face normal by more than 60 degrees, leave no face of a worse shape
+// than 0.2 (2 sqrt(3) area / sum of squared sides: 1 equilateral) unless it
+// was already, and make no edge longer than twice the target edge length.
+// Each input vertex is represented by the proxy vertex nearest along its
+// edges. Deterministic. Throws pfc::Error on target_vertices < 4.
 GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices);
 
 }  // namespace pfc

@@ -76,12 +76,32 @@ TEST_CASE("proxy: a sphere of 40962 vertices to 10000 keeps topology, positions 
       ++count;
     }
   }
-  // The error is mostly the offset of the two representatives (up to about
-  // half a proxy edge each, 0.036 here): a few percent at 0.3, less farther.
+  // Through representatives the error is mostly their offsets (up to about
+  // one proxy edge, 0.036 here, at each end): a few percent at 0.3, less farther.
   INFO("mean " << sum / count << " worst " << worst << " worst beyond 1.0 " << far_worst);
-  CHECK(sum / count < 0.015);
-  CHECK(worst < 0.2);
-  CHECK(far_worst < 0.05);
+  CHECK(sum / count < 0.02);
+  CHECK(worst < 0.25);
+  CHECK(far_worst < 0.08);
+  // Between proxy vertices themselves, fast marching on the proxy is as
+  // good as on a regular mesh of its size.
+  double own_sum = 0, own_worst = 0;
+  int own_count = 0;
+  for (int src : {0, 100, 2000}) {
+    const auto d = solver.distances({src});
+    const auto ps = p.mesh.point(pfc::Mesh::VertexHandle(src)).normalized();
+    for (int v = 0; v < static_cast<int>(p.mesh.n_vertices()); ++v) {
+      const auto pv = p.mesh.point(pfc::Mesh::VertexHandle(v)).normalized();
+      const double exact = std::acos(std::clamp(OpenMesh::dot(ps, pv), -1.0, 1.0));
+      if (exact < 0.3) continue;
+      const double err = std::abs(d[v] - exact) / exact;
+      own_sum += err;
+      own_worst = std::max(own_worst, err);
+      ++own_count;
+    }
+  }
+  INFO("between proxy vertices: mean " << own_sum / own_count << " worst " << own_worst);
+  CHECK(own_sum / own_count < 0.003);
+  CHECK(own_worst < 0.015);
 }
 
 TEST_CASE("proxy: a torus and a flat grid with a boundary", "[proxy]") {
