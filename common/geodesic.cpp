@@ -225,10 +225,13 @@ inline double planar_update(const Entry& e, double du, double dout) {
   const double h2 = du * du - sx * sx;
   if (!(h2 >= 0)) return kUnreachable;
   const double sy = std::sqrt(h2);
-  const double t = sy / (sy - e.vy);  // sy - vy > 0 since vy < 0
-  const double x = sx + (e.vx - sx) * t;
-  if (x < 0 || x > c) return kUnreachable;
-  const double dx = sx - e.vx, dy = sy - e.vy;
+  // The ray from the source (sx, sy) to v crosses the x axis at
+  // sx + (vx - sx) sy / (sy - vy), which lies in [0, c] exactly when
+  // 0 <= sy vx - sx vy <= c (sy - vy) (sy - vy > 0 since vy < 0): no division.
+  const double dy = sy - e.vy;
+  const double a = sy * e.vx - sx * e.vy;
+  if (a < 0 || a > c * dy) return kUnreachable;
+  const double dx = sx - e.vx;
   return std::sqrt(dx * dx + dy * dy);
 }
 
