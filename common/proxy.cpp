@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <queue>
 #include <string>
 
 #include "error.h"
@@ -71,39 +69,6 @@ bool straight_boundary(const Mesh& m, Mesh::VertexHandle v) {
   const OpenMesh::Vec3d b = m.point(m.to_vertex_handle(out)) - m.point(v);
   const double la = a.norm(), lb = b.norm();
   return la > 0 && lb > 0 && OpenMesh::dot(a, b) > 0.985 * la * lb;
-}
-
-// For every vertex of `mesh`, the nearest vertex of `kept` (flags) along the
-// edges: one multi-source Dijkstra, ties to the lower id.
-std::vector<int> nearest_kept(const Mesh& mesh, const std::vector<char>& is_kept) {
-  const int n = static_cast<int>(mesh.n_vertices());
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> label(n, -1);
-  using Item = std::pair<double, std::pair<int, int>>;  // (distance, (label, vertex))
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  for (int v = 0; v < n; ++v)
-    if (is_kept[v]) {
-      dist[v] = 0;
-      label[v] = v;
-      heap.push({0.0, {v, v}});
-    }
-  while (!heap.empty()) {
-    const auto [d, lv] = heap.top();
-    heap.pop();
-    const auto [l, u] = lv;
-    if (d > dist[u] || (d == dist[u] && l != label[u])) continue;
-    const auto pu = mesh.point(Mesh::VertexHandle(u));
-    for (auto w : mesh.vv_range(Mesh::VertexHandle(u))) {
-      const double nd = d + (mesh.point(w) - pu).norm();
-      const int wi = w.idx();
-      if (nd < dist[wi] || (nd == dist[wi] && l < label[wi])) {
-        dist[wi] = nd;
-        label[wi] = l;
-        heap.push({nd, {l, wi}});
-      }
-    }
-  }
-  return label;
 }
 
 }  // namespace
@@ -200,15 +165,25 @@ GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices) {
     for (auto v : w.fv_range(fh)) fv.push_back(Mesh::VertexHandle(new_id[v.idx()]));
     out.mesh.add_face(fv);
   }
-  // Each input vertex is represented by its nearest proxy vertex along the
-  // input's edges (closer than the one it was collapsed into); a vertex no
-  // proxy vertex reaches (none in its component: cannot happen, as collapses
-  // keep components) falls back to that one.
-  std::vector<char> is_kept(n, 0);
-  for (int v : out.kept) is_kept[v] = 1;
-  const std::vector<int> near = nearest_kept(mesh, is_kept);
+  // Each input vertex is represented by the proxy vertex nearest to it among
+  // the one it was (transitively) collapsed into and that one's neighbours
+  // on the proxy (closer than the first alone, and nearly always the nearest
+  // proxy vertex of all; ties to the lower id).
   out.represent.resize(n);
-  for (int v = 0; v < n; ++v) out.represent[v] = new_id[near[v] >= 0 ? near[v] : find_root(parent, v)];
+  for (int v = 0; v < n; ++v) {
+    const auto pv = mesh.point(Mesh::VertexHandle(v));
+    const Mesh::VertexHandle root(new_id[find_root(parent, v)]);
+    int best = root.idx();
+    double best_d = (out.mesh.point(root) - pv).sqrnorm();
+    for (auto u : out.mesh.vv_range(root)) {
+      const double d = (out.mesh.point(u) - pv).sqrnorm();
+      if (d < best_d || (d == best_d && u.idx() < best)) {
+        best = u.idx();
+        best_d = d;
+      }
+    }
+    out.represent[v] = best;
+  }
   return out;
 }
 

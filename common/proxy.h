@@ -33,8 +33,8 @@ struct GeodesicProxy {
 // no face normal by more than 60 degrees, leave no face of a worse shape
 // than 0.2 (2 sqrt(3) area / sum of squared sides: 1 equilateral) unless it
 // was already, and make no edge longer than twice the target edge length.
-// Each input vertex is represented by the proxy vertex nearest along its
-// edges. Deterministic. Throws pfc::Error on target_vertices < 4.
+// Each input vertex is represented by the nearest of the proxy vertex it was
+// collapsed into and that one's proxy neighbours. Deterministic. Throws pfc::Error on target_vertices < 4.
 GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices);
 
 }  // namespace pfc
