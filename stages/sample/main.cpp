@@ -2,6 +2,7 @@
 // farthest-point sampling (the set Y of the paper, section 3.2).
 #include "geodesic.h"
 #include "mesh_io.h"
+#include "proxy.h"
 #include "sampling.h"
 #include "stage.h"
 
@@ -23,16 +24,36 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 100000000));
   stage.app().add_option("--geodesic", method, "geodesic distance method: fmm | dijkstra")
       ->capture_default_str()->check(CLI::IsMember(pfc::geodesic_method_names()));
+  int proxy_vertices = 50000;
+  stage.app().add_option("--proxy-vertices", proxy_vertices,
+                         "INT >= 0: on a mesh of more vertices than this, sample a coarser proxy of about\n"
+                         "this many vertices (edge collapses keeping input vertices, as pfc-features\n"
+                         "does); the samples are its vertices, ids of the input; 0 = always the mesh")
+      ->capture_default_str()->check(CLI::Range(0, 1 << 30));
   return stage.run([&] {
     pfc::GeodesicParams gp;
     gp.method = pfc::parse_geodesic_method(method);
     const pfc::Mesh mesh = pfc::read_mesh(input);
-    const pfc::GeodesicSolver solver(mesh, gp);
-    const pfc::Sampling s = pfc::farthest_point_samples(solver, mesh, params);
+    pfc::Sampling s;
+    pfc::json proxy_info = nullptr;
+    if (proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > proxy_vertices) {
+      const pfc::GeodesicProxy proxy = pfc::make_geodesic_proxy(mesh, std::max(4, proxy_vertices));
+      const pfc::GeodesicSolver solver(proxy.mesh, gp);
+      s = pfc::farthest_point_samples(solver, proxy.mesh, params);
+      for (int& v : s.samples) v = proxy.kept[v];  // proxy vertices are input vertices
+      s.distance.clear();
+      proxy_info = {{"n_vertices", proxy.mesh.n_vertices()}, {"n_faces", proxy.mesh.n_faces()}};
+    } else {
+      const pfc::GeodesicSolver solver(mesh, gp);
+      s = pfc::farthest_point_samples(solver, mesh, params);
+    }
     if (static_cast<int>(s.samples.size()) < params.count)
       stage.log("only " + std::to_string(s.samples.size()) + " usable vertices: " +
                 std::to_string(s.samples.size()) + " samples");
-    const pfc::json pj{{"count", params.count}, {"geodesic", method}};
+    const pfc::json pj{{"count", params.count},
+                       {"geodesic", method},
+                       {"proxy_vertices", proxy_vertices},
+                       {"proxy", proxy_info}};
     const pfc::MeshInfo info = pfc::mesh_info(mesh);
     pfc::json doc = pfc::make_envelope("pfc.samples", 1, stage.producer(pj), &info);
     doc["count"] = s.samples.size();
