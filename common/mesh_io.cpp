@@ -414,6 +414,10 @@ bool parse_off(const std::string& bytes, const std::string& name, OffData& out) 
     bad_line(name, in.line_no, "no OFF header (found '" + kw.substr(0, 20) + "')");
   if (kw.find('4') != std::string::npos || kw.find('n') != std::string::npos)
     bad_line(name, in.line_no, "'" + kw.substr(0, 20) + "': 4D and nD OFF are not surfaces pfc reads");
+  // [ST][C][N]OFF: texture coordinates, colours, normals; nothing else (a
+  // stray byte before "OFF" made OpenMesh read counts out of "BINARY": fuzzing).
+  if (kw.find_first_not_of("STCN") != kw.size() - 3)
+    bad_line(name, in.line_no, "no OFF header (found '" + kw.substr(0, 20) + "')");
   if (in.tok.size() > 1 && in.tok[1] == "BINARY") return false;
   std::vector<std::string_view> counts(in.tok.begin() + 1, in.tok.end());
   if (counts.empty()) {

@@ -81,6 +81,8 @@ TWO_F = TF + [(a + 4, b + 4, c + 4) for (a, b, c) in TF]
 files = {
     # OFF
     "bad-empty.off": "",
+    # A carriage return glued "OFF" to "BINARY" (fuzzing: OpenMesh then read counts out of the text).
+    "bad-off-keyword-cr-binary.off": "OFF\rBINARY",
     "bad-whitespace-only.off": " \n\t\n",
     "bad-header-only.off": "OFF\n",
     "bad-truncated-vertices.off": off(TV[:2], [], counts=(4, 4)),
