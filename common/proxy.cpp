@@ -1,6 +1,7 @@
 #include "proxy.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -8,17 +9,6 @@
 
 namespace pfc {
 namespace {
-
-int find_root(std::vector<int>& parent, int v) {
-  int r = v;
-  while (parent[r] != r) r = parent[r];
-  while (parent[v] != r) {
-    const int next = parent[v];
-    parent[v] = r;
-    v = next;
-  }
-  return r;
-}
 
 // Whether collapsing h (its from-vertex into its to-vertex) keeps every
 // surviving face around the from-vertex within 60 degrees of its normal and
@@ -79,8 +69,6 @@ GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices) {
   const int n = static_cast<int>(mesh.n_vertices());
   GeodesicProxy out;
   Mesh w = mesh;
-  std::vector<int> parent(n);
-  for (int v = 0; v < n; ++v) parent[v] = v;
 
   double area = 0, edge_sum = 0;
   for (auto f : w.faces()) {
@@ -129,7 +117,6 @@ GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices) {
         }
         if (!w.is_collapse_ok(h)) continue;
         w.collapse(h);
-        parent[from.idx()] = to.idx();
         stamp[to.idx()] = pass;
         for (auto v : w.vv_range(to)) stamp[v.idx()] = pass;
         --alive;
@@ -151,36 +138,90 @@ GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices) {
 
   // The proxy: surviving vertices in input order, surviving faces in theirs.
   std::vector<int> new_id(n, -1);
-  for (int v = 0; v < n; ++v) {
-    if (w.status(Mesh::VertexHandle(v)).deleted()) continue;
-    new_id[v] = static_cast<int>(out.kept.size());
-    out.kept.push_back(v);
-    out.mesh.add_vertex(w.point(Mesh::VertexHandle(v)));
-  }
-  std::vector<Mesh::VertexHandle> fv;
+  std::vector<int> kept;
+  for (int v = 0; v < n; ++v)
+    if (!w.status(Mesh::VertexHandle(v)).deleted()) {
+      new_id[v] = static_cast<int>(kept.size());
+      kept.push_back(v);
+    }
+  std::vector<std::array<int, 3>> faces;
   for (int f = 0; f < static_cast<int>(w.n_faces()); ++f) {
     const Mesh::FaceHandle fh(f);
     if (w.status(fh).deleted()) continue;
-    fv.clear();
-    for (auto v : w.fv_range(fh)) fv.push_back(Mesh::VertexHandle(new_id[v.idx()]));
-    out.mesh.add_face(fv);
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : w.fv_range(fh)) t[k++] = new_id[v.idx()];
+    faces.push_back(t);
   }
-  // Each input vertex is represented by the proxy vertex nearest to it among
-  // the one it was (transitively) collapsed into and that one's neighbours
-  // on the proxy (closer than the first alone, and nearly always the nearest
-  // proxy vertex of all; ties to the lower id).
+  const double target_edge = out.target_edge;
+  out = proxy_from_parts(mesh, std::move(kept), faces);
+  out.target_edge = target_edge;
+  return out;
+}
+
+GeodesicProxy proxy_from_parts(const Mesh& mesh, std::vector<int> kept,
+                               const std::vector<std::array<int, 3>>& faces) {
+  const int n = static_cast<int>(mesh.n_vertices());
+  const int m = static_cast<int>(kept.size());
+  for (int i = 0; i < m; ++i)
+    if (kept[i] < 0 || kept[i] >= n || (i > 0 && kept[i] <= kept[i - 1]))
+      throw Error("geodesic proxy: vertex " + std::to_string(i) + " (" + std::to_string(kept[i]) +
+                  ") is not an increasing input vertex id in [0, " + std::to_string(n) + ")");
+  GeodesicProxy out;
+  out.kept = std::move(kept);
+  out.mesh.reserve(m, faces.size() * 3 / 2 + 16, faces.size());
+  for (int v : out.kept) out.mesh.add_vertex(mesh.point(Mesh::VertexHandle(v)));
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const auto& t = faces[f];
+    for (int v : t)
+      if (v < 0 || v >= m)
+        throw Error("geodesic proxy: face " + std::to_string(f) + " has vertex " + std::to_string(v) +
+                    " outside [0, " + std::to_string(m) + ")");
+    if (!out.mesh
+             .add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]), Mesh::VertexHandle(t[2]))
+             .is_valid())
+      throw Error("geodesic proxy: face " + std::to_string(f) + " makes the proxy non-manifold");
+  }
+  double area = 0;
+  for (auto f : out.mesh.faces()) area += out.mesh.calc_face_area(f);
+  out.target_edge = m > 0 ? std::sqrt(2 * area / (std::sqrt(3.0) * m)) : 0;
+
+  // Representatives: a breadth-first search over the input's edges from all
+  // proxy vertices at once labels every input vertex with a proxy vertex a
+  // few edges away; from there a descent over proxy neighbours to the one
+  // nearest to it (Euclidean; ties to the lower id) gives the representative. Vertices no
+  // proxy vertex reaches (a component the proxy lacks) are refused.
+  std::vector<int> label(n, -1), queue;
+  queue.reserve(n);
+  for (int i = 0; i < m; ++i) {
+    label[out.kept[i]] = i;
+    queue.push_back(out.kept[i]);
+  }
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int u = queue[head];
+    for (auto w : mesh.vv_range(Mesh::VertexHandle(u)))
+      if (label[w.idx()] < 0) {
+        label[w.idx()] = label[u];
+        queue.push_back(w.idx());
+      }
+  }
   out.represent.resize(n);
   for (int v = 0; v < n; ++v) {
+    if (label[v] < 0)
+      throw Error("geodesic proxy: input vertex " + std::to_string(v) + " is connected to no proxy vertex");
     const auto pv = mesh.point(Mesh::VertexHandle(v));
-    const Mesh::VertexHandle root(new_id[find_root(parent, v)]);
-    int best = root.idx();
-    double best_d = (out.mesh.point(root) - pv).sqrnorm();
-    for (auto u : out.mesh.vv_range(root)) {
-      const double d = (out.mesh.point(u) - pv).sqrnorm();
-      if (d < best_d || (d == best_d && u.idx() < best)) {
-        best = u.idx();
-        best_d = d;
+    int best = label[v];
+    double best_d = (out.mesh.point(Mesh::VertexHandle(best)) - pv).sqrnorm();
+    for (int step = 0; step < 16; ++step) {  // descent over proxy neighbours
+      const int from = best;
+      for (auto u : out.mesh.vv_range(Mesh::VertexHandle(from))) {
+        const double d = (out.mesh.point(u) - pv).sqrnorm();
+        if (d < best_d || (d == best_d && u.idx() < best)) {
+          best = u.idx();
+          best_d = d;
+        }
       }
+      if (best == from) break;
     }
     out.represent[v] = best;
   }

@@ -13,6 +13,7 @@
 // the proxy vertex nearest to it (about a third of a proxy edge away on
 // average), so a distance on the proxy is off by that offset at each end
 // plus the proxy's own error: ~1 % at a quarter of the surface's diameter.
+#include <array>
 #include <vector>
 
 #include "mesh.h"
@@ -33,8 +34,17 @@ struct GeodesicProxy {
 // no face normal by more than 60 degrees, leave no face of a worse shape
 // than 0.2 (2 sqrt(3) area / sum of squared sides: 1 equilateral) unless it
 // was already, and make no edge longer than twice the target edge length.
-// Each input vertex is represented by the nearest of the proxy vertex it was
-// collapsed into and that one's proxy neighbours. Deterministic. Throws pfc::Error on target_vertices < 4.
+// Each input vertex is represented by the proxy vertex nearest to it, found
+// by a descent over the proxy from one a few edges away. Deterministic. Throws pfc::Error on target_vertices < 4.
 GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices);
+
+// The proxy of `mesh` with vertices `kept` (increasing input ids) and
+// `faces` (triples of indices into `kept`), as another stage made it (see
+// pfc.samples in FORMATS.md), with its representatives and target_edge (the
+// edge length of a regular mesh of its size). Throws pfc::Error on ids out of
+// range or not increasing, a face that cannot be added (non-manifold), or an
+// input vertex connected to no proxy vertex.
+GeodesicProxy proxy_from_parts(const Mesh& mesh, std::vector<int> kept,
+                               const std::vector<std::array<int, 3>>& faces);
 
 }  // namespace pfc

@@ -1,5 +1,7 @@
 // pfc-features: the feature vectors of the paper's section 3.2 and the
 // geodesic distances between the feature points.
+#include <array>
+#include <string>
 #include <vector>
 
 #include "descriptors.h"
@@ -82,7 +84,35 @@ int main(int argc, char** argv) {
     pfc::DescriptorResult d;
     pfc::json proxy_info = nullptr;
     if (proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > proxy_vertices) {
-      const pfc::GeodesicProxy proxy = pfc::make_geodesic_proxy(mesh, std::max(4, proxy_vertices));
+      // The proxy pfc-sample made and recorded, or one built here.
+      std::string source = "built";
+      pfc::GeodesicProxy proxy;
+      if (samples_doc.contains("proxy")) {
+        const pfc::json& pj = samples_doc["proxy"];
+        const pfc::json& pv = pfc::require(pj, "vertices", samples_path);
+        const pfc::json& pf = pfc::require(pj, "faces", samples_path);
+        if (!pv.is_array() || !pf.is_array() || pf.size() % 3 != 0)
+          throw pfc::Error(samples_path + ": \"proxy\" needs arrays \"vertices\" and \"faces\" (3 ids a face)");
+        std::vector<int> kept;
+        kept.reserve(pv.size());
+        for (const pfc::json& v : pv) {
+          if (!v.is_number_integer()) throw pfc::Error(samples_path + ": a proxy vertex is not an integer");
+          kept.push_back(v.get<int>());
+        }
+        std::vector<std::array<int, 3>> faces(pf.size() / 3);
+        for (size_t i = 0; i < pf.size(); ++i) {
+          if (!pf[i].is_number_integer()) throw pfc::Error(samples_path + ": a proxy face id is not an integer");
+          faces[i / 3][i % 3] = pf[i].get<int>();
+        }
+        try {
+          proxy = pfc::proxy_from_parts(mesh, std::move(kept), faces);
+        } catch (const pfc::Error& e) {
+          throw pfc::Error(samples_path + ": " + e.what());
+        }
+        source = "samples";
+      } else {
+        proxy = pfc::make_geodesic_proxy(mesh, std::max(4, proxy_vertices));
+      }
       auto represent = [&](std::vector<int> ids) {
         for (int& v : ids) v = proxy.represent[v];
         return ids;
@@ -91,7 +121,7 @@ int main(int argc, char** argv) {
       pp.scale = pfc::descriptor_scale(mesh);
       const pfc::GeodesicSolver solver(proxy.mesh, gp);
       d = pfc::compute_descriptors(solver, proxy.mesh, represent(feature_vertices), represent(samples), pp);
-      proxy_info = {{"n_vertices", proxy.mesh.n_vertices()}, {"n_faces", proxy.mesh.n_faces()}};
+      proxy_info = {{"n_vertices", proxy.mesh.n_vertices()}, {"n_faces", proxy.mesh.n_faces()}, {"from", source}};
       stage.debug("distances on a proxy of " + std::to_string(proxy.mesh.n_vertices()) + " vertices");
     } else {
       const pfc::GeodesicSolver solver(mesh, gp);

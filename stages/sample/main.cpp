@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     gp.method = pfc::parse_geodesic_method(method);
     const pfc::Mesh mesh = pfc::read_mesh(input);
     pfc::Sampling s;
-    pfc::json proxy_info = nullptr;
+    pfc::json proxy_info = nullptr, proxy_doc = nullptr;
     if (proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > proxy_vertices) {
       const pfc::GeodesicProxy proxy = pfc::make_geodesic_proxy(mesh, std::max(4, proxy_vertices));
       const pfc::GeodesicSolver solver(proxy.mesh, gp);
@@ -43,6 +43,12 @@ int main(int argc, char** argv) {
       for (int& v : s.samples) v = proxy.kept[v];  // proxy vertices are input vertices
       s.distance.clear();
       proxy_info = {{"n_vertices", proxy.mesh.n_vertices()}, {"n_faces", proxy.mesh.n_faces()}};
+      // The proxy itself, for pfc-features to reuse instead of building it again.
+      std::vector<int> faces;
+      faces.reserve(proxy.mesh.n_faces() * 3);
+      for (auto f : proxy.mesh.faces())
+        for (auto v : proxy.mesh.fv_range(f)) faces.push_back(v.idx());
+      proxy_doc = {{"vertices", proxy.kept}, {"faces", faces}};
     } else {
       const pfc::GeodesicSolver solver(mesh, gp);
       s = pfc::farthest_point_samples(solver, mesh, params);
@@ -59,6 +65,7 @@ int main(int argc, char** argv) {
     doc["count"] = s.samples.size();
     doc["samples"] = s.samples;
     doc["covering_radius"] = s.covering_radius;
+    if (!proxy_doc.is_null()) doc["proxy"] = proxy_doc;
     pfc::write_document(output, doc);
     stage.debug(std::to_string(s.samples.size()) + " samples, covering radius " +
                 std::to_string(s.covering_radius));
