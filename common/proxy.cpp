@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
+#include <sstream>
 #include <string>
 
 #include "error.h"
@@ -171,6 +173,13 @@ GeodesicProxy proxy_from_parts(const Mesh& mesh, std::vector<int> kept,
   out.kept = std::move(kept);
   out.mesh.reserve(m, faces.size() * 3 / 2 + 16, faces.size());
   for (int v : out.kept) out.mesh.add_vertex(mesh.point(Mesh::VertexHandle(v)));
+  // OpenMesh reports a face it cannot add on std::cerr; the error below says it in one line.
+  std::ostringstream sink;
+  std::streambuf* const cerr_buf = std::cerr.rdbuf(sink.rdbuf());
+  struct Restore {
+    std::streambuf* buf;
+    ~Restore() { std::cerr.rdbuf(buf); }
+  } restore{cerr_buf};
   for (size_t f = 0; f < faces.size(); ++f) {
     const auto& t = faces[f];
     for (int v : t)

@@ -175,3 +175,32 @@ TEST_CASE("proxy: feature vectors on a proxy are close to those on the mesh", "[
     }
   CHECK(rel / count < 0.02);
 }
+
+TEST_CASE("proxy: rebuilt from its parts (as pfc-features reads it from pfc-sample) it is the same; bad parts are refused", "[proxy]") {
+  const pfc::Mesh mesh = pfc::make_creature(2, 5);
+  const pfc::GeodesicProxy p = pfc::make_geodesic_proxy(mesh, static_cast<int>(mesh.n_vertices()) / 5);
+  std::vector<std::array<int, 3>> faces;
+  for (auto f : p.mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : p.mesh.fv_range(f)) t[k++] = v.idx();
+    faces.push_back(t);
+  }
+  const pfc::GeodesicProxy q = pfc::proxy_from_parts(mesh, p.kept, faces);
+  CHECK(q.kept == p.kept);
+  CHECK(q.represent == p.represent);
+  CHECK(q.mesh.n_faces() == p.mesh.n_faces());
+
+  auto kept = p.kept;
+  kept.back() = static_cast<int>(mesh.n_vertices());  // out of range
+  CHECK_THROWS_WITH(pfc::proxy_from_parts(mesh, kept, faces), Catch::Contains("increasing input vertex id"));
+  kept = p.kept;
+  std::swap(kept[0], kept[1]);  // not increasing
+  CHECK_THROWS_AS(pfc::proxy_from_parts(mesh, kept, faces), pfc::Error);
+  auto bad = faces;
+  bad[3][1] = static_cast<int>(p.kept.size());
+  CHECK_THROWS_WITH(pfc::proxy_from_parts(mesh, p.kept, bad), Catch::Contains("outside"));
+  bad = faces;
+  bad.push_back(faces[0]);  // the same face twice: non-manifold
+  CHECK_THROWS_WITH(pfc::proxy_from_parts(mesh, p.kept, bad), Catch::Contains("non-manifold"));
+}
