@@ -198,6 +198,28 @@ void gather_neighbourhood(const FitGraph& g, int start, const Eigen::Vector3d& c
   }
 }
 
+// Upper triangle of A^T W A (`ata`, row-major with stride 16) and A^T W b
+// (`atb`) for the N-column design matrix `rows` (#n by N, row-major),
+// heights `z` (#n) and weights `w` (#n; nullptr = all 1), summed point by point.
+template <int N>
+void accumulate_normal_equations(const double* rows, const double* z, const double* w, int n, double* ata,
+                                 double* atb) {
+  double a[N][N] = {}, b[N] = {};
+  for (int i = 0; i < n; ++i) {
+    const double* row = rows + static_cast<size_t>(i) * N;
+    const double wi = w ? w[i] : 1.0;
+    for (int r = 0; r < N; ++r) {
+      const double rv = row[r] * wi;
+      for (int q = r; q < N; ++q) a[r][q] += rv * row[q];
+      b[r] += rv * z[i];
+    }
+  }
+  for (int r = 0; r < N; ++r) {
+    atb[r] = b[r];
+    for (int q = r; q < N; ++q) ata[r * 16 + q] = a[r][q];
+  }
+}
+
 struct FitValues {
   double gauss = 0, mean = 0;
 };
@@ -219,11 +241,19 @@ FitValues fit_quadric(const Eigen::Vector3d& c, const Eigen::Vector3d& up, const
     w_sum += w_of(i);
   }
   centroid /= w_sum;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  // Weighted covariance, entry (r, q) summed as (w d_r) d_q point by point.
+  double cv[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   for (size_t i = 0; i < pts.size(); ++i) {
-    Eigen::Vector3d d = pts[i] - centroid;
-    cov += w_of(i) * (d * d.transpose());
+    const double d[3] = {pts[i][0] - centroid[0], pts[i][1] - centroid[1], pts[i][2] - centroid[2]};
+    const double w = w_of(i);
+    for (int r = 0; r < 3; ++r) {
+      const double wr = w * d[r];
+      for (int q = 0; q < 3; ++q) cv[r][q] += wr * d[q];
+    }
   }
+  Eigen::Matrix3d cov;
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q) cov(r, q) = cv[r][q];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   // Orient the frame with the (consistently oriented) face normals.
@@ -241,29 +271,40 @@ FitValues fit_quadric(const Eigen::Vector3d& c, const Eigen::Vector3d& up, const
   // Normal equations accumulated row by row (at most 16 unknowns).
   using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 16, 16>;
   using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1>;
-  Small AtA = Small::Zero(n_coef, n_coef);
-  SmallVec Atb = SmallVec::Zero(n_coef);
   double scale2 = 0;
   for (const auto& p : pts) scale2 = std::max(scale2, (p - c).squaredNorm());
   const double s = scale2 > 0 ? std::sqrt(scale2) : 1.0;  // coordinates scaled to ~1 for conditioning
-  double row[16];
+  // The design matrix, one row of monomials per point, and the heights.
+  thread_local std::vector<double> rows, heights;
+  rows.resize(static_cast<size_t>(n) * static_cast<size_t>(n_coef));
+  heights.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d d = (pts[static_cast<size_t>(i)] - c) / s;
     const double x = d.dot(t1), y = d.dot(t2), z = d.dot(normal);
+    double* row = rows.data() + static_cast<size_t>(i) * static_cast<size_t>(n_coef);
     int col = 0;
     double xp[5] = {1, x, x * x, x * x * x, x * x * x * x};
     double yp[5] = {1, y, y * y, y * y * y, y * y * y * y};
     for (int total = 0; total <= degree; ++total)
       for (int j = 0; j <= total; ++j) row[col++] = xp[total - j] * yp[j];
     if (quartic) row[col++] = (x * x + y * y) * (x * x + y * y);
-    for (int r = 0; r < n_coef; ++r) {
-      const double rv = row[r] * w_of(static_cast<size_t>(i));
-      for (int q = r; q < n_coef; ++q) AtA(r, q) += rv * row[q];
-      Atb(r) += rv * z;
-    }
+    heights[static_cast<size_t>(i)] = z;
   }
-  for (int r = 0; r < n_coef; ++r)
-    for (int q = 0; q < r; ++q) AtA(r, q) = AtA(q, r);
+  double ata[16 * 16], atb[16];
+  const double* w_ptr = weighted ? wts.data() : nullptr;
+  switch (n_coef) {  // each size unrolled: the same sums in the same order
+    case 6: accumulate_normal_equations<6>(rows.data(), heights.data(), w_ptr, n, ata, atb); break;
+    case 7: accumulate_normal_equations<7>(rows.data(), heights.data(), w_ptr, n, ata, atb); break;
+    case 10: accumulate_normal_equations<10>(rows.data(), heights.data(), w_ptr, n, ata, atb); break;
+    case 11: accumulate_normal_equations<11>(rows.data(), heights.data(), w_ptr, n, ata, atb); break;
+    default: accumulate_normal_equations<15>(rows.data(), heights.data(), w_ptr, n, ata, atb); break;  // degree 4
+  }
+  Small AtA(n_coef, n_coef);
+  SmallVec Atb(n_coef);
+  for (int r = 0; r < n_coef; ++r) {
+    Atb(r) = atb[r];
+    for (int q = r; q < n_coef; ++q) AtA(r, q) = AtA(q, r) = ata[r * 16 + q];
+  }
   AtA.diagonal().array() += 1e-10 * std::max(1.0, AtA.diagonal().maxCoeff());
   SmallVec coef = AtA.ldlt().solve(Atb);
   if (!coef.allFinite()) return out;
