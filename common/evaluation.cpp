@@ -1,6 +1,8 @@
 #include "evaluation.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -41,21 +43,16 @@ std::string to_string(PairClass cls) {
   return "no_truth";
 }
 
-Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
-                                    const std::vector<int>& truth, const std::vector<int>& sym,
-                                    double diameter, const DistanceField& field,
-                                    const EvaluationParams& params) {
-  if (!(diameter > 0) || !std::isfinite(diameter))
-    throw Error("evaluation: the geodesic diameter must be finite and > 0");
-  Evaluation ev;
-  ev.geodesic_diameter = diameter;
-  ev.has_symmetric = !sym.empty();
-  const double close = params.threshold * diameter;
-  // First the ground truth of every pair, then the distance fields (one per
-  // evaluated pair, on params.threads threads: each field is the same
-  // whichever thread computes it), then the classification in pair order.
+namespace {
+
+// The pairs with their ground truth (vertex ids; g not measured yet) and the
+// indices of those with ground truth, in pair order.
+std::vector<PairEvaluation> prepare_pairs(const std::vector<std::pair<int, int>>& pairs,
+                                          const std::vector<int>& truth, const std::vector<int>& sym,
+                                          std::vector<size_t>& todo) {
+  const bool has_symmetric = !sym.empty();
   std::vector<PairEvaluation> pes(pairs.size());
-  std::vector<size_t> todo;
+  todo.clear();
   for (size_t i = 0; i < pairs.size(); ++i) {
     PairEvaluation& pe = pes[i];
     pe.vertex_a = pairs[i].first;
@@ -69,33 +66,35 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
       pe.truth = vb;
     }
     if (pe.truth < 0) continue;  // no ground truth: left out
-    if (ev.has_symmetric) {
+    if (has_symmetric) {
       if (pe.truth >= static_cast<int>(sym.size()))
         throw Error("evaluation: vertex " + std::to_string(pe.truth) + " outside the symmetric map");
       pe.symmetric = sym[pe.truth] >= 0 ? sym[pe.truth] : pe.truth;
     }
     todo.push_back(i);
   }
-  std::vector<std::string> errors(todo.size());
-  auto measure = [&](size_t k) {
-    PairEvaluation& pe = pes[todo[k]];
-    const std::vector<double> d = field(pe.vertex_a);
-    const int nv = static_cast<int>(d.size());
-    if (pe.vertex_a < 0 || pe.vertex_a >= nv || pe.truth >= nv) {
-      errors[k] = "evaluation: vertex id out of range of mesh a (" + std::to_string(nv) + " vertices)";
-      return;
-    }
-    if (ev.has_symmetric && pe.symmetric >= nv) {
-      errors[k] = "evaluation: symmetric map entry out of range";
-      return;
-    }
-    auto dist = [&](int v) { return std::isfinite(d[v]) ? d[v] : diameter; };
-    pe.g_truth = dist(pe.truth);
-    pe.g_symmetric = ev.has_symmetric ? dist(pe.symmetric) : pe.g_truth;
-  };
-  parallel_strided(todo.size(), worker_threads(params.threads, todo.size()), measure);
-  for (const auto& e : errors)
-    if (!e.empty()) throw Error(e);
+  return pes;
+}
+
+// g(c, c') and g(c, c'') of one pair with ground truth (+inf where unreachable).
+void measure_pair(PairEvaluation& pe, bool has_symmetric, const TargetDistances& distances) {
+  const std::vector<int> targets =
+      has_symmetric ? std::vector<int>{pe.truth, pe.symmetric} : std::vector<int>{pe.truth};
+  const std::vector<double> g = distances(pe.vertex_a, targets);
+  if (g.size() != targets.size()) throw Error("evaluation: the distance query returned the wrong count");
+  pe.g_truth = g[0];
+  pe.g_symmetric = has_symmetric ? g[1] : g[0];
+}
+
+// The classes, counts and C of measured pairs; an unreachable g counts as d_g.
+Evaluation classify(std::vector<PairEvaluation> pes, bool has_symmetric, double diameter,
+                    const EvaluationParams& params) {
+  if (!(diameter > 0) || !std::isfinite(diameter))
+    throw Error("evaluation: the geodesic diameter must be finite and > 0");
+  Evaluation ev;
+  ev.geodesic_diameter = diameter;
+  ev.has_symmetric = has_symmetric;
+  const double close = params.threshold * diameter;
   double sum_truth = 0, sum_sym = 0;
   for (PairEvaluation& pe : pes) {
     if (pe.truth < 0) {
@@ -103,6 +102,8 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
       ev.pairs.push_back(pe);
       continue;
     }
+    if (!std::isfinite(pe.g_truth)) pe.g_truth = diameter;
+    if (!std::isfinite(pe.g_symmetric)) pe.g_symmetric = diameter;
     if (pe.g_truth < close) {
       pe.cls = PairClass::Correct;
       ++ev.n_correct;
@@ -126,6 +127,81 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
     ev.C = std::min(ev.C_truth, ev.C_symmetric);
   }
   return ev;
+}
+
+// Runs task(k) for k = 0 .. n - 1 on `threads` threads, each taking the next
+// task not yet taken; the first exception by task order is rethrown.
+template <class Task>
+void run_tasks(size_t n, int threads, Task task) {
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<size_t> next{0};
+  run_threads(threads, [&](int) {
+    for (size_t k; (k = next++) < n;) {
+      try {
+        task(k);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  });
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace
+
+Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
+                                    const std::vector<int>& truth, const std::vector<int>& sym,
+                                    double diameter, const TargetDistances& distances,
+                                    const EvaluationParams& params) {
+  if (!(diameter > 0) || !std::isfinite(diameter))
+    throw Error("evaluation: the geodesic diameter must be finite and > 0");
+  std::vector<size_t> todo;
+  std::vector<PairEvaluation> pes = prepare_pairs(pairs, truth, sym, todo);
+  const bool has_symmetric = !sym.empty();
+  run_tasks(todo.size(), worker_threads(params.threads, todo.size()),
+            [&](size_t k) { measure_pair(pes[todo[k]], has_symmetric, distances); });
+  return classify(std::move(pes), has_symmetric, diameter, params);
+}
+
+Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
+                                    const std::vector<int>& truth, const std::vector<int>& sym,
+                                    double diameter, const DistanceField& field,
+                                    const EvaluationParams& params) {
+  const TargetDistances distances = [&](int source, const std::vector<int>& targets) {
+    const std::vector<double> d = field(source);
+    const int nv = static_cast<int>(d.size());
+    if (source < 0 || source >= nv)
+      throw Error("evaluation: vertex id out of range of mesh a (" + std::to_string(nv) + " vertices)");
+    std::vector<double> out;
+    for (int t : targets) {
+      if (t < 0 || t >= nv)
+        throw Error("evaluation: vertex id out of range of mesh a (" + std::to_string(nv) + " vertices)");
+      out.push_back(d[t]);
+    }
+    return out;
+  };
+  return evaluate_correspondences(pairs, truth, sym, diameter, distances, params);
+}
+
+Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
+                                    const std::vector<int>& truth, const std::vector<int>& sym,
+                                    const DistanceField& field, const DiameterParams& diameter_params,
+                                    const TargetDistances& distances, const EvaluationParams& params,
+                                    DiameterEstimate& estimate) {
+  std::vector<size_t> todo;
+  std::vector<PairEvaluation> pes = prepare_pairs(pairs, truth, sym, todo);
+  const bool has_symmetric = !sym.empty();
+  // Task 0, the sweeps (the longest), first; then the pairs.
+  run_tasks(todo.size() + 1, worker_threads(params.threads, todo.size() + 1), [&](size_t k) {
+    if (k == 0) {
+      estimate = estimate_geodesic_diameter(field, diameter_params);
+    } else {
+      measure_pair(pes[todo[k - 1]], has_symmetric, distances);
+    }
+  });
+  if (!(estimate.diameter > 0)) throw Error("cannot estimate the geodesic diameter; give --diameter");
+  return classify(std::move(pes), has_symmetric, estimate.diameter, params);
 }
 
 std::vector<int> read_vertex_map(const std::string& path, int n_entries, int n_targets) {

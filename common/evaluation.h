@@ -24,6 +24,12 @@ namespace pfc {
 // mesh units, +inf where unreachable.
 using DistanceField = std::function<std::vector<double>(int source)>;
 
+// Geodesic distances on S from `source` to each of `targets` (0-based vertex
+// ids): one value per target, mesh units, +inf where unreachable; throws
+// pfc::Error on an id out of range. Must equal DistanceField(source)[target]
+// for C to be the same (pfc::distances_to_targets is such a function).
+using TargetDistances = std::function<std::vector<double>(int source, const std::vector<int>& targets)>;
+
 // The estimate of d_g by repeated farthest-point sweeps.
 struct DiameterEstimate {
   double diameter = 0;  // mesh units: the largest finite distance met (a lower bound of d_g)
@@ -85,6 +91,24 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
                                     const std::vector<int>& truth, const std::vector<int>& sym,
                                     double diameter, const DistanceField& field,
                                     const EvaluationParams& params = {});
+
+// The same with the distances to the targets only (g(c_i, c'_i) and
+// g(c_i, c''_i) from one query per pair).
+Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
+                                    const std::vector<int>& truth, const std::vector<int>& sym,
+                                    double diameter, const TargetDistances& distances,
+                                    const EvaluationParams& params = {});
+
+// The same with d_g estimated at once: estimate_geodesic_diameter(field,
+// diameter_params) runs on one of params.threads threads while the others
+// measure the pairs (neither depends on the other; the result does not depend
+// on the thread count). `estimate` receives the d_g estimate; throws
+// pfc::Error when it is not > 0.
+Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
+                                    const std::vector<int>& truth, const std::vector<int>& sym,
+                                    const DistanceField& field, const DiameterParams& diameter_params,
+                                    const TargetDistances& distances, const EvaluationParams& params,
+                                    DiameterEstimate& estimate);
 
 // Reads a vertex map: a text file with one 0-based vertex index per line
 // (line i = the image of vertex i; -1 = none); blank lines and lines starting

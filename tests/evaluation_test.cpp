@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include <catch2/catch.hpp>
 
@@ -118,4 +119,41 @@ TEST_CASE("evaluation: vertex map files", "[evaluation]") {
   CHECK_THROWS_AS(pfc::read_vertex_map(path, 3, 2), pfc::Error);
   std::remove(path.c_str());
   CHECK_THROWS_AS(pfc::read_vertex_map("/nonexistent/map.txt", 3, 3), pfc::Error);
+}
+
+TEST_CASE("evaluation: d_g estimated alongside the pairs gives the same result on any thread count",
+          "[evaluation]") {
+  const auto field = line_field(11);
+  const pfc::TargetDistances to_targets = [&](int s, const std::vector<int>& targets) {
+    const std::vector<double> d = field(s);
+    std::vector<double> out;
+    for (int t : targets) out.push_back(d[t]);
+    return out;
+  };
+  const std::vector<std::pair<int, int>> pairs = {{0, 0}, {2, 8}, {5, 7}, {9, 9}};
+  pfc::DiameterParams dp;
+  dp.start = 4;
+  const pfc::Evaluation ref = pfc::evaluate_correspondences(pairs, {}, mirror(11), 10.0, field);
+  for (int threads : {1, 2, 5}) {
+    pfc::EvaluationParams params;
+    params.threads = threads;
+    pfc::DiameterEstimate est;
+    const pfc::Evaluation ev =
+        pfc::evaluate_correspondences(pairs, {}, mirror(11), field, dp, to_targets, params, est);
+    CHECK(est.diameter == 10.0);
+    CHECK(est.sweeps == 3);
+    CHECK(ev.C == ref.C);
+    CHECK(ev.C_symmetric == ref.C_symmetric);
+    CHECK(ev.n_correct == ref.n_correct);
+    CHECK(ev.n_symmetric == ref.n_symmetric);
+    REQUIRE(ev.pairs.size() == ref.pairs.size());
+    for (size_t i = 0; i < ev.pairs.size(); ++i) {
+      CHECK(ev.pairs[i].g_truth == ref.pairs[i].g_truth);
+      CHECK(ev.pairs[i].g_symmetric == ref.pairs[i].g_symmetric);
+    }
+  }
+  // A field that reaches nothing: no diameter, one clear error.
+  const pfc::DistanceField nothing = [](int) { return std::vector<double>(11, std::numeric_limits<double>::infinity()); };
+  pfc::DiameterEstimate est;
+  CHECK_THROWS_AS(pfc::evaluate_correspondences(pairs, {}, {}, nothing, dp, to_targets, {}, est), pfc::Error);
 }

@@ -9,6 +9,7 @@
 #include "matches.h"
 #include "mesh_io.h"
 #include "stage.h"
+#include "target_distances.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("evaluate",
@@ -64,27 +65,28 @@ int main(int argc, char** argv) {
 
     const pfc::GeodesicSolver solver(mesh, gparams);
     const pfc::DistanceField field = [&](int s) { return solver.distances({s}); };
+    const pfc::TargetDistances to_targets = [&](int s, const std::vector<int>& targets) {
+      return pfc::distances_to_targets(solver, mesh, s, targets);
+    };
+    std::vector<std::pair<int, int>> vpairs;
+    for (const pfc::MatchPair& p : m.pairs)
+      vpairs.emplace_back(m.a.features[p.pair.a].vertex, m.b.features[p.pair.b].vertex);
     pfc::json dj;
+    pfc::Evaluation ev;
     if (diameter > 0) {
       dj = pfc::json{{"method", "given"}};
+      ev = pfc::evaluate_correspondences(vpairs, truth, sym, diameter, to_targets, params);
     } else {
       for (auto vh : mesh.vertices())
         if (!mesh.is_isolated(vh)) {
           dparams.start = vh.idx();
           break;
         }
-      const pfc::DiameterEstimate est = pfc::estimate_geodesic_diameter(field, dparams);
-      if (!(est.diameter > 0)) throw pfc::Error("cannot estimate the geodesic diameter; give --diameter");
-      diameter = est.diameter;
+      pfc::DiameterEstimate est;
+      ev = pfc::evaluate_correspondences(vpairs, truth, sym, field, dparams, to_targets, params, est);
       dj = pfc::json{{"method", "farthest_point_sweeps"}, {"start", dparams.start},
                      {"sweeps", est.sweeps}, {"end_a", est.end_a}, {"end_b", est.end_b}};
     }
-
-    std::vector<std::pair<int, int>> vpairs;
-    for (const pfc::MatchPair& p : m.pairs)
-      vpairs.emplace_back(m.a.features[p.pair.a].vertex, m.b.features[p.pair.b].vertex);
-    const pfc::Evaluation ev =
-        pfc::evaluate_correspondences(vpairs, truth, sym, diameter, field, params);
 
     const pfc::json pj{{"threshold", params.threshold},
                        {"geodesic", pfc::to_string(gparams.method)},
