@@ -37,12 +37,10 @@ CellComplex build_complex(int n_vertices, const std::vector<std::array<int, 3>>&
   c.n_vertices = n_vertices;
   c.triangles = triangles;
   const int n_tri = static_cast<int>(triangles.size());
-  const auto n64 = static_cast<std::int64_t>(n_vertices);
 
-  // Reject bad indices, degenerate and duplicate triangles.
-  std::vector<std::array<int, 3>> sorted_tris(triangles);
+  // Reject bad indices and degenerate triangles (the first by triangle order).
   for (int t = 0; t < n_tri; ++t) {
-    auto& s = sorted_tris[t];
+    std::array<int, 3> s = triangles[t];
     for (int v : s)
       if (v < 0 || v >= n_vertices)
         throw Error("triangle " + std::to_string(t) + " has an invalid vertex id " +
@@ -51,43 +49,73 @@ CellComplex build_complex(int n_vertices, const std::vector<std::array<int, 3>>&
     if (s[0] == s[1] || s[1] == s[2])
       throw Error("triangle " + std::to_string(t) + " is degenerate (repeated vertex)");
   }
-  std::sort(sorted_tris.begin(), sorted_tris.end());
-  if (std::adjacent_find(sorted_tris.begin(), sorted_tris.end()) != sorted_tris.end())
-    throw Error("the mesh has two triangles on the same three vertices");
 
-  // Edges: (key = lo * n + hi, triangle, local slot), sorted by key.
-  struct HalfEntry {
-    std::int64_t key;
+  // The sides of the triangles grouped by edge (lo, hi) in increasing order
+  // of lo * #V + hi, then of triangle id: a counting sort by lo (filled in
+  // triangle order) and an insertion sort by hi within each (small) group.
+  struct Side {
+    int hi;
     int tri;
     int slot;
   };
-  std::vector<HalfEntry> entries;
-  entries.reserve(static_cast<size_t>(n_tri) * 3);
-  for (int t = 0; t < n_tri; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      entries.push_back({a * n64 + b, t, k});
+  std::vector<int> start(static_cast<size_t>(n_vertices) + 1, 0);
+  for (const auto& tr : triangles)
+    for (int k = 0; k < 3; ++k) ++start[std::min(tr[k], tr[(k + 1) % 3]) + 1];
+  for (int v = 0; v < n_vertices; ++v) start[v + 1] += start[v];
+  std::vector<Side> sides(static_cast<size_t>(n_tri) * 3);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int t = 0; t < n_tri; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        sides[fill[std::min(a, b)]++] = {std::max(a, b), t, k};
+      }
+  }
+  for (int v = 0; v < n_vertices; ++v)
+    for (int i = start[v] + 1; i < start[v + 1]; ++i) {
+      const Side x = sides[i];
+      int j = i;
+      for (; j > start[v] && sides[j - 1].hi > x.hi; --j) sides[j] = sides[j - 1];
+      sides[j] = x;
     }
-  }
-  std::sort(entries.begin(), entries.end(), [](const HalfEntry& x, const HalfEntry& y) {
-    return x.key != y.key ? x.key < y.key : x.tri < y.tri;
-  });
+  // Two triangles on the same three vertices share all their edges: they
+  // meet in one edge's group with the same third vertex. Refused before any
+  // non-manifold edge, as by a sort of the vertex sets.
+  auto third = [&](const Side& x) { return triangles[x.tri][(x.slot + 2) % 3]; };
+  int first_non_manifold = -1, non_manifold_count = 0, lo_of_first = -1;
+  for (int v = 0; v < n_vertices; ++v)
+    for (int i = start[v]; i < start[v + 1];) {
+      int j = i;
+      while (j < start[v + 1] && sides[j].hi == sides[i].hi) ++j;
+      for (int x = i; x < j; ++x)
+        for (int y = x + 1; y < j; ++y)
+          if (third(sides[x]) == third(sides[y]))
+            throw Error("the mesh has two triangles on the same three vertices");
+      if (j - i > 2 && first_non_manifold < 0) {
+        first_non_manifold = i;
+        non_manifold_count = j - i;
+        lo_of_first = v;
+      }
+      i = j;
+    }
+  if (first_non_manifold >= 0)
+    throw Error("non-manifold edge (" + std::to_string(lo_of_first) + ", " +
+                std::to_string(sides[first_non_manifold].hi) + ") has " +
+                std::to_string(non_manifold_count) + " triangles");
+
   c.triangle_edges.assign(static_cast<size_t>(n_tri), {{-1, -1, -1}});
-  for (size_t i = 0; i < entries.size();) {
-    size_t j = i;
-    while (j < entries.size() && entries[j].key == entries[i].key) ++j;
-    if (j - i > 2)
-      throw Error("non-manifold edge (" + std::to_string(entries[i].key / n64) + ", " +
-                  std::to_string(entries[i].key % n64) + ") has " + std::to_string(j - i) +
-                  " triangles");
-    const int e = c.n_edges();
-    c.edges.push_back({{static_cast<int>(entries[i].key / n64),
-                        static_cast<int>(entries[i].key % n64)}});
-    c.edge_triangles.push_back({{entries[i].tri, j - i == 2 ? entries[i + 1].tri : -1}});
-    for (size_t k = i; k < j; ++k) c.triangle_edges[entries[k].tri][entries[k].slot] = e;
-    i = j;
-  }
+  c.edges.reserve(static_cast<size_t>(n_tri) * 3 / 2 + 1);
+  c.edge_triangles.reserve(c.edges.capacity());
+  for (int v = 0; v < n_vertices; ++v)
+    for (int i = start[v]; i < start[v + 1];) {
+      int j = i;
+      while (j < start[v + 1] && sides[j].hi == sides[i].hi) ++j;
+      const int e = c.n_edges();
+      c.edges.push_back({{v, sides[i].hi}});
+      c.edge_triangles.push_back({{sides[i].tri, j - i == 2 ? sides[i + 1].tri : -1}});
+      for (int k = i; k < j; ++k) c.triangle_edges[sides[k].tri][sides[k].slot] = e;
+      i = j;
+    }
   build_incidence(n_vertices, c.edges, c.vertex_edge_offsets, c.vertex_edges);
   build_incidence(n_vertices, c.triangles, c.vertex_triangle_offsets, c.vertex_triangles);
   return c;
