@@ -98,6 +98,7 @@ std::vector<CompletionPair> complete_impl(
   if (!(params.tau > 0 && params.tau < 1))
     throw Error("complete: tau must lie in (0, 1), got " + std::to_string(params.tau));
   if (!(scale_a > 0) || !(scale_b > 0)) throw Error("complete: scales must be > 0");
+  if (!(params.slack >= 0)) throw Error("complete: slack must be >= 0");
   const int n_a = static_cast<int>(geo_a.rows());
   const int n_b = static_cast<int>(geo_b.rows());
   if (static_cast<int>(types_a.size()) != n_a || static_cast<int>(types_b.size()) != n_b)
@@ -144,9 +145,11 @@ std::vector<CompletionPair> complete_impl(
                    [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });
 
   std::vector<FeaturePair> kept = sigma2;
+  const double slack = params.slack * 0.5 * (scale_a + scale_b);
   auto accept = [&](const CompletionPair& cand) {
+    if (matched_a[cand.pair.a] || matched_b[cand.pair.b]) return;
     for (const FeaturePair& p : kept)
-      if (pair_consistency(geo_a(cand.pair.a, p.a), geo_b(cand.pair.b, p.b)) < params.tau) return;
+      if (pair_consistency(geo_a(cand.pair.a, p.a), geo_b(cand.pair.b, p.b), slack) < params.tau) return;
     if (orientation_rejects(orientation_votes(cand.pair, kept, bear_a, bear_b, orientation), orientation))
       return;
     if (check.available() && check.rejects(cand.pair)) return;
@@ -179,12 +182,40 @@ std::vector<CompletionPair> complete_impl(
       for (size_t r = 0; r < ra.size(); ++r)
         for (size_t q = 0; q < rb.size(); ++q)
           if (types_a[ra[r]] != types_b[rb[q]]) cost_r(r, q) = kForbidden;
-    const Assignment asg = solve_assignment(cost_r);
     std::vector<CompletionPair> round_candidates;
-    for (size_t r = 0; r < ra.size(); ++r) {
-      const int q = asg.row_to_col[r];
-      if (q < 0 || !std::isfinite(cost_r(r, q))) continue;
-      round_candidates.push_back({{ra[r], rb[q]}, psi_r(r, q)});
+    if (params.candidates > 0) {
+      // Each point's k least-Ψ partners, both ways (the tests then choose).
+      std::vector<std::pair<int, int>> seen;
+      auto add_best = [&](int r, int q) {
+        if (!std::isfinite(cost_r(r, q))) return;
+        seen.push_back({r, q});
+      };
+      std::vector<std::pair<double, int>> row;
+      for (int r = 0; r < static_cast<int>(ra.size()); ++r) {
+        row.clear();
+        for (int q = 0; q < static_cast<int>(rb.size()); ++q) row.push_back({cost_r(r, q), q});
+        const int k = std::min<int>(params.candidates, static_cast<int>(row.size()));
+        std::partial_sort(row.begin(), row.begin() + k, row.end());
+        for (int e = 0; e < k; ++e) add_best(r, row[e].second);
+      }
+      for (int q = 0; q < static_cast<int>(rb.size()); ++q) {
+        row.clear();
+        for (int r = 0; r < static_cast<int>(ra.size()); ++r) row.push_back({cost_r(r, q), r});
+        const int k = std::min<int>(params.candidates, static_cast<int>(row.size()));
+        std::partial_sort(row.begin(), row.begin() + k, row.end());
+        for (int e = 0; e < k; ++e) add_best(row[e].second, q);
+      }
+      std::sort(seen.begin(), seen.end());
+      seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+      for (const auto& rq : seen)
+        round_candidates.push_back({{ra[rq.first], rb[rq.second]}, psi_r(rq.first, rq.second)});
+    } else {
+      const Assignment asg = solve_assignment(cost_r);
+      for (size_t r = 0; r < ra.size(); ++r) {
+        const int q = asg.row_to_col[r];
+        if (q < 0 || !std::isfinite(cost_r(r, q))) continue;
+        round_candidates.push_back({{ra[r], rb[q]}, psi_r(r, q)});
+      }
     }
     std::stable_sort(round_candidates.begin(), round_candidates.end(),
                      [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });

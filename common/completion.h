@@ -14,6 +14,13 @@
 // and kept only if c >= tau (see kernel.h) with EVERY pair of Σ2 and with every
 // candidate kept before. The vectors are computed once w.r.t. Σ2 (the added
 // pairs do not extend them). Hence Σ3 satisfies c_ij >= tau for all its pairs.
+//
+// Further rounds (pfc's addition, `rounds`): every pair kept so far becomes
+// an anchor, the vectors of the still unmatched points are recomputed, and
+// the candidates (each point's `candidates` least-Ψ partners both ways, or
+// the Hungarian assignment) are examined by increasing Ψ with the same tests;
+// until a round adds nothing. A small Σ2 clustered on a few limbs places the
+// far points poorly; the anchors added by each round spread over the shape.
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,8 +34,11 @@ namespace pfc {
 struct CompletionParams {
   double tau = 0.75;               // stretching tolerance, 0 < tau < 1 (as for the kernel)
   bool allow_mixed_types = false;  // let a minimum match a maximum
-  int rounds = 0;                  // further rounds after the paper's step: the still unmatched points,
+  int rounds = 10;                 // further rounds after the paper's step: the still unmatched points,
                                    // vectors w.r.t. ALL pairs kept so far, Hungarian assignment, same tests
+  int candidates = 3;              // in the further rounds, each point's this many least-Ψ partners (both
+                                   // ways) are candidates instead of the Hungarian assignment (0)
+  double slack = 0;                // delta of pair_consistency (kernel.h), fraction of (s_a + s_b)/2
 };
 
 // An added correspondence and its Ψ.

@@ -8,9 +8,11 @@
 
 namespace pfc {
 
-double pair_consistency(double d_a, double d_b) {
+double pair_consistency(double d_a, double d_b, double slack) {
   const bool inf_a = std::isinf(d_a), inf_b = std::isinf(d_b);
   if (inf_a || inf_b) return (inf_a && inf_b) ? 1.0 : 0.0;
+  d_a = std::max(d_a, 0.0) + slack;
+  d_b = std::max(d_b, 0.0) + slack;
   if (d_a <= 0 || d_b <= 0) return (d_a <= 0 && d_b <= 0) ? 1.0 : 0.0;
   return std::min(d_a / d_b, d_b / d_a);
 }
@@ -26,7 +28,8 @@ std::string to_string(KernelWeight weight) {
 }
 
 Eigen::MatrixXd consistency_matrix(const std::vector<FeaturePair>& pairs,
-                                   const Eigen::MatrixXd& geo_a, const Eigen::MatrixXd& geo_b) {
+                                   const Eigen::MatrixXd& geo_a, const Eigen::MatrixXd& geo_b,
+                                   double slack) {
   const int n = static_cast<int>(pairs.size());
   for (const FeaturePair& p : pairs)
     if (p.a < 0 || p.a >= geo_a.rows() || p.b < 0 || p.b >= geo_b.rows())
@@ -36,7 +39,7 @@ Eigen::MatrixXd consistency_matrix(const std::vector<FeaturePair>& pairs,
     for (int j = i + 1; j < n; ++j) {
       const double d_a = geo_a(pairs[i].a, pairs[j].a);
       const double d_b = geo_b(pairs[i].b, pairs[j].b);
-      c(i, j) = c(j, i) = pair_consistency(d_a, d_b);
+      c(i, j) = c(j, i) = pair_consistency(d_a, d_b, slack);
     }
   return c;
 }
@@ -77,11 +80,19 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   result.eigenvector = Eigen::VectorXd::Zero(n);
   if (n == 0) return result;
 
-  const Eigen::MatrixXd c = consistency_matrix(pairs, geo_a, geo_b);
+  if (!(params.slack >= 0)) throw Error("kernel: slack must be >= 0");
+  if (!(params.separation >= 0)) throw Error("kernel: separation must be >= 0");
+  const double unit = 0.5 * (side_a.scale + side_b.scale);
+  const double slack = params.slack * unit;
+  const double sep = params.separation * unit;
+  auto near = [&](int i, int j) {
+    return sep > 0 && (geo_a(pairs[i].a, pairs[j].a) < sep || geo_b(pairs[i].b, pairs[j].b) < sep);
+  };
+  const Eigen::MatrixXd c = consistency_matrix(pairs, geo_a, geo_b, slack);
   Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      if (i == j || c(i, j) < params.tau) continue;
+      if (i == j || c(i, j) < params.tau || near(i, j)) continue;
       m(i, j) = params.weight == KernelWeight::Ratio ? c(i, j)
                                                      : (c(i, j) - params.tau) / (1 - params.tau);
     }
@@ -125,7 +136,7 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   auto try_add = [&](Run& run, int i) {
     if (run.used_a[pairs[i].a] || run.used_b[pairs[i].b]) return;
     for (int k : run.accepted)
-      if (c(i, k) < params.tau) return;
+      if (c(i, k) < params.tau || near(i, k)) return;
     if (orient_on && run.accepted.size() >= 2) {
       std::vector<FeaturePair> kept_pairs;
       for (int k : run.accepted) kept_pairs.push_back(pairs[k]);

@@ -17,6 +17,13 @@
 // pairs by decreasing x_i (ties: lower index first) and keeps a pair iff it is
 // consistent (c_ij >= tau) with every pair already kept and uses no feature
 // point already used. Hence every two pairs of Σ2 satisfy c_ij >= tau.
+//
+// Separation (pfc's addition): feature points nearly coincide at claws and
+// heads (TOSCA cat: nearest feature 0.002 s away), where the ratio of their
+// distances is noise and a cluster of such pairs supports itself into the top
+// of the eigenvector. Two pairs closer than `separation`·s on S or on S̃ give
+// each other no support in M and the kernel keeps at most one of them; the
+// completion (completion.h) then adds the points of the clusters.
 #include <string>
 #include <vector>
 
@@ -31,7 +38,11 @@ namespace pfc {
 // The consistency c of two pairs whose points are d_a apart on S and d_b
 // apart on S̃ (same units): min(d_a/d_b, d_b/d_a) in [0, 1]. Both 0 or both
 // unreachable (inf): 1; exactly one 0 or unreachable: 0.
-double pair_consistency(double d_a, double d_b);
+// With `slack` delta >= 0 (mesh units), the ratios are of d + delta:
+// min((d_a + delta)/(d_b + delta), (d_b + delta)/(d_a + delta)); delta absorbs
+// the placement error of nearly coincident feature points, whose distance
+// ratio says nothing (0 < delta: both 0 give 1, one 0 no longer 0).
+double pair_consistency(double d_a, double d_b, double slack = 0);
 
 // How M weighs a consistent entry.
 enum class KernelWeight {
@@ -46,16 +57,23 @@ struct KernelParams {
   KernelWeight weight = KernelWeight::Ratio;  // entry of M for a consistent pair
   int max_iterations = 10000;                // power iteration: most iterations
   double tolerance = 1e-12;                  // power iteration: stop when the L2 change is below
-  int restarts = 32;                         // greedy runs, run k first accepting the k-th best pair;
+  int restarts = 100;                        // greedy runs, run k first accepting the k-th best pair;
                                              // the largest result wins (ties: first run)
   int passes = 4;                            // greedy passes over the pairs per run (until one adds nothing)
+  double separation = 0.03;                  // fraction of s (as slack): two pairs whose points lie closer
+                                             // than this on S or on S~ give each other no support in M, and
+                                             // the kernel keeps at most one of them (0: off)
+  double slack = 0;                          // delta of pair_consistency, fraction of s (the mean of the
+                                             // two sides' scales; mesh units where no sides are given)
 };
 
 // The n x n matrix of c_ij for `pairs` (n entries, indices into the rows and
 // columns of the |X| x |X| `geo_a` and |X̃| x |X̃| `geo_b`, mesh units).
 // The diagonal is 1.
+// `slack`: delta of pair_consistency, mesh units.
 Eigen::MatrixXd consistency_matrix(const std::vector<FeaturePair>& pairs,
-                                   const Eigen::MatrixXd& geo_a, const Eigen::MatrixXd& geo_b);
+                                   const Eigen::MatrixXd& geo_a, const Eigen::MatrixXd& geo_b,
+                                   double slack = 0);
 
 // What the kernel found.
 struct KernelResult {

@@ -9,6 +9,15 @@ namespace pfc {
 
 double wrap_angle(double x) {
   const double two_pi = 2 * M_PI;
+  // The common case (a difference of two wrapped angles) without fmod.
+  if (x > -M_PI && x <= M_PI) return x;
+  if (x > M_PI && x <= 3 * M_PI) {
+    const double y = x - two_pi;
+    if (y > -M_PI && y <= M_PI) return y;
+  } else if (x > -3 * M_PI && x <= -M_PI) {
+    const double y = x + two_pi;
+    if (y > -M_PI && y <= M_PI) return y;
+  }
   double y = std::fmod(x + M_PI, two_pi);
   if (y < 0) y += two_pi;
   return y - M_PI;
@@ -49,13 +58,19 @@ void ObserverCheck::add(const FeaturePair& pair) {
       pair.b >= b_.observer_distances.rows())
     throw Error("observers: pair index out of range");
   const Eigen::Index ma = sum_.rows(), mb = sum_.cols();
+  const Eigen::VectorXd u = a_.observer_distances.row(pair.a).transpose();
+  const Eigen::VectorXd v = b_.observer_distances.row(pair.b).transpose();
+  if (u.allFinite() && v.allFinite()) {
+    // The common case, vectorized: every term is finite.
+    for (Eigen::Index q = 0; q < mb; ++q) sum_.col(q).array() += (u.array() - v[q]).abs();
+    ++full_count_;
+    return;
+  }
   for (Eigen::Index k = 0; k < ma; ++k) {
-    const double u = a_.observer_distances(pair.a, k);
-    if (!std::isfinite(u)) continue;
+    if (!std::isfinite(u[k])) continue;
     for (Eigen::Index q = 0; q < mb; ++q) {
-      const double v = b_.observer_distances(pair.b, q);
-      if (!std::isfinite(v)) continue;
-      sum_(k, q) += std::abs(u - v);
+      if (!std::isfinite(v[q])) continue;
+      sum_(k, q) += std::abs(u[k] - v[q]);
       ++count_(k, q);
     }
   }
@@ -72,8 +87,9 @@ void ObserverCheck::locate() {
     double best = std::numeric_limits<double>::infinity();
     int best_q = -1;
     for (Eigen::Index q = 0; q < mb; ++q) {
-      if (count_(k, q) < n) continue;  // every pair of K must reach both observers
-      const double cost = sum_(k, q) / count_(k, q);
+      const int count = full_count_ + count_(k, q);
+      if (count < n) continue;  // every pair of K must reach both observers
+      const double cost = sum_(k, q) / count;
       if (cost < best) {
         best = cost;
         best_q = static_cast<int>(q);

@@ -85,7 +85,9 @@ class ObserverCheck {
   bool available_ = false;
   std::vector<FeaturePair> kept_;
   Eigen::MatrixXd sum_;    // m_a x m_b: sum over K of |g_a(a_k, y) - g_b(b_k, ỹ)|
-  Eigen::MatrixXi count_;  // m_a x m_b: the number of finite terms in sum_
+  Eigen::MatrixXi count_;  // m_a x m_b: the number of finite terms in sum_ of pairs with some
+                           // infinite distance (full_count_ counts the others, all finite)
+  int full_count_ = 0;
   bool located_ = false;
   std::vector<int> partner_;
   std::vector<double> theta_;

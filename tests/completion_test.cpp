@@ -127,3 +127,33 @@ TEST_CASE("completion: empty Σ2 adds nothing; bad params refused", "[completion
   CHECK_THROWS_AS(pfc::complete_correspondences({{0, 0}}, g, g, types, types, 0.0, 1.0),
                   pfc::Error);
 }
+
+TEST_CASE("completion: further rounds match points the first step cannot place", "[completion]") {
+  // One anchor at 0; rejected points 10, 11 on S and 10.6, 11.2 on S̃. From
+  // the anchor alone, 10.6 is nearest to 11, so 10 and 10.6 are no symmetric
+  // nearest neighbours and the paper's step adds (11, 11.2) only. A further
+  // round anchors on that pair too and places 10 at 10.6.
+  const Eigen::MatrixXd ga = line_distances({0, 10, 11});
+  const Eigen::MatrixXd gb = line_distances({0, 10.6, 11.2});
+  const std::vector<T> types(3, T::Min);
+  const std::vector<pfc::FeaturePair> sigma2 = {{0, 0}};
+  pfc::CompletionParams params;
+  params.tau = 0.55;
+  auto pairs_of = [&](const pfc::CompletionParams& p) {
+    std::vector<std::pair<int, int>> got;
+    for (const auto& c : pfc::complete_correspondences(sigma2, ga, gb, types, types, 10.0, 10.0, p))
+      got.emplace_back(c.pair.a, c.pair.b);
+    return got;
+  };
+  params.rounds = 0;
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}});
+  params.rounds = 10;
+  params.candidates = 3;
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}, {1, 1}});
+  params.candidates = 0;  // Hungarian rounds find it too
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}, {1, 1}});
+  params.tau = 0.9;  // ... but not against tau: 1 vs 0.6 between the two pairs
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}});
+  params.slack = -1;
+  CHECK_THROWS_AS(pairs_of(params), pfc::Error);
+}

@@ -157,3 +157,34 @@ TEST_CASE("kernel: degenerate inputs", "[kernel]") {
   bad.tau = 1.0;
   CHECK_THROWS_AS(pfc::extract_kernel({{0, 0}}, g, g, bad), pfc::Error);
 }
+
+TEST_CASE("kernel: slack adds delta to both distances", "[kernel]") {
+  CHECK(pfc::pair_consistency(2.0, 4.0, 1.0) == Approx(0.6));
+  CHECK(pfc::pair_consistency(0.0, 1.0, 1.0) == Approx(0.5));
+  CHECK(pfc::pair_consistency(0.0, 0.0, 1.0) == 1.0);
+  // Nearly coincident points: a ratio of 0.2 without slack, 0.9 with it.
+  CHECK(pfc::pair_consistency(0.1, 0.5) == Approx(0.2));
+  CHECK(pfc::pair_consistency(0.1, 0.5, 3.5) == Approx(0.9));
+}
+
+TEST_CASE("kernel: pairs closer than the separation are kept at most once", "[kernel]") {
+  // Points on a line, S̃ = S: a cluster 0, 0.01, 0.02 and points 1, 2, 3.
+  const std::vector<double> x = {0, 0.01, 0.02, 1, 2, 3};
+  const int n = static_cast<int>(x.size());
+  Eigen::MatrixXd g(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) g(i, j) = std::abs(x[i] - x[j]);
+  std::vector<pfc::FeaturePair> pairs;
+  for (int i = 0; i < n; ++i) pairs.push_back({i, i});
+  pfc::KernelParams params;
+  params.separation = 0;  // without sides the unit is 1 mesh unit
+  CHECK(pfc::extract_kernel(pairs, g, g, params).accepted.size() == 6);
+  params.separation = 0.05;
+  const pfc::KernelResult res = pfc::extract_kernel(pairs, g, g, params);
+  CHECK(res.accepted.size() == 4);
+  int in_cluster = 0;
+  for (int i : res.accepted) in_cluster += x[pairs[i].a] < 0.5;
+  CHECK(in_cluster == 1);
+  params.separation = -1;
+  CHECK_THROWS_AS(pfc::extract_kernel(pairs, g, g, params), pfc::Error);
+}

@@ -35,6 +35,15 @@ int main(int argc, char** argv) {
                          "INT >= 0: completion rounds after the paper's step (Hungarian on vectors w.r.t.\n"
                          "all pairs kept so far); 0 = the paper's step only")
       ->capture_default_str()->check(CLI::Range(0, 1000));
+  double slack = -1;
+  stage.app().add_option("--slack", slack,
+                         "REAL >= 0, fraction of s: delta added to both distances of c (default: the\n"
+                         "kernel's slack recorded in the input, else 0)")
+      ->check(CLI::Range(0.0, 10.0));
+  stage.app().add_option("--candidates", params.candidates,
+                         "INT >= 0: in the further rounds, each point's this many least-Psi partners\n"
+                         "(both ways) are candidates; 0 = the Hungarian assignment")
+      ->capture_default_str()->check(CLI::Range(0, 1000));
   pfc::OrientationParams orient;
   pfc::add_orientation_options(stage.app(), orient);
   pfc::ObserverParams observers;
@@ -46,6 +55,11 @@ int main(int argc, char** argv) {
       params.tau = tau;
     } else if (h.contains("kernel") && h["kernel"].contains("tau") && h["kernel"]["tau"].is_number()) {
       params.tau = h["kernel"]["tau"].get<double>();
+    }
+    if (slack >= 0) {
+      params.slack = slack;
+    } else if (h.contains("kernel") && h["kernel"].contains("slack") && h["kernel"]["slack"].is_number()) {
+      params.slack = h["kernel"]["slack"].get<double>();
     }
     if (mixed_opt->count() > 0) {
       params.allow_mixed_types = mixed;
@@ -69,7 +83,9 @@ int main(int argc, char** argv) {
                        {"allow_mixed_types", params.allow_mixed_types},
                        {"vector", "f_k = 1/(1 + g(x, c_k)/s), k over sigma2 in order"},
                        {"dissimilarity", "mean_absolute_difference"},
-                       {"rounds", params.rounds}};
+                       {"rounds", params.rounds},
+                       {"candidates", params.candidates},
+                       {"slack", params.slack}};
     pfc::add_orientation_params(pj, orient);
     pfc::add_observer_params(pj, observers);
     m.stage = "sigma3";

@@ -43,6 +43,14 @@ int main(int argc, char** argv) {
   stage.app().add_option("--passes", params.passes,
                          "INT >= 1: greedy passes over the pairs per run, until one adds nothing")
       ->capture_default_str()->check(CLI::Range(1, 1000));
+  stage.app().add_option("--separation", params.separation,
+                         "REAL >= 0, fraction of s: pairs whose points lie closer than this on either\n"
+                         "mesh give each other no support and at most one of them is kept (0: off)")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  stage.app().add_option("--slack", params.slack,
+                         "REAL >= 0, fraction of s: delta added to both distances of c_ij (absorbs the\n"
+                         "placement error of nearly coincident feature points)")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
   pfc::add_orientation_options(stage.app(), orient);
   pfc::ObserverParams observers;
   pfc::add_observer_options(stage.app(), observers);
@@ -73,6 +81,8 @@ int main(int argc, char** argv) {
                        {"alternatives", use_alternatives},
                        {"restarts", params.restarts},
                        {"passes", params.passes},
+                       {"separation", params.separation},
+                       {"slack", params.slack},
 };
     pfc::add_orientation_params(pj, orient);
     pfc::add_observer_params(pj, observers);
