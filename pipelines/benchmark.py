@@ -44,6 +44,9 @@ def class_of(name):
     return name.rstrip("0123456789")
 
 
+HUGEPAGES_TUNABLE = "glibc.malloc.hugetlb=1"
+
+
 def machine_line():
     cpu = "?"
     try:
@@ -60,8 +63,11 @@ def machine_line():
             mem = "%.0f GiB" % (int(f.readline().split()[1]) / 1024 / 1024)
     except (OSError, ValueError, IndexError):
         pass
-    return "%s, %d cores (%s), %s RAM, %s" % (platform.node() or "host", os.cpu_count() or 0, cpu, mem,
+    line = "%s, %d cores (%s), %s RAM, %s" % (platform.node() or "host", os.cpu_count() or 0, cpu, mem,
                                              platform.platform())
+    if HUGEPAGES_TUNABLE in os.environ.get("GLIBC_TUNABLES", ""):
+        line += "; malloc on transparent huge pages (GLIBC_TUNABLES=%s)" % HUGEPAGES_TUNABLE
+    return line
 
 
 def stage_commands(bin_dir, mesh, name, out, params, threads):
@@ -332,6 +338,9 @@ def main():
     ap.add_argument("--data", default=os.path.join(here, "..", "..", "shared", "data", "tosca"))
     ap.add_argument("--out", default="out/bench")
     ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--hugepages", action="store_true",
+                    help="run every command with GLIBC_TUNABLES=%s (glibc >= 2.35: large allocations on "
+                         "transparent huge pages, fewer page faults and TLB misses)" % HUGEPAGES_TUNABLE)
     ap.add_argument("--pairs", nargs="+", default=["cat0--cat6", "centaur0--centaur1"])
     ap.add_argument("--pair", default="cat0--cat6", help="scaling: the pair")
     ap.add_argument("--sizes", nargs="+", default=["dec5000", "orig", "loop1", "loop2", "loop3"])
@@ -341,6 +350,9 @@ def main():
     args.pipelines = here
     if not os.path.isdir(args.data):
         raise SystemExit("benchmark: no data directory %s (give --data)" % args.data)
+    if args.hugepages:
+        tun = os.environ.get("GLIBC_TUNABLES", "")
+        os.environ["GLIBC_TUNABLES"] = (tun + ":" if tun else "") + HUGEPAGES_TUNABLE
     if args.runs < 1:
         raise SystemExit("benchmark: --runs must be >= 1")
     if args.mode == "pairs":
