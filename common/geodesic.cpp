@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "error.h"
+#include "parallel.h"
 
 namespace pfc {
 
@@ -239,43 +240,6 @@ inline double planar_update(const Entry& e, double du, double dout) {
 
 void GeodesicSolver::Impl::build(const Mesh& mesh) {
   n = static_cast<int>(mesh.n_vertices());
-  std::vector<std::pair<int, Entry>> all;  // (owner u, entry)
-  all.reserve(mesh.n_halfedges() * 2);
-  if (params.method == GeodesicMethod::Dijkstra) {
-    for (auto h : mesh.halfedges()) {
-      const int u = mesh.from_vertex_handle(h).idx();
-      const int v = mesh.to_vertex_handle(h).idx();
-      Entry e;
-      e.v = v;
-      e.lu = static_cast<float>(mesh.calc_edge_length(h));
-      all.push_back({u, e});
-    }
-  } else {
-    std::vector<Stencil> st;
-    for (auto vh : mesh.vertices()) {
-      const int v = vh.idx();
-      st.clear();
-      for (auto h : mesh.voh_range(vh)) {
-        if (!mesh.is_boundary(h)) corner_stencils(mesh, h, st);
-      }
-      for (const auto& s : st) {
-        all.push_back({s.p, make_entry(v, s.q, s.P, s.Q)});
-        all.push_back({s.q, make_entry(v, s.p, s.Q, s.P)});
-      }
-      // Edge updates for neighbours not in any stencil (e.g. only degenerate faces).
-      for (auto h : mesh.vih_range(vh)) {
-        const int u = mesh.from_vertex_handle(h).idx();
-        bool covered = false;
-        for (const auto& s : st) covered = covered || s.p == u || s.q == u;
-        if (!covered) {
-          Entry e;
-          e.v = v;
-          e.lu = static_cast<float>(mesh.calc_edge_length(h));
-          all.push_back({u, e});
-        }
-      }
-    }
-  }
   // Connected components of the edge graph (an isolated vertex is its own).
   comp.assign(n, -1);
   comp_first.assign(1, 0);
@@ -298,27 +262,87 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
     }
     comp_first.push_back(static_cast<int>(comp_vertices.size()));
   }
-
   // The solver numbers vertices in that breadth-first order (`order`: solver
   // id -> mesh id, `rank`: the inverse), so that a propagation front touches
   // nearby memory whatever the file's numbering.
   order = comp_vertices;
   rank.assign(n, 0);
   for (int k = 0; k < n; ++k) rank[order[k]] = k;
-  for (auto& ue : all) {
-    ue.first = rank[ue.first];
-    ue.second.v = rank[ue.second.v];
-    if (ue.second.o >= 0) ue.second.o = rank[ue.second.o];
-  }
-  // Grouped by owner, keeping the order within each owner (a counting sort).
+
+  // Every update entry, as (owner u, entry), in a fixed order: the entries
+  // of items [lo, hi) (vertices for fast marching, halfedges for Dijkstra)
+  // are passed to `emit` twice with the same sequence, first to count the
+  // entries of each owner, then to place them, grouped by owner (in solver
+  // ids) and in item order within an owner. (Two passes instead of one list
+  // of all entries to sort: at 1.8M vertices that list alone was 600 MB.)
+  // Contiguous item ranges run on threads; the placement is the same for
+  // any split.
+  const bool dijkstra = params.method == GeodesicMethod::Dijkstra;
+  auto each_entry = [&](int lo, int hi, std::vector<Stencil>& st, auto&& emit) {
+    if (dijkstra) {
+      for (int i = lo; i < hi; ++i) {
+        const Mesh::HalfedgeHandle h(i);
+        Entry e;
+        e.v = mesh.to_vertex_handle(h).idx();
+        e.lu = static_cast<float>(mesh.calc_edge_length(h));
+        emit(mesh.from_vertex_handle(h).idx(), e);
+      }
+      return;
+    }
+    for (int v = lo; v < hi; ++v) {
+      const Mesh::VertexHandle vh(v);
+      st.clear();
+      for (auto h : mesh.voh_range(vh)) {
+        if (!mesh.is_boundary(h)) corner_stencils(mesh, h, st);
+      }
+      for (const auto& sc : st) {
+        emit(sc.p, make_entry(v, sc.q, sc.P, sc.Q));
+        emit(sc.q, make_entry(v, sc.p, sc.Q, sc.P));
+      }
+      // Edge updates for neighbours not in any stencil (e.g. only degenerate faces).
+      for (auto h : mesh.vih_range(vh)) {
+        const int u = mesh.from_vertex_handle(h).idx();
+        bool covered = false;
+        for (const auto& sc : st) covered = covered || sc.p == u || sc.q == u;
+        if (!covered) {
+          Entry e;
+          e.v = v;
+          e.lu = static_cast<float>(mesh.calc_edge_length(h));
+          emit(u, e);
+        }
+      }
+    }
+  };
+  const int items = dijkstra ? static_cast<int>(mesh.n_halfedges()) : n;
+  const int chunks = worker_threads(0, static_cast<size_t>(std::max(1, items / 200000)));
+  auto chunk_lo = [&](int c) { return static_cast<int>(static_cast<long long>(items) * c / chunks); };
+  // count[c][r]: entries of owner r (solver id) from chunk c; then where they start.
+  std::vector<std::vector<int>> count(chunks, std::vector<int>(n, 0));
+  run_threads(chunks, [&](int c) {
+    std::vector<Stencil> st;
+    auto& cnt = count[c];
+    each_entry(chunk_lo(c), chunk_lo(c + 1), st, [&](int u, const Entry&) { ++cnt[rank[u]]; });
+  });
   first.assign(n + 1, 0);
-  for (const auto& ue : all) ++first[ue.first + 1];
-  for (int i = 0; i < n; ++i) first[i + 1] += first[i];
-  entries.assign(all.size(), Entry{});
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (const auto& [u, e] : all) entries[fill[u]++] = e;
+  for (int r = 0; r < n; ++r) {
+    int at = first[r];
+    for (int c = 0; c < chunks; ++c) {
+      const int k = count[c][r];
+      count[c][r] = at;
+      at += k;
+    }
+    first[r + 1] = at;
   }
+  entries.assign(static_cast<size_t>(first[n]), Entry{});
+  run_threads(chunks, [&](int c) {
+    std::vector<Stencil> st;
+    auto& fill = count[c];
+    each_entry(chunk_lo(c), chunk_lo(c + 1), st, [&](int u, Entry e) {
+      e.v = rank[e.v];
+      if (e.o >= 0) e.o = rank[e.o];
+      entries[static_cast<size_t>(fill[rank[u]]++)] = e;
+    });
+  });
 }
 
 void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit,
