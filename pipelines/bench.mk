@@ -20,9 +20,10 @@ RUNS ?= 3
 PAIRS ?= cat0--cat6 centaur0--centaur1
 SCALING_PAIR ?= cat0--cat6
 SIZES ?= dec5000 orig loop1 loop2 loop3
-# HUGEPAGES=1: glibc's transparent-huge-page malloc for every command (measured
-# at 1.8M vertices: pfc-critical 0.61x, pfc-sample 0.72x the CPU time).
-HUGEPAGES ?= 0
+# HUGEPAGES=1 (the default, as match.mk does): glibc's transparent-huge-page
+# malloc for every command (measured at 1.8M vertices: pfc-critical 0.61x,
+# pfc-sample 0.72x the CPU time); HUGEPAGES=0 measures without, whole match too.
+HUGEPAGES ?= 1
 BENCH := python3 $(PIPELINES)benchmark.py --bin $(BIN) --data $(DATA) --out $(BENCH_OUT) --runs $(RUNS) \
          $(if $(filter 1,$(HUGEPAGES)),--hugepages)
 

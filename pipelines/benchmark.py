@@ -353,6 +353,9 @@ def main():
     if args.hugepages:
         tun = os.environ.get("GLIBC_TUNABLES", "")
         os.environ["GLIBC_TUNABLES"] = (tun + ":" if tun else "") + HUGEPAGES_TUNABLE
+    else:
+        # Defined (maybe empty), so that match.mk does not turn huge pages on.
+        os.environ["GLIBC_TUNABLES"] = os.environ.get("GLIBC_TUNABLES", "")
     if args.runs < 1:
         raise SystemExit("benchmark: --runs must be >= 1")
     if args.mode == "pairs":
