@@ -414,11 +414,18 @@ bool parse_off(const std::string& bytes, const std::string& name, OffData& out) 
     bad_line(name, in.line_no, "no OFF header (found '" + kw.substr(0, 20) + "')");
   if (kw.find('4') != std::string::npos || kw.find('n') != std::string::npos)
     bad_line(name, in.line_no, "'" + kw.substr(0, 20) + "': 4D and nD OFF are not surfaces pfc reads");
-  // [ST][C][N]OFF: texture coordinates, colours, normals; nothing else (a
-  // stray byte before "OFF" made OpenMesh read counts out of "BINARY": fuzzing).
+  // [ST][C][N]OFF: texture coordinates, colours, normals; nothing else.
   if (kw.find_first_not_of("STCN") != kw.size() - 3)
     bad_line(name, in.line_no, "no OFF header (found '" + kw.substr(0, 20) + "')");
-  if (in.tok.size() > 1 && in.tok[1] == "BINARY") return false;
+  if (in.tok.size() > 1 && in.tok[1] == "BINARY") {
+    // Binary OFF is OpenMesh's to read, but it reserves by counts it reads
+    // from the bytes after the header line without checking that there are
+    // any ("OFF\rBINARY" alone: a 50 GB reserve, found by fuzzing).
+    const size_t nl = bytes.find('\n', bytes.find("BINARY"));
+    if (nl == std::string::npos || bytes.size() - (nl + 1) < 12)
+      bad_line(name, in.line_no, "binary OFF without its vertex, face and edge counts (truncated?)");
+    return false;
+  }
   std::vector<std::string_view> counts(in.tok.begin() + 1, in.tok.end());
   if (counts.empty()) {
     if (!in.next_content()) throw Error(name + " is truncated: no vertex and face counts after the OFF header");
