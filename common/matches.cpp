@@ -263,7 +263,7 @@ json matches_to_json(const Matches& m, const Producer& producer) {
   doc["stage"] = m.stage;
   doc["n_pairs"] = m.pairs.size();
   doc["pairs"] = pairs_to_json(m.pairs, m);
-  if (m.stage == "sigma2") doc["rejected"] = pairs_to_json(m.rejected, m);
+  if (m.stage == "sigma2" || !m.rejected.empty()) doc["rejected"] = pairs_to_json(m.rejected, m);
   if (m.stage == "sigma1" && !m.alternatives.empty()) doc["alternatives"] = pairs_to_json(m.alternatives, m);
   std::vector<char> used_a(m.a.features.size(), 0), used_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) used_a.at(p.pair.a) = used_b.at(p.pair.b) = 1;
