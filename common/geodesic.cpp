@@ -55,56 +55,92 @@ Vec2 unfold_right(Vec2 X, Vec2 Y, double lx, double ly) {
 
 }  // namespace
 
-// A monotone priority queue of (32-bit key, vertex): bucket b > 0 holds the
-// items whose key first differs from the last popped key in bit b - 1
-// (bucket 0: equal keys), so a push is O(1) and a pop redistributes one
-// bucket at most once per bit. Items of equal key come out last in, first out.
-class RadixHeap {
+// An indexed 4-ary min-heap of vertices with decrease-key. A vertex's
+// priority is (32-bit key, then the most recent push first): the order in
+// which a lazy queue of (key, vertex) items popping the smallest key, ties
+// last in first out, and skipping vertices already final, would hand them
+// out (a later push of a vertex never has a larger key than its earlier ones,
+// and of two equal keys the later comes out first), without the stale items.
+// The push counter is 32 bits: a propagation pushes at most once per update
+// entry (about 14 a vertex), far below 2^32 pushes for any mesh we can hold.
+class IndexedHeap {
  public:
-  void clear() {
-    for (auto& b : buckets_) b.clear();
-    last_ = 0;
-    size_ = 0;
+  void reset(int n) {
+    if (static_cast<int>(pos_.size()) < n) pos_.assign(n, -1);
   }
-  bool empty() const { return size_ == 0; }
-  void push(std::uint32_t key, int v) {  // key >= the last popped key
-    buckets_[bucket_of(key)].push_back({key, v});
-    ++size_;
+  void clear() {
+    for (const auto& it : items_) pos_[it.v] = -1;
+    items_.clear();
+    seq_ = 0;
+  }
+  bool empty() const { return items_.empty(); }
+  // Sets v's key (never above its key in the heap, if any) as its latest push.
+  void push(std::uint32_t key, int v) {
+    const std::uint64_t prio = (static_cast<std::uint64_t>(key) << 32) | (0xffffffffu - seq_++);
+    int i = pos_[v];
+    if (i < 0) {
+      i = static_cast<int>(items_.size());
+      items_.push_back({prio, v});
+    }
+    sift_up(i, {prio, v});
   }
   void pop(std::uint32_t& key, int& v) {  // !empty()
-    if (buckets_[0].empty()) {
-      int b = 1;
-      while (buckets_[b].empty()) ++b;
-      std::uint32_t lo = buckets_[b][0].first;
-      for (const auto& it : buckets_[b]) lo = std::min(lo, it.first);
-      last_ = lo;
-      for (const auto& it : buckets_[b]) buckets_[bucket_of(it.first)].push_back(it);
-      buckets_[b].clear();
-    }
-    key = buckets_[0].back().first;
-    v = buckets_[0].back().second;
-    buckets_[0].pop_back();
-    --size_;
+    const Item top = items_[0];
+    key = static_cast<std::uint32_t>(top.prio >> 32);
+    v = top.v;
+    pos_[v] = -1;
+    const Item last = items_.back();
+    items_.pop_back();
+    if (!items_.empty()) sift_down(0, last);
   }
 
  private:
-  int bucket_of(std::uint32_t key) const {
-    const std::uint32_t x = key ^ last_;
-    return x == 0 ? 0 : 32 - __builtin_clz(x);
+  struct Item {
+    std::uint64_t prio;
+    int v;
+  };
+  void sift_up(int i, Item it) {
+    while (i > 0) {
+      const int p = (i - 1) >> 2;
+      if (items_[p].prio <= it.prio) break;
+      items_[i] = items_[p];
+      pos_[items_[i].v] = i;
+      i = p;
+    }
+    items_[i] = it;
+    pos_[it.v] = i;
   }
-  std::vector<std::pair<std::uint32_t, int>> buckets_[33];
-  std::uint32_t last_ = 0;
-  size_t size_ = 0;
+  void sift_down(int i, Item it) {
+    const int size = static_cast<int>(items_.size());
+    for (;;) {
+      const int c0 = 4 * i + 1;
+      if (c0 >= size) break;
+      int best = c0;
+      const int c_end = std::min(c0 + 4, size);
+      for (int c = c0 + 1; c < c_end; ++c)
+        if (items_[c].prio < items_[best].prio) best = c;
+      if (items_[best].prio >= it.prio) break;
+      items_[i] = items_[best];
+      pos_[items_[i].v] = i;
+      i = best;
+    }
+    items_[i] = it;
+    pos_[it.v] = i;
+  }
+  std::vector<Item> items_;
+  std::vector<int> pos_;  // #V heap positions, -1 when absent
+  std::uint32_t seq_ = 0;
 };
 
 // One way to update vertex `v` once vertex `u` (the owner of the entry) is
-// final: by the edge u-v (length lu), and, when `o` >= 0 is final too, by
-// the planar point source consistent with the distances at u and o. The
+// final: by the edge u-v (length lu), and, when `o` is final too, by the
+// planar point source consistent with the distances at u and o (an entry
+// for the edge alone has o = v and c = 0, and never passes that test). The
 // geometry is in a 2D frame with u at (0,0), o at (c,0) and v at (vx,vy),
 // vy < 0 (mesh units).
 struct Entry {
   int v = 0;
-  int o = -1;
+  int o = -1;  // -1 while building; v for an edge-only entry once built
   float lu = 0;  // |u v|
   float c = 0;   // |u o|
   float vx = 0, vy = 0;
@@ -124,7 +160,7 @@ struct GeodesicSolver::Impl {
     std::vector<double> value;        // #V tentative (or final, when done) distances
     std::vector<std::uint8_t> done;   // #V accepted flags
     std::vector<int> touched;
-    RadixHeap heap;
+    IndexedHeap heap;
   };
 
   void build(const Mesh& mesh);
@@ -339,7 +375,7 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
     auto& fill = count[c];
     each_entry(chunk_lo(c), chunk_lo(c + 1), st, [&](int u, Entry e) {
       e.v = rank[e.v];
-      if (e.o >= 0) e.o = rank[e.o];
+      e.o = e.o >= 0 ? rank[e.o] : e.v;  // edge-only entry: o = v, never done when used
       entries[static_cast<size_t>(fill[rank[u]]++)] = e;
     });
   });
@@ -354,11 +390,12 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
   }
   double* value = s.value.data();
   std::uint8_t* done = s.done.data();
-  // A radix heap over the distance rounded to float (its bits order like the
+  // A heap over the distance rounded to float (its bits order like the
   // value, being >= 0); the exact value is in `value`. Keys never go below
   // the last one popped (a key that would, from rounding, is raised to it).
-  RadixHeap& heap = s.heap;
-  heap.clear();
+  // Ties: the vertex pushed last comes out first.
+  IndexedHeap& heap = s.heap;
+  heap.reset(n);
   auto key_of = [](double d) {
     const float f = static_cast<float>(d);
     std::uint32_t bits;
@@ -386,7 +423,6 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     int u;
     heap.pop(key, u);
     if (key > stop) break;
-    if (done[u]) continue;  // an older, larger entry of a vertex already final
     const double du = value[u];
     done[u] = 1;
     double& du_out = dist[order[u]];
@@ -394,16 +430,27 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     const Entry* e_end = entries_data + first_data[u + 1];
     for (const Entry* e = entries_data + first_data[u]; e != e_end; ++e) {
       const int v = e->v;
-      if (done[v]) continue;
+      const int o = e->o;
+      const bool live = !done[v];
+      // (One test of `live` per branch: half the entries point behind the
+      // front, and skipping them early mispredicts more than it saves.)
       double cand = du + e->lu;
-      if (fmm && e->o >= 0 && done[e->o]) cand = std::min(cand, planar_update(*e, du, value[e->o]));
-      if (cand < value[v]) {
-        if (value[v] == kUnreachable) s.touched.push_back(v);
+      if (fmm & live & (done[o] != 0)) cand = std::min(cand, planar_update(*e, du, value[o]));
+      if (live & (cand < value[v])) {
+        if (value[v] == kUnreachable) {
+          s.touched.push_back(v);
+          // v joins the front: fetch its entries now, long before it is popped
+          // (the front is small enough to stay in cache; it only speeds up).
+          const char* p = reinterpret_cast<const char*>(entries_data + first_data[v]);
+          const char* p_end = reinterpret_cast<const char*>(entries_data + first_data[v + 1]);
+          for (; p < p_end; p += 64) __builtin_prefetch(p, 0, 2);
+        }
         value[v] = cand;
         heap.push(std::max(key, key_of(cand)), v);
       }
     }
   }
+  heap.clear();
   for (int t : s.touched) {
     value[t] = kUnreachable;
     done[t] = 0;
