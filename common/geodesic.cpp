@@ -171,7 +171,9 @@ struct GeodesicSolver::Impl {
 
   // Runs the propagation from `seeds` (distance 0) up to distance `limit`,
   // lowering `dist` (#V values) to the new distances where smaller.
-  void propagate(const std::vector<int>& seeds, double limit, std::vector<double>& dist) const;
+  // Appends the mesh ids of the accepted vertices to `*accepted` unless null.
+  void propagate(const std::vector<int>& seeds, double limit, std::vector<double>& dist,
+                 std::vector<int>* accepted = nullptr) const;
   void check_source(int source) const;
 };
 
@@ -382,7 +384,7 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
 }
 
 void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit,
-                                     std::vector<double>& dist) const {
+                                     std::vector<double>& dist, std::vector<int>* accepted) const {
   thread_local Scratch s;
   if (static_cast<int>(s.value.size()) < n) {
     s.value.assign(n, kUnreachable);
@@ -427,6 +429,7 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     done[u] = 1;
     double& du_out = dist[order[u]];
     if (du < du_out) du_out = du;
+    if (accepted) accepted->push_back(order[u]);
     const Entry* e_end = entries_data + first_data[u + 1];
     for (const Entry* e = entries_data + first_data[u]; e != e_end; ++e) {
       const int v = e->v;
@@ -500,6 +503,18 @@ void GeodesicSolver::add_source(int source, std::vector<double>& dist) const {
   for (int k = impl_->comp_first[c]; k < impl_->comp_first[c + 1]; ++k)
     limit = std::max(limit, dist[impl_->comp_vertices[k]]);
   impl_->propagate({source}, limit, dist);
+}
+
+void GeodesicSolver::add_source(int source, std::vector<double>& dist, double bound,
+                                std::vector<int>* lowered) const {
+  if (static_cast<int>(dist.size()) != impl_->n) {
+    throw Error("add_source: distance field has " + std::to_string(dist.size()) +
+                " values, mesh has " + std::to_string(impl_->n) + " vertices");
+  }
+  impl_->check_source(source);
+  // Any limit at or above the largest distance of the component stops with
+  // the same result (see propagate).
+  impl_->propagate({source}, bound, dist, lowered);
 }
 
 }  // namespace pfc

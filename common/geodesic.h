@@ -47,6 +47,11 @@ class GeodesicSolver {
   // bit for bit, visiting only the vertices of the source's component closer
   // to it than the largest `dist` there (for farthest-point sampling).
   void add_source(int source, std::vector<double>& dist) const;
+  // The same result, when the caller knows a `bound` >= the largest `dist`
+  // over the source's component (saves the pass over it); appends to
+  // `*lowered` (unless null) the mesh ids of the vertices the source reached,
+  // a superset of those whose `dist` it lowered.
+  void add_source(int source, std::vector<double>& dist, double bound, std::vector<int>* lowered) const;
 
  private:
   struct Impl;

@@ -103,11 +103,56 @@ Sampling farthest_point_samples(const GeodesicSolver& solver, const Mesh& mesh,
     usable.insert(usable.end(), k.vertices.begin(), k.vertices.end());
   }
   std::sort(usable.begin(), usable.end());
+  // farthest(usable, out.distance) kept incrementally: the largest finite
+  // distance of each block of kBlock consecutive usable vertices, recomputed
+  // only for the blocks a new source reached; the first block holding the
+  // overall largest, then its first vertex holding it, is the lowest id of
+  // the largest distance, as a scan of all of them finds.
+  constexpr int kBlock = 64;
+  const int n_usable = static_cast<int>(usable.size());
+  const int n_blocks = (n_usable + kBlock - 1) / kBlock;
+  std::vector<int> slot(mesh.n_vertices(), -1);  // vertex -> its position in `usable`
+  for (int k = 0; k < n_usable; ++k) slot[usable[k]] = k;
+  std::vector<double> block_max(n_blocks, -1);
+  std::vector<char> dirty(n_blocks, 1);
+  std::vector<int> reached;
+  auto refresh = [&](int b) {
+    double m = -1;
+    const int end = std::min(n_usable, (b + 1) * kBlock);
+    for (int k = b * kBlock; k < end; ++k) {
+      const double d = out.distance[usable[k]];
+      if (d > m && d != kUnreachable) m = d;
+    }
+    block_max[b] = m;
+    dirty[b] = 0;
+  };
+  for (int b = 0; b < n_blocks; ++b) refresh(b);
   while (static_cast<int>(out.samples.size()) < params.count) {
-    const int next = farthest(usable, out.distance);
+    int best_block = -1;
+    double best_d = -1;
+    for (int b = 0; b < n_blocks; ++b) {
+      if (block_max[b] > best_d) {
+        best_d = block_max[b];
+        best_block = b;
+      }
+    }
+    int next = -1;
+    if (best_block >= 0) {
+      const int end = std::min(n_usable, (best_block + 1) * kBlock);
+      for (int k = best_block * kBlock; k < end && next < 0; ++k)
+        if (out.distance[usable[k]] == best_d) next = usable[k];
+    }
     if (next < 0 || !(out.distance[next] > 0)) break;  // every usable vertex is a sample
     out.samples.push_back(next);
-    solver.add_source(next, out.distance);
+    // Every usable vertex is finite by now, so best_d bounds the component's distances.
+    reached.clear();
+    solver.add_source(next, out.distance, best_d, &reached);
+    for (int v : reached) {
+      const int k = slot[v];
+      if (k >= 0 && !dirty[k / kBlock]) dirty[k / kBlock] = 1;
+    }
+    for (int b = 0; b < n_blocks; ++b)
+      if (dirty[b]) refresh(b);
   }
   for (int v : usable)
     if (out.distance[v] != kUnreachable) out.covering_radius = std::max(out.covering_radius, out.distance[v]);
