@@ -52,29 +52,52 @@ TangentFrame tangent_frame(const Mesh& mesh, int v) {
   return f;
 }
 
-// The angle in `frame` of minus the gradient at vertex v of the distance
-// field `d` (the direction of the geodesic towards the field's source), from
-// the area-weighted mean of the per-face gradients of the linear interpolant.
-double bearing(const Mesh& mesh, const TangentFrame& frame, int v, const std::vector<double>& d) {
-  if (!frame.valid) return kUnreachable;
-  Mesh::VertexHandle vh(v);
-  OpenMesh::Vec3d grad(0, 0, 0);
-  for (auto fh : mesh.vf_range(vh)) {
+// The faces around a vertex with what the gradient of a field over each
+// needs that does not depend on the field (computed once per vertex, then
+// used for every field: the same numbers as computing them each time).
+struct RingFace {
+  int w[3];
+  OpenMesh::Vec3d e1, e2;
+  double a11, a12, a22, det, area;
+  bool degenerate;
+};
+
+std::vector<RingFace> ring_faces(const Mesh& mesh, int v) {
+  std::vector<RingFace> out;
+  for (auto fh : mesh.vf_range(Mesh::VertexHandle(v))) {
+    RingFace rf;
     Mesh::VertexHandle w[3];
     int k = 0;
     for (auto u : mesh.fv_range(fh)) w[k++] = u;
-    const double d0 = d[w[0].idx()], d1 = d[w[1].idx()], d2 = d[w[2].idx()];
+    for (int i = 0; i < 3; ++i) rf.w[i] = w[i].idx();
+    rf.e1 = mesh.point(w[1]) - mesh.point(w[0]);
+    rf.e2 = mesh.point(w[2]) - mesh.point(w[0]);
+    rf.a11 = OpenMesh::dot(rf.e1, rf.e1);
+    rf.a12 = OpenMesh::dot(rf.e1, rf.e2);
+    rf.a22 = OpenMesh::dot(rf.e2, rf.e2);
+    rf.det = rf.a11 * rf.a22 - rf.a12 * rf.a12;
+    rf.degenerate = !(rf.det > 1e-20 * rf.a11 * rf.a22);
+    rf.area = 0.5 * std::sqrt(rf.det);
+    out.push_back(rf);
+  }
+  return out;
+}
+
+// The angle in `frame` of minus the gradient at a vertex (its one-ring faces
+// `ring`) of the distance field `d` (the direction of the geodesic towards
+// the field's source), from the area-weighted mean of the per-face gradients
+// of the linear interpolant.
+double bearing(const std::vector<RingFace>& ring, const TangentFrame& frame, const std::vector<double>& d) {
+  if (!frame.valid) return kUnreachable;
+  OpenMesh::Vec3d grad(0, 0, 0);
+  for (const RingFace& rf : ring) {
+    const double d0 = d[rf.w[0]], d1 = d[rf.w[1]], d2 = d[rf.w[2]];
     if (d0 == kUnreachable || d1 == kUnreachable || d2 == kUnreachable) return kUnreachable;
     if (d0 == 0 || d1 == 0 || d2 == 0) return kUnreachable;  // the source is in the one-ring
-    const OpenMesh::Vec3d e1 = mesh.point(w[1]) - mesh.point(w[0]);
-    const OpenMesh::Vec3d e2 = mesh.point(w[2]) - mesh.point(w[0]);
-    const double a11 = OpenMesh::dot(e1, e1), a12 = OpenMesh::dot(e1, e2), a22 = OpenMesh::dot(e2, e2);
-    const double det = a11 * a22 - a12 * a12;
-    if (!(det > 1e-20 * a11 * a22)) continue;  // degenerate face
+    if (rf.degenerate) continue;  // degenerate face
     const double r1 = d1 - d0, r2 = d2 - d0;
-    const double x = (a22 * r1 - a12 * r2) / det, y = (a11 * r2 - a12 * r1) / det;
-    const double area = 0.5 * std::sqrt(det);
-    grad += area * (x * e1 + y * e2);
+    const double x = (rf.a22 * r1 - rf.a12 * r2) / rf.det, y = (rf.a11 * r2 - rf.a12 * r1) / rf.det;
+    grad += rf.area * (x * rf.e1 + y * rf.e2);
   }
   const OpenMesh::Vec3d dir = -grad;
   const double u = OpenMesh::dot(dir, frame.t1), w2 = OpenMesh::dot(dir, frame.t2);
@@ -103,10 +126,18 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
   std::vector<std::vector<double>> raw(nx, std::vector<double>(nx));  // raw[i][j] = field i at x_j
   out.bearings.assign(nx, std::vector<double>(nx, kUnreachable));
   std::vector<TangentFrame> frames(nx);
-  for (int i = 0; i < nx; ++i) frames[i] = tangent_frame(mesh, features[i]);
+  std::vector<std::vector<RingFace>> rings(nx);
+  for (int i = 0; i < nx; ++i) {
+    frames[i] = tangent_frame(mesh, features[i]);
+    rings[i] = ring_faces(mesh, features[i]);
+  }
   const int m = std::max(0, std::min(params.observers, r));
   std::vector<TangentFrame> observer_frames(m);
-  for (int k = 0; k < m; ++k) observer_frames[k] = tangent_frame(mesh, samples[k]);
+  std::vector<std::vector<RingFace>> observer_rings(m);
+  for (int k = 0; k < m; ++k) {
+    observer_frames[k] = tangent_frame(mesh, samples[k]);
+    observer_rings[k] = ring_faces(mesh, samples[k]);
+  }
   out.observer_distances.assign(nx, std::vector<double>(m, kUnreachable));
   out.observer_bearings.assign(nx, std::vector<double>(m, kUnreachable));
 
@@ -121,11 +152,11 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
     for (int j = 0; j < nx; ++j) raw[i][j] = d[features[j]];
     // Row i writes column i of the bearings: distinct cells per thread.
     for (int j = 0; j < nx; ++j)
-      if (j != i) out.bearings[j][i] = bearing(mesh, frames[j], features[j], d);
+      if (j != i) out.bearings[j][i] = bearing(rings[j], frames[j], d);
     for (int k = 0; k < m; ++k) {
       out.observer_distances[i][k] = d[samples[k]];
       if (samples[k] != features[i])
-        out.observer_bearings[i][k] = bearing(mesh, observer_frames[k], samples[k], d);
+        out.observer_bearings[i][k] = bearing(observer_rings[k], observer_frames[k], d);
     }
   };
 
