@@ -164,10 +164,23 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
     return run.accepted;
   };
   const int runs = std::max(1, std::min(params.restarts, n));
+  std::vector<std::vector<int>> found, found_sorted;  // distinct kernels, in run order
   for (int r = 0; r < runs; ++r) {
     std::vector<int> acc = greedy(r);
     if (acc.size() > result.accepted.size()) result.accepted = acc;
+    if (params.proposals > 0 && !acc.empty()) {
+      std::vector<int> key = acc;
+      std::sort(key.begin(), key.end());
+      if (std::find(found_sorted.begin(), found_sorted.end(), key) == found_sorted.end()) {
+        found_sorted.push_back(key);
+        found.push_back(acc);
+      }
+    }
   }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const std::vector<int>& l, const std::vector<int>& r) { return l.size() > r.size(); });
+  if (static_cast<int>(found.size()) > params.proposals) found.resize(params.proposals);
+  result.proposals = found;
   std::vector<char> kept(n, 0);
   for (int i : result.accepted) kept[i] = 1;
   for (int i = 0; i < n; ++i)

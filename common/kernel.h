@@ -65,6 +65,7 @@ struct KernelParams {
                                              // the kernel keeps at most one of them (0: off)
   double slack = 0;                          // delta of pair_consistency, fraction of s (the mean of the
                                              // two sides' scales; mesh units where no sides are given)
+  int proposals = 8;                         // KernelResult::proposals: at most this many distinct kernels
 };
 
 // The n x n matrix of c_ij for `pairs` (n entries, indices into the rows and
@@ -82,6 +83,12 @@ struct KernelResult {
   Eigen::VectorXd eigenvector;  // n entries: principal eigenvector of M, unit norm, >= 0
   double eigenvalue = 0;        // its eigenvalue (Rayleigh quotient)
   int iterations = 0;           // power iterations used
+  // The distinct kernels of the greedy runs (each in acceptance order), by
+  // decreasing size (ties: earlier run first), at most params.proposals of
+  // them; the first is `accepted` when proposals >= 1. Each satisfies
+  // everything `accepted` does: the completion may choose among them
+  // (completion.h, verification.h).
+  std::vector<std::vector<int>> proposals;
 };
 
 // The greedy spectral kernel on `pairs` (see the top of the file).

@@ -265,6 +265,11 @@ json matches_to_json(const Matches& m, const Producer& producer) {
   doc["pairs"] = pairs_to_json(m.pairs, m);
   if (m.stage == "sigma2" || !m.rejected.empty()) doc["rejected"] = pairs_to_json(m.rejected, m);
   if (m.stage == "sigma1" && !m.alternatives.empty()) doc["alternatives"] = pairs_to_json(m.alternatives, m);
+  if (m.stage == "sigma2" && !m.proposals.empty()) {
+    json arr = json::array();
+    for (const std::vector<MatchPair>& k : m.proposals) arr.push_back(pairs_to_json(k, m));
+    doc["proposals"] = arr;
+  }
   std::vector<char> used_a(m.a.features.size(), 0), used_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) used_a.at(p.pair.a) = used_b.at(p.pair.b) = 1;
   json un_a = json::array(), un_b = json::array();
@@ -302,6 +307,18 @@ Matches read_matches(const std::string& path, const std::string& stage) {
   m.pairs = pairs_from_json(require(doc, "pairs", path), m, path);
   if (doc.contains("rejected")) m.rejected = pairs_from_json(doc["rejected"], m, path);
   if (doc.contains("alternatives")) m.alternatives = pairs_from_json(doc["alternatives"], m, path);
+  if (doc.contains("proposals")) {
+    const json& arr = doc["proposals"];
+    if (!arr.is_array()) bad(path, "\"proposals\" is not an array");
+    for (const json& k : arr) {
+      m.proposals.push_back(pairs_from_json(k, m, path));
+      std::vector<char> ua(m.a.features.size(), 0), ub(m.b.features.size(), 0);
+      for (const MatchPair& p : m.proposals.back()) {
+        if (ua[p.pair.a] || ub[p.pair.b]) bad(path, "a proposal uses a feature point twice");
+        ua[p.pair.a] = ub[p.pair.b] = 1;
+      }
+    }
+  }
   if (doc.contains("history") && doc["history"].is_object()) m.history = doc["history"];
   std::vector<char> used_a(m.a.features.size(), 0), used_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) {

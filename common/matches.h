@@ -87,6 +87,9 @@ struct Matches {
   std::vector<MatchPair> pairs;     // the correspondences, in the set's order
   std::vector<MatchPair> rejected;  // sigma2: the Σ1 pairs the kernel dropped (else empty)
   std::vector<MatchPair> alternatives;  // sigma1: other low-Ψ pairs the kernel may choose instead (hungarian.h)
+  // sigma2: other kernels the kernel stage found (distinct, largest first),
+  // among which pfc-complete may choose the best verified one (empty: none).
+  std::vector<std::vector<MatchPair>> proposals;
   json history = json::object();    // params of the stages that made it: {"assign": {...}, "kernel": {...}, ...}
   json summary = json::object();    // what the last stage found (counts, eigenvalue, ...), informative
 };
@@ -100,6 +103,7 @@ struct Matches {
 //                "type_a": "max", "type_b": "max", "cost": 0.0123,
 //                "origin": "assignment" | "completion", "score": 0.21 (sigma2/3 only)}],
 //     "rejected": [...same shape..., sigma2 only],
+//     "proposals": [[...pairs of the same shape...], ...] (sigma2, when the kernel made some),
 //     "unmatched": {"a": [feature indices], "b": [...]},
 //     "history": {"assign": params, "kernel": params, "complete": params},
 //     "summary": {...what the producing stage found, informative...},

@@ -148,6 +148,55 @@ TEST_CASE("kernel: every accepted pair respects tau with every other", "[kernel]
   }
 }
 
+TEST_CASE("kernel: proposals are distinct consistent kernels, the winner first", "[kernel]") {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> uni(1.0, 3.0);
+  int with_several = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int na = 12, nb = 12;
+    Eigen::MatrixXd ga = Eigen::MatrixXd::Zero(na, na), gb = Eigen::MatrixXd::Zero(nb, nb);
+    for (int i = 0; i < na; ++i)
+      for (int j = i + 1; j < na; ++j) ga(i, j) = ga(j, i) = uni(rng);
+    for (int i = 0; i < nb; ++i)
+      for (int j = i + 1; j < nb; ++j) gb(i, j) = gb(j, i) = uni(rng);
+    std::vector<pfc::FeaturePair> pairs;
+    for (int a = 0; a < na; ++a)
+      for (int b = 0; b < nb; ++b)
+        if ((a + b + trial) % 4 == 0) pairs.push_back({a, b});
+    pfc::KernelParams params;
+    params.tau = 0.7;
+    params.proposals = 5;
+    const pfc::KernelResult res = pfc::extract_kernel(pairs, ga, gb, params);
+    INFO("trial " << trial);
+    REQUIRE(!res.proposals.empty());
+    CHECK(res.proposals.size() <= 5);
+    CHECK(res.proposals.front() == res.accepted);
+    if (res.proposals.size() > 1) ++with_several;
+    std::vector<std::vector<int>> keys;
+    for (size_t k = 0; k < res.proposals.size(); ++k) {
+      const std::vector<int>& prop = res.proposals[k];
+      if (k > 0) CHECK(prop.size() <= res.proposals[k - 1].size());
+      std::vector<int> key = prop;
+      std::sort(key.begin(), key.end());
+      CHECK(std::find(keys.begin(), keys.end(), key) == keys.end());
+      keys.push_back(key);
+      for (size_t x = 0; x < prop.size(); ++x)
+        for (size_t y = x + 1; y < prop.size(); ++y) {
+          const pfc::FeaturePair& p = pairs[prop[x]];
+          const pfc::FeaturePair& q = pairs[prop[y]];
+          CHECK(p.a != q.a);
+          CHECK(p.b != q.b);
+          CHECK(pfc::pair_consistency(ga(p.a, q.a), gb(p.b, q.b)) >= params.tau);
+        }
+    }
+    params.proposals = 0;
+    const pfc::KernelResult none = pfc::extract_kernel(pairs, ga, gb, params);
+    CHECK(none.proposals.empty());
+    CHECK(none.accepted == res.accepted);
+  }
+  CHECK(with_several > 10);
+}
+
 TEST_CASE("kernel: degenerate inputs", "[kernel]") {
   const Eigen::MatrixXd g = Eigen::MatrixXd::Zero(1, 1);
   CHECK(pfc::extract_kernel({}, g, g).accepted.empty());

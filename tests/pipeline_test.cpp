@@ -46,6 +46,22 @@ TEST_CASE("pipeline: horse0 against horse14 end to end, C and correspondences", 
   CHECK(e["n_correspondences"].get<int>() >= 15);
   CHECK(e["C"].get<double>() <= 0.03);
   CHECK(e["n_correct"].get<int>() + e["n_symmetric"].get<int>() >= 0.9 * e["n_correspondences"].get<int>());
+  // The kernel proposes other kernels; the completion tried them and says
+  // which won; without selection it completes Σ2 itself.
+  const auto s2 = load(out + "/sigma2.json");
+  REQUIRE(s2.contains("proposals"));
+  CHECK(s2["proposals"].size() >= 2);
+  const auto s3 = load(out + "/correspondences.json");
+  CHECK(s3["summary"]["kernels_tried"].get<int>() >= 2);
+  CHECK(s3["summary"]["verified_sizes"].size() == s3["summary"]["kernels_tried"].get<size_t>());
+  CHECK(s3["summary"]["n_pairs"].get<int>() == e["n_correspondences"].get<int>());
+  const std::string plain = std::string(PFC_BIN_DIR) + "/pfc-complete -q --no-select " + out + "/sigma2.json -o " +
+                            out + "/plain.json";
+  REQUIRE(std::system(plain.c_str()) == 0);
+  const auto p3 = load(out + "/plain.json");
+  CHECK(p3["summary"]["kernel_chosen"].get<int>() == 0);
+  CHECK(p3["summary"]["kernels_tried"].get<int>() == 1);
+  std::system(("rm -f " + out + "/plain.json").c_str());
   // A rerun with nothing changed does no work.
   const std::string again = std::string("make -q -f ") + PFC_SOURCE_DIR + "/pipelines/match.mk BIN=" + PFC_BIN_DIR +
                             " A=" + data + "horse0.off B=" + data + "horse14.off OUT=" + out +

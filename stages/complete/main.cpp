@@ -8,9 +8,12 @@
 #include "verification.h"
 #include "matches.h"
 #include "orientation_options.h"
+#include "parallel.h"
 #include "stage.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <utility>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -63,6 +66,21 @@ int main(int argc, char** argv) {
   stage.app().add_option("--verify-min-pairs", verify.min_pairs,
                          "INT >= 2: the verification never leaves fewer pairs than this")
       ->capture_default_str()->check(CLI::Range(2, 1000000));
+  bool select = true;
+  stage.app().add_flag("--select,!--no-select", select,
+                       "complete and verify every kernel the kernel stage proposed (\"proposals\" in\n"
+                       "the input) besides Σ2, and keep the one that ends with the most pairs (Σ2\n"
+                       "first, see --select-margin)")
+      ->capture_default_str();
+  int threads = 0;
+  stage.app().add_option("--threads", threads,
+                         "INT >= 0: threads for the kernels tried, 0 = all cores (does not change the output)")
+      ->capture_default_str()->check(CLI::Range(0, 1024));
+  double select_margin = 1.25;
+  stage.app().add_option("--select-margin", select_margin,
+                         "REAL >= 1: a later kernel replaces the one chosen so far only when it ends with\n"
+                         "more than this times as many pairs")
+      ->capture_default_str()->check(CLI::Range(1.0, 1000.0));
   pfc::OrientationParams orient;
   pfc::add_orientation_options(stage.app(), orient);
   pfc::ObserverParams observers;
@@ -87,30 +105,74 @@ int main(int argc, char** argv) {
       params.allow_mixed_types = h["assign"]["allow_mixed_types"].get<bool>();
     }
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("tau must lie in (0, 1)");
-    std::vector<pfc::FeaturePair> sigma2;
-    for (const pfc::MatchPair& p : m.pairs) sigma2.push_back(p.pair);
-    const std::vector<pfc::CompletionPair> added =
-        pfc::complete_correspondences(sigma2, m.a, m.b, params, orient, observers);
-    for (const pfc::CompletionPair& c : added) {
-      pfc::MatchPair p;
-      p.pair = c.pair;
-      p.cost = c.cost;
-      p.origin = pfc::PairOrigin::Completion;
-      m.pairs.push_back(p);
-    }
     verify.allow_mixed_types = params.allow_mixed_types;
-    std::vector<pfc::FeaturePair> all;
-    for (const pfc::MatchPair& p : m.pairs) all.push_back(p.pair);
     std::vector<pfc::FeatureType> types_a, types_b;
     for (const pfc::Feature& x : m.a.features) types_a.push_back(x.type);
     for (const pfc::Feature& x : m.b.features) types_b.push_back(x.type);
-    const pfc::VerificationResult checked = pfc::verify_correspondences(
-        all, m.a.geodesics, m.b.geodesics, types_a, types_b, m.a.scale, m.b.scale, verify);
-    std::vector<pfc::MatchPair> kept_pairs, dropped;
-    for (int i : checked.kept) kept_pairs.push_back(m.pairs[i]);
-    for (int i : checked.removed) dropped.push_back(m.pairs[i]);
-    const size_t n_completed = m.pairs.size();
-    m.pairs = kept_pairs;
+    // One kernel completed and verified.
+    struct Outcome {
+      std::vector<pfc::MatchPair> pairs, dropped;
+      size_t n_kernel = 0, n_added = 0, n_completed = 0;
+    };
+    auto complete_one = [&](const std::vector<pfc::MatchPair>& kernel) {
+      Outcome o;
+      std::vector<pfc::FeaturePair> sigma2;
+      for (const pfc::MatchPair& p : kernel) sigma2.push_back(p.pair);
+      const std::vector<pfc::CompletionPair> added =
+          pfc::complete_correspondences(sigma2, m.a, m.b, params, orient, observers);
+      std::vector<pfc::MatchPair> all = kernel;
+      for (const pfc::CompletionPair& c : added) {
+        pfc::MatchPair p;
+        p.pair = c.pair;
+        p.cost = c.cost;
+        p.origin = pfc::PairOrigin::Completion;
+        all.push_back(p);
+      }
+      std::vector<pfc::FeaturePair> flat;
+      for (const pfc::MatchPair& p : all) flat.push_back(p.pair);
+      const pfc::VerificationResult checked = pfc::verify_correspondences(
+          flat, m.a.geodesics, m.b.geodesics, types_a, types_b, m.a.scale, m.b.scale, verify);
+      for (int i : checked.kept) o.pairs.push_back(all[i]);
+      for (int i : checked.removed) o.dropped.push_back(all[i]);
+      o.n_kernel = kernel.size();
+      o.n_added = added.size();
+      o.n_completed = all.size();
+      return o;
+    };
+    // The kernels to try: Σ2 itself, then the kernel stage's other proposals.
+    auto key_of = [](const std::vector<pfc::MatchPair>& k) {
+      std::vector<std::pair<int, int>> key;
+      for (const pfc::MatchPair& p : k) key.push_back({p.pair.a, p.pair.b});
+      std::sort(key.begin(), key.end());
+      return key;
+    };
+    std::vector<std::vector<pfc::MatchPair>> kernels{m.pairs};
+    if (select) {
+      std::vector<std::vector<std::pair<int, int>>> keys{key_of(m.pairs)};
+      for (const std::vector<pfc::MatchPair>& k : m.proposals) {
+        auto key = key_of(k);
+        if (k.empty() || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+        keys.push_back(key);
+        kernels.push_back(k);
+      }
+    }
+    std::vector<Outcome> outcomes(kernels.size());
+    pfc::parallel_strided(kernels.size(), pfc::worker_threads(threads, kernels.size()),
+                          [&](std::size_t k) { outcomes[k] = complete_one(kernels[k]); });
+    Outcome best;
+    int chosen = -1;
+    pfc::json sizes = pfc::json::array();
+    for (size_t k = 0; k < kernels.size(); ++k) {
+      Outcome& o = outcomes[k];
+      sizes.push_back(o.pairs.size());
+      if (chosen < 0 || static_cast<double>(o.pairs.size()) > select_margin * best.pairs.size()) {
+        best = std::move(o);
+        chosen = static_cast<int>(k);
+      }
+    }
+    const size_t n_sigma2 = m.pairs.size();
+    m.pairs = best.pairs;
+    m.proposals.clear();
     pfc::json pj{{"tau", params.tau},
                        {"allow_mixed_types", params.allow_mixed_types},
                        {"vector", "f_k = 1/(1 + g(x, c_k)/s), k over sigma2 in order"},
@@ -118,6 +180,8 @@ int main(int argc, char** argv) {
                        {"rounds", params.rounds},
                        {"candidates", params.candidates},
                        {"slack", params.slack}};
+    pj["select"] = select;
+    pj["select_margin"] = select_margin;
     pj["verify"] = verify.enabled;
     pj["verify_exclusion"] = verify.exclusion;
     pj["verify_ratio"] = verify.ratio;
@@ -125,16 +189,21 @@ int main(int argc, char** argv) {
     pfc::add_orientation_params(pj, orient);
     pfc::add_observer_params(pj, observers);
     m.stage = "sigma3";
-    m.rejected = dropped;
+    m.rejected = best.dropped;
     m.history["complete"] = pj;
-    m.summary = pfc::json{{"n_sigma2", sigma2.size()},
-                          {"n_added", added.size()},
-                          {"n_completed", n_completed},
-                          {"n_removed_by_verification", dropped.size()},
-                          {"n_pairs", m.pairs.size()}};
+    m.summary = pfc::json{{"n_sigma2", n_sigma2},
+                          {"kernel_chosen", chosen},
+                          {"n_kernel", best.n_kernel},
+                          {"n_added", best.n_added},
+                          {"n_completed", best.n_completed},
+                          {"n_removed_by_verification", best.dropped.size()},
+                          {"n_pairs", m.pairs.size()},
+                          {"kernels_tried", kernels.size()},
+                          {"verified_sizes", sizes}};
     pfc::write_matches(output, m, stage.producer(pj));
-    stage.log(std::to_string(sigma2.size()) + " + " + std::to_string(added.size()) + " - " +
-              std::to_string(dropped.size()) + " (verification) pairs at tau = " +
+    stage.log("kernel " + std::to_string(chosen) + " of " + std::to_string(kernels.size()) + ": " +
+              std::to_string(best.n_kernel) + " + " + std::to_string(best.n_added) + " - " +
+              std::to_string(best.dropped.size()) + " (verification) pairs at tau = " +
               std::to_string(params.tau));
   });
 }

@@ -5,8 +5,10 @@
 #include "kernel.h"
 #include "matches.h"
 #include "orientation_options.h"
+#include "parallel.h"
 #include "stage.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -17,7 +19,7 @@ int main(int argc, char** argv) {
                    "else 0, M_ii = 1; principal eigenvector by power iteration; greedy acceptance by\n"
                    "decreasing eigenvector entry of pairs consistent with all accepted ones.\n"
                    "Output: pfc.matches (stage sigma2, pairs in acceptance order, dropped pairs\n"
-                   "under \"rejected\").",
+                   "under \"rejected\", other distinct kernels under \"proposals\").",
                    argc, argv);
   std::string input = "-", output = "-", weight = "ratio";
   pfc::KernelParams params;
@@ -51,6 +53,20 @@ int main(int argc, char** argv) {
                          "REAL >= 0, fraction of s: delta added to both distances of c_ij (absorbs the\n"
                          "placement error of nearly coincident feature points)")
       ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  stage.app().add_option("--proposals", params.proposals,
+                         "INT >= 0: also list this many distinct kernels of the greedy runs per weight\n"
+                         "(largest first) under \"proposals\", for pfc-complete to choose the best\n"
+                         "verified one; 0 = none")
+      ->capture_default_str()->check(CLI::Range(0, 100000));
+  std::vector<std::string> proposal_weights{"ratio", "linear"};
+  stage.app().add_option("--proposal-weights", proposal_weights,
+                         "the weights of M whose kernels are proposed (the --weight run's first)")
+      ->capture_default_str()->check(CLI::IsMember({"ratio", "linear"}))->delimiter(',');
+  int threads = 0;
+  stage.app().add_option("--threads", threads,
+                         "INT >= 0: threads for the runs of the proposal weights, 0 = all cores (does not\n"
+                         "change the output)")
+      ->capture_default_str()->check(CLI::Range(0, 1024));
   pfc::add_orientation_options(stage.app(), orient);
   pfc::ObserverParams observers;
   pfc::add_observer_options(stage.app(), observers);
@@ -63,7 +79,22 @@ int main(int argc, char** argv) {
     std::vector<pfc::MatchPair> pool = m.pairs;
     if (use_alternatives) pool.insert(pool.end(), m.alternatives.begin(), m.alternatives.end());
     for (const pfc::MatchPair& p : pool) pairs.push_back(p.pair);
-    const pfc::KernelResult res = pfc::extract_kernel(pairs, m.a, m.b, params, orient, observers);
+    // The main run (--weight) and, for the proposals, one run per other weight,
+    // on threads (each run is independent; same result on any thread count).
+    std::vector<pfc::KernelParams> runs{params};
+    if (params.proposals > 0)
+      for (const std::string& w : proposal_weights) {
+        pfc::KernelParams other = params;
+        other.weight = pfc::parse_kernel_weight(w);
+        bool seen = false;
+        for (const pfc::KernelParams& r : runs) seen = seen || r.weight == other.weight;
+        if (!seen) runs.push_back(other);
+      }
+    std::vector<pfc::KernelResult> results(runs.size());
+    pfc::parallel_strided(runs.size(), pfc::worker_threads(threads, runs.size()), [&](std::size_t i) {
+      results[i] = pfc::extract_kernel(pairs, m.a, m.b, runs[i], orient, observers);
+    });
+    const pfc::KernelResult& res = results.front();
     std::vector<pfc::MatchPair> kept, dropped;
     for (int i : res.accepted) {
       kept.push_back(pool[i]);
@@ -73,6 +104,26 @@ int main(int argc, char** argv) {
       dropped.push_back(pool[i]);
       dropped.back().score = res.eigenvector[i];
     }
+    // Proposals: the main run's distinct kernels, then those of the other
+    // weights that are new.
+    std::vector<std::vector<int>> keys;
+    auto propose = [&](const pfc::KernelResult& r) {
+      for (const std::vector<int>& k : r.proposals) {
+        std::vector<int> key = k;
+        std::sort(key.begin(), key.end());
+        if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+        keys.push_back(key);
+        std::vector<pfc::MatchPair> prop;
+        for (int i : k) {
+          prop.push_back(pool[i]);
+          prop.back().score = r.eigenvector[i];
+        }
+        m.proposals.push_back(prop);
+      }
+    };
+    m.proposals.clear();
+    if (params.proposals > 0)
+      for (const pfc::KernelResult& r : results) propose(r);
     pfc::json pj{{"tau", params.tau},
                        {"weight", pfc::to_string(params.weight)},
                        {"diagonal", 1.0},
@@ -83,7 +134,8 @@ int main(int argc, char** argv) {
                        {"passes", params.passes},
                        {"separation", params.separation},
                        {"slack", params.slack},
-};
+                       {"proposals", params.proposals},
+                       {"proposal_weights", proposal_weights}};
     pfc::add_orientation_params(pj, orient);
     pfc::add_observer_params(pj, observers);
     m.stage = "sigma2";
@@ -93,6 +145,7 @@ int main(int argc, char** argv) {
     m.summary = pfc::json{{"n_input_pairs", pairs.size()},
                           {"n_pairs", kept.size()},
                           {"n_rejected", dropped.size()},
+                          {"n_proposals", m.proposals.size()},
                           {"eigenvalue", res.eigenvalue},
                           {"power_iterations", res.iterations}};
     pfc::write_matches(output, m, stage.producer(pj));
