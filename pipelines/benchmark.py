@@ -98,8 +98,9 @@ def pair_commands(bin_dir, mesh_a, name_a, name_b, out, params, threads, sym=Non
     return [
         ("assign", [bin_dir + "/pfc-assign", "-q", d(name_a + ".desc.json"), d(name_b + ".desc.json"),
                     "-o", d("sigma1.json")]),
-        ("kernel", [bin_dir + "/pfc-kernel", "-q", "--tau", params["TAU"], d("sigma1.json"), "-o", d("sigma2.json")]),
-        ("complete", [bin_dir + "/pfc-complete", "-q", "--tau", params["TAU"], d("sigma2.json"),
+        ("kernel", [bin_dir + "/pfc-kernel", "-q", "--tau", params["TAU"], *t, d("sigma1.json"), "-o",
+                    d("sigma2.json")]),
+        ("complete", [bin_dir + "/pfc-complete", "-q", "--tau", params["TAU"], *t, d("sigma2.json"),
                       "-o", d("correspondences.json")]),
         ("evaluate", ev),
     ]
@@ -148,7 +149,7 @@ def whole_match(args, mesh_a, mesh_b, out, jobs, threads, sym=None, truth=None):
     if truth:
         cmd.append("TRUTH=" + truth)
     if threads:
-        for s in ("CURVATURE", "FEATURES", "EVALUATE"):
+        for s in ("CURVATURE", "FEATURES", "KERNEL", "COMPLETE", "EVALUATE"):
             cmd.append("%s_FLAGS=--threads %d" % (s, threads))
     return run(cmd)
 
