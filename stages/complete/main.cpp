@@ -84,6 +84,11 @@ int main(int argc, char** argv) {
   pfc::OrientationParams orient;
   pfc::add_orientation_options(stage.app(), orient);
   pfc::ObserverParams observers;
+  // The completion's lenient level is looser than the kernel's (1.0 rad): the
+  // verification after it catches the near misses and wrong clusters a loose
+  // check lets through, and a strict check refuses right pairs while the
+  // observers are located by a few kernel pairs only (cat0-cat9: 8 -> 17 pairs).
+  observers.max_residual = 1.5;
   pfc::add_observer_options(stage.app(), observers);
   return stage.run([&] {
     pfc::Matches m = pfc::read_matches(input, "sigma2");
