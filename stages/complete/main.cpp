@@ -2,7 +2,9 @@
 // neighbours among the rejected feature points, by feature vectors with
 // respect to the matched points of Σ2 (see common/completion.h).
 // Then the leave-one-out verification (common/verification.h) drops the pairs
-// the others contradict; they are listed under "rejected".
+// the others contradict; they are listed under "rejected". With --select (the
+// default) the same is done for every kernel the kernel stage proposed, and
+// Σ3 is the result of Σ2 unless a proposal ends with clearly more pairs.
 // Output: pfc.matches with stage "sigma3"; added pairs have origin "completion".
 #include "completion.h"
 #include "verification.h"
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
                    "over the pairs c_k of Σ2 (in Σ2's order) and respect tau with every pair of Σ2\n"
                    "and every pair added before (candidates by increasing Ψ); then the leave-one-out\n"
                    "verification drops the pairs the others contradict (listed under \"rejected\").\n"
+                   "The same for each kernel pfc-kernel proposed (--select): Σ3 comes from Σ2 unless\n"
+                   "a proposal ends with more than --select-margin times as many pairs.\n"
                    "Output: pfc.matches (stage sigma3).",
                    argc, argv);
   std::string input = "-", output = "-";
