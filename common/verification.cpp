@@ -46,8 +46,9 @@ VerificationResult verify_correspondences(const std::vector<FeaturePair>& pairs,
     return s;
   };
   const double inf = std::numeric_limits<double>::infinity();
-  while (static_cast<int>(live.size()) > std::max(params.min_pairs, 2)) {
-    double worst = -1;
+  // The live position of the most contradicted pair, -1 if none is.
+  auto most_contradicted = [&](double& worst) {
+    worst = -1;
     int worst_pos = -1;
     for (size_t pos = 0; pos < live.size(); ++pos) {
       const int i = live[pos];
@@ -71,10 +72,20 @@ VerificationResult verify_correspondences(const std::vector<FeaturePair>& pairs,
         worst_pos = static_cast<int>(pos);
       }
     }
+    return worst_pos;
+  };
+  const int floor = std::max(params.min_pairs, 2);
+  while (static_cast<int>(live.size()) > floor) {
+    double worst = -1;
+    const int worst_pos = most_contradicted(worst);
     if (worst_pos < 0) break;
     result.removed.push_back(live[worst_pos]);
     result.removed_ratio.push_back(worst);
     live.erase(live.begin() + worst_pos);
+  }
+  if (!result.removed.empty() && static_cast<int>(live.size()) <= floor) {
+    double worst = -1;
+    result.floor_reached = most_contradicted(worst) >= 0;
   }
   result.kept = live;
   return result;

@@ -16,7 +16,8 @@
 // unless mixed types are allowed). The pair is contradicted when
 // own_i > ratio · alt_i. The most contradicted pair (largest own/alt; ties:
 // lowest index) is removed and everything is recomputed, until no pair is
-// contradicted or `min_pairs` remain.
+// contradicted or `min_pairs` remain (then `floor_reached` tells whether
+// some of the rest are still contradicted).
 //
 // On TOSCA (22 pairs of poses) it removes mostly mismatches and flips; on the
 // hardest pairs it removes most of a wrong kernel, leaving few pairs.
@@ -40,6 +41,10 @@ struct VerificationResult {
   std::vector<int> kept;     // indices into the input pairs, increasing
   std::vector<int> removed;  // in the order of removal
   std::vector<double> removed_ratio;  // own/alt of each removed pair when it was removed
+  // The removal stopped at the floor (min_pairs) with pairs still
+  // contradicted: the kept pairs are not verified (on TOSCA such a set is
+  // usually wrong: half a body cut off, partial 50 %).
+  bool floor_reached = false;
 };
 
 // `geo_a`/`geo_b`: |X| x |X| and |X̃| x |X̃| geodesics (mesh units, inf =

@@ -24,7 +24,7 @@ TARGETS = {"noise": [0.03, 0.03, 0.03], "outliers": [0.03, 0.03, 0.03],
            "holes": [0.03, 0.03, 0.03], "partial": [0.05, 0.08, 0.12]}
 COLUMNS = ["class", "pose", "degradation", "level", "kappa", "tau", "R", "status",
            "X", "X_tilde", "sigma1", "sigma2", "sigma3", "n_correct", "n_symmetric",
-           "n_mismatch", "C", "geodesic_diameter", "wall_seconds", "run_dir"]
+           "n_mismatch", "C", "geodesic_diameter", "unverified", "wall_seconds", "run_dir"]
 
 
 def load(path):
@@ -84,6 +84,11 @@ def read_run(d):
     row["sigma3"] = e["n_correspondences"]
     for k in ("n_correct", "n_symmetric", "n_mismatch", "C", "geodesic_diameter"):
         row[k] = e[k]
+    try:  # pfc-complete's flag: its verification stopped at the floor, pairs still contradicted
+        row["unverified"] = bool(load(os.path.join(d, "correspondences.json"))["summary"]
+                                 .get("verification_floor", False))
+    except (OSError, ValueError, KeyError):
+        pass
     return row
 
 
@@ -209,15 +214,18 @@ def cmd_summary(args):
     L.append("")
     L.append("## Matches by category, summed over all classes")
     L.append("")
-    L.append("| degradation | level | runs | Σ3 | correct | symmetric | mismatch | runs with C ≤ 0.03 |")
-    L.append("|---|---|---|---|---|---|---|---|")
+    L.append("| degradation | level | runs | Σ3 | correct | symmetric | mismatch | runs with C ≤ 0.03 "
+             "| unverified runs (C > 0.03) |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
     for deg in DEGRADATIONS:
         for lv in ([0] if deg == "clean" else [1, 2, 3]):
             g = [r for r in ok if r["degradation"] == deg and r["level"] == lv]
-            L.append("| %s | %s | %d | %d | %d | %d | %d | %d |" % (
+            L.append("| %s | %s | %d | %d | %d | %d | %d | %d | %d (%d) |" % (
                 deg, "-" if lv == 0 else lv, len(g), sum(r["sigma3"] for r in g),
                 sum(r["n_correct"] for r in g), sum(r["n_symmetric"] for r in g),
-                sum(r["n_mismatch"] for r in g), sum(1 for r in g if r["C"] <= 0.03)))
+                sum(r["n_mismatch"] for r in g), sum(1 for r in g if r["C"] <= 0.03),
+                sum(1 for r in g if r["unverified"]),
+                sum(1 for r in g if r["unverified"] and r["C"] > 0.03)))
     L.append("")
     L.append("## Issue 5 targets (mean C per level)")
     L.append("")

@@ -41,10 +41,12 @@ def main(dirs):
         nb = len(s1["sides"]["b"]["features"])
         n1 = len(s1["pairs"])
         n2 = count(os.path.join(d, "sigma2.json"), "pairs")
-        nk, kc = n2, 0
+        nk, kc, flag = n2, 0, ""
         try:
             summary = load(os.path.join(d, "correspondences.json"))["summary"]
             nk, kc = summary.get("n_kernel", n2), summary.get("kernel_chosen", 0)
+            if summary.get("verification_floor", False):
+                flag = "  unverified"
         except (OSError, KeyError, ValueError):
             pass
         wall = "-"
@@ -57,7 +59,7 @@ def main(dirs):
         n_short += e["n_correspondences"] < 15
         print("%-22s %5d %5d %5d %5d %5d %3d %5d %7d %5d %5d %8.4f %7s" % (
             name, na, nb, n1, n2, nk, kc, e["n_correspondences"], e["n_correct"], e["n_symmetric"],
-            e["n_mismatch"], e["C"], wall))
+            e["n_mismatch"], e["C"], wall) + flag)
     if cs:
         print("mean C %.4f, worst %.4f, pairs with C <= 0.03: %d of %d, with < 15 correspondences: %d, "
               "within 0.05 d_g: %d of %d (%.1f %%)" % (

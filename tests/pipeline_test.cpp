@@ -55,6 +55,10 @@ TEST_CASE("pipeline: horse0 against horse14 end to end, C and correspondences", 
   CHECK(s3["summary"]["kernels_tried"].get<int>() >= 2);
   CHECK(s3["summary"]["verified_sizes"].size() == s3["summary"]["kernels_tried"].get<size_t>());
   CHECK(s3["summary"]["n_pairs"].get<int>() == e["n_correspondences"].get<int>());
+  // A verified result, at each side's own scale (the common one is tried
+  // only when every kernel ends unverified).
+  CHECK_FALSE(s3["summary"]["verification_floor"].get<bool>());
+  CHECK(s3["summary"]["scale"] == "own");
   const std::string plain = std::string(PFC_BIN_DIR) + "/pfc-complete -q --no-select " + out + "/sigma2.json -o " +
                             out + "/plain.json";
   REQUIRE(std::system(plain.c_str()) == 0);

@@ -58,6 +58,7 @@ TEST_CASE("verification: a correct set stays whole", "[verification]") {
         pfc::verify_correspondences(s.truth, s.geo_a, s.geo_b, s.types_a, s.types_b, 10.0, 10.0);
     CHECK(r.removed.empty());
     CHECK(r.kept.size() == s.truth.size());
+    CHECK_FALSE(r.floor_reached);
   }
 }
 
@@ -87,6 +88,7 @@ TEST_CASE("verification: planted wrong pairs are removed, the right ones kept", 
     CHECK(std::is_sorted(r.kept.begin(), r.kept.end()));
     CHECK(r.removed_ratio.size() == r.removed.size());
     for (double q : r.removed_ratio) CHECK(q > 1.0);
+    CHECK_FALSE(r.floor_reached);  // stopped because the rest agree, far above the floor
   }
   CHECK(planted_total > 30);
   CHECK(removed_right == 0);
@@ -103,6 +105,7 @@ TEST_CASE("verification: min_pairs, disabled, types and bad input", "[verificati
   const pfc::VerificationResult r =
       pfc::verify_correspondences(shifted, s.geo_a, s.geo_b, s.types_a, s.types_b, 10.0, 10.0, p);
   CHECK(r.kept.size() == 5);
+  CHECK(r.floor_reached);  // the five left still contradict each other
   p.enabled = false;
   const pfc::VerificationResult off =
       pfc::verify_correspondences(shifted, s.geo_a, s.geo_b, s.types_a, s.types_b, 10.0, 10.0, p);

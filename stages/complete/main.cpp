@@ -85,6 +85,14 @@ int main(int argc, char** argv) {
                          "REAL >= 1: a later kernel replaces the one chosen so far only when it ends with\n"
                          "more than this times as many pairs")
       ->capture_default_str()->check(CLI::Range(1.0, 1000.0));
+  std::string scale_mode = "own";
+  stage.app().add_option("--scale", scale_mode,
+                         "the s of f = 1/(1 + g/s) in the completion and verification: own = each side\n"
+                         "its own sqrt(area) | common = the mean of the two (the kernel's tau test\n"
+                         "compares raw geodesic lengths too; a partial surface's own s is smaller) |\n"
+                         "auto = own, and common when every kernel ends unverified (\"scale\" in the\n"
+                         "summary says which was used)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "common", "own"}));
   pfc::OrientationParams orient;
   pfc::add_orientation_options(stage.app(), orient);
   pfc::ObserverParams observers;
@@ -115,6 +123,8 @@ int main(int argc, char** argv) {
     }
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("tau must lie in (0, 1)");
     verify.allow_mixed_types = params.allow_mixed_types;
+    pfc::FeatureSide side_a = m.a, side_b = m.b;
+    if (scale_mode == "common") side_a.scale = side_b.scale = 0.5 * (m.a.scale + m.b.scale);
     std::vector<pfc::FeatureType> types_a, types_b;
     for (const pfc::Feature& x : m.a.features) types_a.push_back(x.type);
     for (const pfc::Feature& x : m.b.features) types_b.push_back(x.type);
@@ -122,13 +132,14 @@ int main(int argc, char** argv) {
     struct Outcome {
       std::vector<pfc::MatchPair> pairs, dropped;
       size_t n_kernel = 0, n_added = 0, n_completed = 0;
+      bool unverified = false;  // the verification stopped at its floor, pairs still contradicted
     };
     auto complete_one = [&](const std::vector<pfc::MatchPair>& kernel) {
       Outcome o;
       std::vector<pfc::FeaturePair> sigma2;
       for (const pfc::MatchPair& p : kernel) sigma2.push_back(p.pair);
       const std::vector<pfc::CompletionPair> added =
-          pfc::complete_correspondences(sigma2, m.a, m.b, params, orient, observers);
+          pfc::complete_correspondences(sigma2, side_a, side_b, params, orient, observers);
       std::vector<pfc::MatchPair> all = kernel;
       for (const pfc::CompletionPair& c : added) {
         pfc::MatchPair p;
@@ -140,12 +151,13 @@ int main(int argc, char** argv) {
       std::vector<pfc::FeaturePair> flat;
       for (const pfc::MatchPair& p : all) flat.push_back(p.pair);
       const pfc::VerificationResult checked = pfc::verify_correspondences(
-          flat, m.a.geodesics, m.b.geodesics, types_a, types_b, m.a.scale, m.b.scale, verify);
+          flat, m.a.geodesics, m.b.geodesics, types_a, types_b, side_a.scale, side_b.scale, verify);
       for (int i : checked.kept) o.pairs.push_back(all[i]);
       for (int i : checked.removed) o.dropped.push_back(all[i]);
       o.n_kernel = kernel.size();
       o.n_added = added.size();
       o.n_completed = all.size();
+      o.unverified = checked.floor_reached;
       return o;
     };
     // The kernels to try: Σ2 itself, then the kernel stage's other proposals.
@@ -165,18 +177,48 @@ int main(int argc, char** argv) {
         kernels.push_back(k);
       }
     }
-    std::vector<Outcome> outcomes(kernels.size());
-    pfc::parallel_strided(kernels.size(), pfc::worker_threads(threads, kernels.size()),
-                          [&](std::size_t k) { outcomes[k] = complete_one(kernels[k]); });
     Outcome best;
     int chosen = -1;
     pfc::json sizes = pfc::json::array();
+    // Completes and verifies every kernel at the sides' current scales, and
+    // chooses among them.
+    auto complete_all = [&] {
+    best = Outcome{};
+    chosen = -1;
+    sizes = pfc::json::array();
+    std::vector<Outcome> outcomes(kernels.size());
+    pfc::parallel_strided(kernels.size(), pfc::worker_threads(threads, kernels.size()),
+                          [&](std::size_t k) { outcomes[k] = complete_one(kernels[k]); });
     for (size_t k = 0; k < kernels.size(); ++k) {
       Outcome& o = outcomes[k];
       sizes.push_back(o.pairs.size());
-      if (chosen < 0 || static_cast<double>(o.pairs.size()) > select_margin * best.pairs.size()) {
+      // A verified set also replaces an unverified one (stopped at the
+      // verification's floor) of no more pairs.
+      const bool better =
+          chosen < 0 || static_cast<double>(o.pairs.size()) > select_margin * best.pairs.size() ||
+          (best.unverified && !o.unverified && o.pairs.size() >= best.pairs.size());
+      if (better) {
         best = std::move(o);
         chosen = static_cast<int>(k);
+      }
+    }
+    };
+    complete_all();
+    std::string scale_used = scale_mode == "common" ? "common" : "own";
+    if (scale_mode == "auto" && best.unverified) {
+      // Every kernel ended unverified with each side's own s: try the common
+      // s (a partial surface's own s is too small for its geodesics).
+      Outcome own_best = std::move(best);
+      const int own_chosen = chosen;
+      pfc::json own_sizes = sizes;
+      side_a.scale = side_b.scale = 0.5 * (m.a.scale + m.b.scale);
+      complete_all();
+      if (best.unverified && best.pairs.size() <= own_best.pairs.size()) {
+        best = std::move(own_best);
+        chosen = own_chosen;
+        sizes = own_sizes;
+      } else {
+        scale_used = "common";
       }
     }
     const size_t n_sigma2 = m.pairs.size();
@@ -195,6 +237,7 @@ int main(int argc, char** argv) {
     pj["verify_exclusion"] = verify.exclusion;
     pj["verify_ratio"] = verify.ratio;
     pj["verify_min_pairs"] = verify.min_pairs;
+    pj["scale"] = scale_mode;
     pfc::add_orientation_params(pj, orient);
     pfc::add_observer_params(pj, observers);
     m.stage = "sigma3";
@@ -208,11 +251,17 @@ int main(int argc, char** argv) {
                           {"n_removed_by_verification", best.dropped.size()},
                           {"n_pairs", m.pairs.size()},
                           {"kernels_tried", kernels.size()},
+                          {"verification_floor", best.unverified},
+                          {"scale", scale_used},
                           {"verified_sizes", sizes}};
     pfc::write_matches(output, m, stage.producer(pj));
     stage.log("kernel " + std::to_string(chosen) + " of " + std::to_string(kernels.size()) + ": " +
               std::to_string(best.n_kernel) + " + " + std::to_string(best.n_added) + " - " +
               std::to_string(best.dropped.size()) + " (verification) pairs at tau = " +
               std::to_string(params.tau));
+    if (best.unverified)
+      stage.log("warning: the verification stopped at its floor of " + std::to_string(verify.min_pairs) +
+                " pairs with pairs still contradicted; every kernel tried ended so: the result is not "
+                "verified");
   });
 }
