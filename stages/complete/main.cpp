@@ -4,19 +4,17 @@
 // Then the leave-one-out verification (common/verification.h) drops the pairs
 // the others contradict; they are listed under "rejected". With --select (the
 // default) the same is done for every kernel the kernel stage proposed, and
-// Σ3 is the result of Σ2 unless a proposal ends with clearly more pairs.
+// Σ3 is the result of Σ2 unless a proposal ends with clearly more pairs
+// (common/selection.h).
 // Output: pfc.matches with stage "sigma3"; added pairs have origin "completion".
+#include <string>
+
 #include "completion.h"
-#include "verification.h"
 #include "matches.h"
 #include "orientation_options.h"
-#include "parallel.h"
+#include "selection.h"
 #include "stage.h"
-
-#include <algorithm>
-#include <cstdlib>
-#include <utility>
-#include <string>
+#include "verification.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("complete",
@@ -123,104 +121,14 @@ int main(int argc, char** argv) {
     }
     if (!(params.tau > 0 && params.tau < 1)) throw pfc::Error("tau must lie in (0, 1)");
     verify.allow_mixed_types = params.allow_mixed_types;
-    pfc::FeatureSide side_a = m.a, side_b = m.b;
-    if (scale_mode == "common") side_a.scale = side_b.scale = 0.5 * (m.a.scale + m.b.scale);
-    std::vector<pfc::FeatureType> types_a, types_b;
-    for (const pfc::Feature& x : m.a.features) types_a.push_back(x.type);
-    for (const pfc::Feature& x : m.b.features) types_b.push_back(x.type);
-    // One kernel completed and verified.
-    struct Outcome {
-      std::vector<pfc::MatchPair> pairs, dropped;
-      size_t n_kernel = 0, n_added = 0, n_completed = 0;
-      bool unverified = false;  // the verification stopped at its floor, pairs still contradicted
-    };
-    auto complete_one = [&](const std::vector<pfc::MatchPair>& kernel) {
-      Outcome o;
-      std::vector<pfc::FeaturePair> sigma2;
-      for (const pfc::MatchPair& p : kernel) sigma2.push_back(p.pair);
-      const std::vector<pfc::CompletionPair> added =
-          pfc::complete_correspondences(sigma2, side_a, side_b, params, orient, observers);
-      std::vector<pfc::MatchPair> all = kernel;
-      for (const pfc::CompletionPair& c : added) {
-        pfc::MatchPair p;
-        p.pair = c.pair;
-        p.cost = c.cost;
-        p.origin = pfc::PairOrigin::Completion;
-        all.push_back(p);
-      }
-      std::vector<pfc::FeaturePair> flat;
-      for (const pfc::MatchPair& p : all) flat.push_back(p.pair);
-      const pfc::VerificationResult checked = pfc::verify_correspondences(
-          flat, m.a.geodesics, m.b.geodesics, types_a, types_b, side_a.scale, side_b.scale, verify);
-      for (int i : checked.kept) o.pairs.push_back(all[i]);
-      for (int i : checked.removed) o.dropped.push_back(all[i]);
-      o.n_kernel = kernel.size();
-      o.n_added = added.size();
-      o.n_completed = all.size();
-      o.unverified = checked.floor_reached;
-      return o;
-    };
-    // The kernels to try: Σ2 itself, then the kernel stage's other proposals.
-    auto key_of = [](const std::vector<pfc::MatchPair>& k) {
-      std::vector<std::pair<int, int>> key;
-      for (const pfc::MatchPair& p : k) key.push_back({p.pair.a, p.pair.b});
-      std::sort(key.begin(), key.end());
-      return key;
-    };
-    std::vector<std::vector<pfc::MatchPair>> kernels{m.pairs};
-    if (select) {
-      std::vector<std::vector<std::pair<int, int>>> keys{key_of(m.pairs)};
-      for (const std::vector<pfc::MatchPair>& k : m.proposals) {
-        auto key = key_of(k);
-        if (k.empty() || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-        keys.push_back(key);
-        kernels.push_back(k);
-      }
-    }
-    Outcome best;
-    int chosen = -1;
-    pfc::json sizes = pfc::json::array();
-    // Completes and verifies every kernel at the sides' current scales, and
-    // chooses among them.
-    auto complete_all = [&] {
-    best = Outcome{};
-    chosen = -1;
-    sizes = pfc::json::array();
-    std::vector<Outcome> outcomes(kernels.size());
-    pfc::parallel_strided(kernels.size(), pfc::worker_threads(threads, kernels.size()),
-                          [&](std::size_t k) { outcomes[k] = complete_one(kernels[k]); });
-    for (size_t k = 0; k < kernels.size(); ++k) {
-      Outcome& o = outcomes[k];
-      sizes.push_back(o.pairs.size());
-      // A verified set also replaces an unverified one (stopped at the
-      // verification's floor) of no more pairs.
-      const bool better =
-          chosen < 0 || static_cast<double>(o.pairs.size()) > select_margin * best.pairs.size() ||
-          (best.unverified && !o.unverified && o.pairs.size() >= best.pairs.size());
-      if (better) {
-        best = std::move(o);
-        chosen = static_cast<int>(k);
-      }
-    }
-    };
-    complete_all();
-    std::string scale_used = scale_mode == "common" ? "common" : "own";
-    if (scale_mode == "auto" && best.unverified) {
-      // Every kernel ended unverified with each side's own s: try the common
-      // s (a partial surface's own s is too small for its geodesics).
-      Outcome own_best = std::move(best);
-      const int own_chosen = chosen;
-      pfc::json own_sizes = sizes;
-      side_a.scale = side_b.scale = 0.5 * (m.a.scale + m.b.scale);
-      complete_all();
-      if (best.unverified && best.pairs.size() <= own_best.pairs.size()) {
-        best = std::move(own_best);
-        chosen = own_chosen;
-        sizes = own_sizes;
-      } else {
-        scale_used = "common";
-      }
-    }
+    pfc::SelectionParams sp;
+    sp.select = select;
+    sp.margin = select_margin;
+    sp.scale = pfc::parse_scale_mode(scale_mode);
+    sp.threads = threads;
+    pfc::SelectionResult sel = pfc::complete_and_select(m, params, orient, observers, verify, sp);
+    const pfc::KernelOutcome& best = sel.best;
+    const int chosen = sel.chosen;
     const size_t n_sigma2 = m.pairs.size();
     m.pairs = best.pairs;
     m.proposals.clear();
@@ -250,12 +158,12 @@ int main(int argc, char** argv) {
                           {"n_completed", best.n_completed},
                           {"n_removed_by_verification", best.dropped.size()},
                           {"n_pairs", m.pairs.size()},
-                          {"kernels_tried", kernels.size()},
+                          {"kernels_tried", sel.sizes.size()},
                           {"verification_floor", best.unverified},
-                          {"scale", scale_used},
-                          {"verified_sizes", sizes}};
+                          {"scale", pfc::to_string(sel.scale_used)},
+                          {"verified_sizes", sel.sizes}};
     pfc::write_matches(output, m, stage.producer(pj));
-    stage.log("kernel " + std::to_string(chosen) + " of " + std::to_string(kernels.size()) + ": " +
+    stage.log("kernel " + std::to_string(chosen) + " of " + std::to_string(sel.sizes.size()) + ": " +
               std::to_string(best.n_kernel) + " + " + std::to_string(best.n_added) + " - " +
               std::to_string(best.dropped.size()) + " (verification) pairs at tau = " +
               std::to_string(params.tau));
