@@ -104,9 +104,14 @@ tool = $(wildcard $(firstword $(PFC_$(1))))
 
 # Stamps are brought up to date while the Makefile is read (so `make -q`
 # tells the truth): a stamp is rewritten only when its command changed.
+# Their directories are made first, by one shell and only when missing (a
+# shell per stamp cost ~10 ms each, in series, before any stage started).
+STAMP_DIRS := $(sort $(CMD) $(MCMD))
+ifneq ($(words $(wildcard $(addsuffix /.,$(STAMP_DIRS)))),$(words $(STAMP_DIRS)))
+$(shell mkdir -p $(STAMP_DIRS))
+endif
 define refresh_stamp
 ifneq ($$(file <$(1)),$$($(2)))
-$$(shell mkdir -p $(dir $(1)))
 $$(file >$(1),$$($(2)))
 endif
 endef
