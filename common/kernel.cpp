@@ -123,14 +123,15 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   // best pair first (the first pairs fix the map's orientation, so a bad
   // start cannot decide it), and the run that keeps the most pairs wins.
   const bool orient_on = orientation.enabled && bear_a.size() > 0 && bear_b.size() > 0;
+  const BearingTable table_a(bear_a), table_b(bear_b);  // the same votes, faster
   struct Run {
     std::vector<int> accepted;
     std::vector<char> used_a, used_b;
     ObserverCheck check;
   };
+  const ObserverCheck blank(side_a, side_b, observers);  // copies share its read-only part
   auto new_run = [&]() {
-    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0),
-            ObserverCheck(side_a, side_b, observers)};
+    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0), blank};
     return run;
   };
   auto try_add = [&](Run& run, int i) {
@@ -140,7 +141,7 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
     if (orient_on && run.accepted.size() >= 2) {
       std::vector<FeaturePair> kept_pairs;
       for (int k : run.accepted) kept_pairs.push_back(pairs[k]);
-      if (orientation_rejects(orientation_votes(pairs[i], kept_pairs, bear_a, bear_b, orientation),
+      if (orientation_rejects(orientation_votes(pairs[i], kept_pairs, table_a, table_b, orientation),
                               orientation))
         return;
     }

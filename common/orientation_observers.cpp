@@ -46,8 +46,13 @@ ObserverCheck::ObserverCheck(const FeatureSide& a, const FeatureSide& b, const O
                a.observer_bearings.cols() == ma && b.observer_bearings.rows() == b.observer_distances.rows() &&
                b.observer_bearings.cols() == mb;
   if (!available_) return;
-  sum_ = Eigen::MatrixXd::Zero(ma, mb);
-  count_ = Eigen::MatrixXi::Zero(ma, mb);
+  sum_ = Eigen::MatrixXd::Zero(mb, ma);
+  count_ = Eigen::MatrixXi::Zero(mb, ma);
+  auto t = std::make_shared<Transposed>();
+  t->dist_a = a.observer_distances.transpose();
+  t->bear_a = a.observer_bearings.transpose();
+  t->bear_b = b.observer_bearings.transpose();
+  t_ = std::move(t);
 }
 
 void ObserverCheck::add(const FeaturePair& pair) {
@@ -57,28 +62,30 @@ void ObserverCheck::add(const FeaturePair& pair) {
   if (pair.a < 0 || pair.a >= a_.observer_distances.rows() || pair.b < 0 ||
       pair.b >= b_.observer_distances.rows())
     throw Error("observers: pair index out of range");
-  const Eigen::Index ma = sum_.rows(), mb = sum_.cols();
+  const Eigen::Index ma = sum_.cols(), mb = sum_.rows();
   const Eigen::VectorXd u = a_.observer_distances.row(pair.a).transpose();
   const Eigen::VectorXd v = b_.observer_distances.row(pair.b).transpose();
+  // (|v - u| is |u - v| bit for bit: IEEE subtraction is antisymmetric.)
   if (u.allFinite() && v.allFinite()) {
     // The common case, vectorized: every term is finite.
-    for (Eigen::Index q = 0; q < mb; ++q) sum_.col(q).array() += (u.array() - v[q]).abs();
+    for (Eigen::Index k = 0; k < ma; ++k) sum_.col(k).array() += (v.array() - u[k]).abs();
     ++full_count_;
     return;
   }
+  partial_ = true;
   for (Eigen::Index k = 0; k < ma; ++k) {
     if (!std::isfinite(u[k])) continue;
     for (Eigen::Index q = 0; q < mb; ++q) {
       if (!std::isfinite(v[q])) continue;
-      sum_(k, q) += std::abs(u[k] - v[q]);
-      ++count_(k, q);
+      sum_(q, k) += std::abs(v[q] - u[k]);
+      ++count_(q, k);
     }
   }
 }
 
 void ObserverCheck::locate() {
   located_ = true;
-  const Eigen::Index ma = sum_.rows(), mb = sum_.cols();
+  const Eigen::Index ma = sum_.cols(), mb = sum_.rows();
   partner_.assign(ma, -1);
   theta_.assign(ma, 0.0);
   const int n = static_cast<int>(kept_.size());
@@ -86,19 +93,39 @@ void ObserverCheck::locate() {
   for (Eigen::Index k = 0; k < ma; ++k) {
     double best = std::numeric_limits<double>::infinity();
     int best_q = -1;
-    for (Eigen::Index q = 0; q < mb; ++q) {
-      const int count = full_count_ + count_(k, q);
-      if (count < n) continue;  // every pair of K must reach both observers
-      const double cost = sum_(k, q) / count;
-      if (cost < best) {
-        best = cost;
-        best_q = static_cast<int>(q);
+    const double* sum = sum_.col(k).data();
+    if (!partial_ && full_count_ >= n && full_count_ > 0) {
+      // Every count is full_count_: the first q of the least sum / count,
+      // found without a division per q. Rounded division is monotone, so the
+      // least quotient is min(sum) / count; a sum above min(sum) (1 + 1e-12)
+      // has a larger quotient, only those below it need dividing.
+      const double c = full_count_;
+      double m = sum[0];
+      for (Eigen::Index q = 1; q < mb; ++q) m = std::min(m, sum[q]);
+      if (m > 1e-250 && std::isfinite(m)) {  // (no denormal quotients)
+        const double target = m / c, bound = m * (1 + 1e-12);
+        for (Eigen::Index q = 0; q < mb; ++q)
+          if (sum[q] <= bound && sum[q] / c == target) {
+            best_q = static_cast<int>(q);
+            break;
+          }
+      }
+    }
+    if (best_q < 0) {
+      for (Eigen::Index q = 0; q < mb; ++q) {
+        const int count = full_count_ + count_(q, k);
+        if (count < n) continue;  // every pair of K must reach both observers
+        const double cost = sum[q] / count;
+        if (cost < best) {
+          best = cost;
+          best_q = static_cast<int>(q);
+        }
       }
     }
     if (best_q < 0) continue;
     diffs.clear();
     for (const FeaturePair& p : kept_) {
-      const double x = a_.observer_bearings(p.a, k), y = b_.observer_bearings(p.b, best_q);
+      const double x = t_->bear_a(k, p.a), y = t_->bear_b(best_q, p.b);
       if (std::isfinite(x) && std::isfinite(y)) diffs.push_back(wrap_angle(y - x));
     }
     if (static_cast<int>(diffs.size()) < params_.min_kept) continue;
@@ -125,11 +152,14 @@ ObserverViews ObserverCheck::views(const FeaturePair& cand) {
   if (!located_) locate();
   const double near = params_.min_distance * a_.scale;
   const double limit = strict() ? params_.strict_residual : params_.max_residual;
-  for (Eigen::Index k = 0; k < sum_.rows(); ++k) {
+  const double* dist = t_->dist_a.col(cand.a).data();
+  const double* bear_x = t_->bear_a.col(cand.a).data();
+  const double* bear_y = t_->bear_b.col(cand.b).data();
+  for (Eigen::Index k = 0; k < sum_.cols(); ++k) {
     const int q = partner_[k];
     if (q < 0) continue;
-    if (!(a_.observer_distances(cand.a, k) >= near)) continue;
-    const double x = a_.observer_bearings(cand.a, k), y = b_.observer_bearings(cand.b, q);
+    if (!(dist[k] >= near)) continue;
+    const double x = bear_x[k], y = bear_y[q];
     if (!std::isfinite(x) || !std::isfinite(y)) continue;
     if (std::abs(wrap_angle(y - x - theta_[k])) <= limit)
       ++v.good;

@@ -20,6 +20,7 @@
 // is within `max_residual` of θ_y, else bad. A mirrored candidate (a left
 // leg matched to the right leg) is seen at the wrong angle from the observers
 // that see the two legs apart.
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -84,9 +85,18 @@ class ObserverCheck {
   ObserverParams params_;
   bool available_ = false;
   std::vector<FeaturePair> kept_;
-  Eigen::MatrixXd sum_;    // m_a x m_b: sum over K of |g_a(a_k, y) - g_b(b_k, ỹ)|
-  Eigen::MatrixXi count_;  // m_a x m_b: the number of finite terms in sum_ of pairs with some
+  // Stored observer-major (column = one observer of S, or one feature point)
+  // so that the loops over observers read contiguous memory.
+  Eigen::MatrixXd sum_;    // m_b x m_a: (ỹ, y) the sum over K of |g_a(a_k, y) - g_b(b_k, ỹ)|
+  Eigen::MatrixXi count_;  // m_b x m_a: the number of finite terms in sum_ of pairs with some
                            // infinite distance (full_count_ counts the others, all finite)
+  struct Transposed {
+    Eigen::MatrixXd dist_a;  // m_a x |X|: a.observer_distances transposed
+    Eigen::MatrixXd bear_a;  // m_a x |X|: a.observer_bearings transposed
+    Eigen::MatrixXd bear_b;  // m_b x |X~|: b.observer_bearings transposed
+  };
+  std::shared_ptr<const Transposed> t_;  // shared by copies of a check (read only)
+  bool partial_ = false;   // some pair had an infinite distance (count_ is not all 0)
   int full_count_ = 0;
   bool located_ = false;
   std::vector<int> partner_;

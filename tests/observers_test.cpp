@@ -166,3 +166,47 @@ TEST_CASE("observers: two levels, a lenient residual while K is small, a strict 
   CHECK_FALSE(lenient.strict());
   CHECK_FALSE(lenient.rejects({0, n}));
 }
+
+TEST_CASE("observers: the partner is the first observer of S~ with the least mean difference, ties included",
+          "[observers]") {
+  std::mt19937 rng(5);
+  const int n = 10, m = 24;
+  const World w = random_world(n, m, rng);
+  std::vector<double> turn(m, 0.0);
+  std::vector<int> identity(m), twice;
+  for (int k = 0; k < m; ++k) identity[k] = k;
+  // S~ lists every observer twice (exact ties) and in another order.
+  for (int k = m - 1; k >= 0; --k) twice.push_back(k);
+  for (int k = 0; k < m; ++k) twice.push_back(k);
+  const pfc::FeatureSide a = side_of(w, turn, identity);
+  pfc::FeatureSide b = side_of(w, turn, twice);
+  // Perturb a few of S~'s distances so that the least cost is not always exact.
+  std::uniform_real_distribution<double> tiny(-1e-3, 1e-3);
+  for (int i = 0; i < n; ++i) b.observer_distances(i, 3) += tiny(rng);
+  pfc::ObserverParams params;
+  pfc::ObserverCheck check(a, b, params);
+  std::vector<pfc::FeaturePair> kept;
+  for (int i = 0; i < n; ++i) {
+    check.add({i, i});
+    kept.push_back({i, i});
+    if (static_cast<int>(kept.size()) < params.min_kept) continue;
+    const pfc::ObserverCheck copy = check;  // a copy locates the same way
+    for (int k = 0; k < m; ++k) {
+      // The reference: sums in the order the pairs came, first least quotient.
+      double best = std::numeric_limits<double>::infinity();
+      int best_q = -1;
+      for (int q = 0; q < 2 * m; ++q) {
+        double sum = 0;
+        for (const auto& p : kept) sum += std::abs(a.observer_distances(p.a, k) - b.observer_distances(p.b, q));
+        const double cost = sum / static_cast<double>(kept.size());
+        if (cost < best) {
+          best = cost;
+          best_q = q;
+        }
+      }
+      CHECK(check.partner(k) == best_q);
+      pfc::ObserverCheck c2 = copy;
+      CHECK(c2.partner(k) == best_q);
+    }
+  }
+}
