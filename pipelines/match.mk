@@ -69,6 +69,18 @@ COMPLETE_FLAGS ?=
 EVALUATE_FLAGS ?=
 RENDER_FLAGS ?=
 
+# Every recipe below is one simple command (no pipe, no list). While every
+# stage is pfc's own (no PFC_<STAGE> or <STAGE>_FLAGS given), make runs the
+# recipes without a shell, saving a bash start (~6 ms) per stage; a swapped
+# stage or added flags may want bash's -eu -o pipefail, so then every recipe
+# runs through bash as above.
+STAGE_VARS := CURVATURE CRITICAL PERSISTENCE SAMPLE FEATURES ASSIGN KERNEL COMPLETE EVALUATE RENDER
+GIVEN_STAGE_VARS := $(filter-out file undefined,$(foreach s,$(STAGE_VARS),$(origin PFC_$(s)) $(origin $(s)_FLAGS)))
+ifeq ($(GIVEN_STAGE_VARS),)
+SHELL := /bin/sh
+.SHELLFLAGS := -c
+endif
+
 NAME_A := $(basename $(notdir $(A)))
 NAME_B := $(basename $(notdir $(B)))
 ifeq ($(NAME_A),$(NAME_B))
