@@ -123,7 +123,6 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   // best pair first (the first pairs fix the map's orientation, so a bad
   // start cannot decide it), and the run that keeps the most pairs wins.
   const bool orient_on = orientation.enabled && bear_a.size() > 0 && bear_b.size() > 0;
-  const BearingTable table_a(bear_a), table_b(bear_b);  // the same votes, faster
   struct Run {
     std::vector<int> accepted;
     std::vector<char> used_a, used_b;
@@ -141,7 +140,7 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
     if (orient_on && run.accepted.size() >= 2) {
       std::vector<FeaturePair> kept_pairs;
       for (int k : run.accepted) kept_pairs.push_back(pairs[k]);
-      if (orientation_rejects(orientation_votes(pairs[i], kept_pairs, table_a, table_b, orientation),
+      if (orientation_rejects(orientation_votes(pairs[i], kept_pairs, bear_a, bear_b, orientation),
                               orientation))
         return;
     }

@@ -37,24 +37,6 @@ OrientationVotes orientation_votes(const FeaturePair& cand, const std::vector<Fe
                                    const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
                                    const OrientationParams& params);
 
-// A bearing matrix with the sine and cosine of every entry, for voting many
-// times over the same matrix: the votes are those of the matrix itself, bit
-// for bit (sin(u - w) = sin u cos w - cos u sin w decides every vote that is
-// not within 1e-9 of min_sin; the rest take std::sin(u - w) as above).
-struct BearingTable {
-  explicit BearingTable(const Eigen::MatrixXd& bearings);
-  struct Item {
-    double bearing, sin, cos;  // radians as given; its sine and cosine (NaN where not finite)
-  };
-  const Eigen::MatrixXd& bearings;  // |X| x |X| radians, as given (kept by reference)
-  int n = 0;                        // |X| (the columns)
-  std::vector<Item> items;          // |X|^2, row by row: (i, j) at i n + j
-  const Item& at(int i, int j) const { return items[static_cast<size_t>(i) * n + j]; }
-};
-OrientationVotes orientation_votes(const FeaturePair& cand, const std::vector<FeaturePair>& kept,
-                                   const BearingTable& bear_a, const BearingTable& bear_b,
-                                   const OrientationParams& params);
-
 // Whether `votes` reject a candidate under `params`.
 bool orientation_rejects(const OrientationVotes& votes, const OrientationParams& params);
 
