@@ -128,9 +128,9 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
     std::vector<char> used_a, used_b;
     ObserverCheck check;
   };
+  const ObserverCheck blank(side_a, side_b, observers);  // copies share its read-only part
   auto new_run = [&]() {
-    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0),
-            ObserverCheck(side_a, side_b, observers)};
+    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0), blank};
     return run;
   };
   auto try_add = [&](Run& run, int i) {
