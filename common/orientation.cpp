@@ -22,9 +22,8 @@ int sine_vote(double x, double min_sin) {
 // std::sin, so the vote is sine_vote's bit for bit.
 constexpr double kArcMargin = 1e-9;
 struct Arcs {
-  explicit Arcs(double min_sin)
-      : min_sin(min_sin),
-        a(min_sin >= 0 && min_sin <= 0.99 ? std::asin(min_sin) : std::numeric_limits<double>::quiet_NaN()) {}
+  explicit Arcs(double s)
+      : min_sin(s), a(s >= 0 && s <= 0.99 ? std::asin(s) : std::numeric_limits<double>::quiet_NaN()) {}
   double min_sin;
   double a;  // NaN: always ask std::sin
   int vote(double x) const {
