@@ -4,8 +4,8 @@
 // Then the leave-one-out verification (common/verification.h) drops the pairs
 // the others contradict; they are listed under "rejected". With --select (the
 // default) the same is done for every kernel the kernel stage proposed, and
-// Σ3 is the result of Σ2 unless a proposal ends with clearly more pairs
-// (common/selection.h).
+// Σ3 is the result of Σ2 unless a proposal ends with clearly more pairs, or
+// Σ2's is unverified and a proposal's is not (common/selection.h).
 // Output: pfc.matches with stage "sigma3"; added pairs have origin "completion".
 #include <string>
 
@@ -24,7 +24,10 @@ int main(int argc, char** argv) {
                    "and every pair added before (candidates by increasing Ψ); then the leave-one-out\n"
                    "verification drops the pairs the others contradict (listed under \"rejected\").\n"
                    "The same for each kernel pfc-kernel proposed (--select): Σ3 comes from Σ2 unless\n"
-                   "a proposal ends with more than --select-margin times as many pairs.\n"
+                   "a proposal ends with more than --select-margin times as many pairs, or Σ2's\n"
+                   "result is unverified and a proposal's is verified with no fewer pairs. Unverified:\n"
+                   "the verification stopped at --verify-min-pairs with pairs still contradicted;\n"
+                   "the summary's \"verification_floor\" is then true (and a warning printed, unless -q).\n"
                    "Output: pfc.matches (stage sigma3).",
                    argc, argv);
   std::string input = "-", output = "-";
