@@ -12,7 +12,7 @@
 // verification: each side's own sqrt(area) (Own), the mean of the two
 // (Common: the kernel's tau test compares raw geodesic lengths too, and a
 // partial surface's own s is too small for its geodesics), or Own and then
-// Common when every kernel ends unverified with Own (Auto).
+// Common when the result chosen with Own is unverified (Auto).
 #include <string>
 #include <vector>
 

@@ -91,8 +91,8 @@ int main(int argc, char** argv) {
                          "the s of f = 1/(1 + g/s) in the completion and verification: own = each side\n"
                          "its own sqrt(area) | common = the mean of the two (the kernel's tau test\n"
                          "compares raw geodesic lengths too; a partial surface's own s is smaller) |\n"
-                         "auto = own, and common when every kernel ends unverified (\"scale\" in the\n"
-                         "summary says which was used)")
+                         "auto = own, and common when the result chosen with own is unverified\n"
+                         "(\"scale\" in the summary says which was used)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "common", "own"}));
   pfc::OrientationParams orient;
   pfc::add_orientation_options(stage.app(), orient);
