@@ -669,11 +669,24 @@ void check_stl(const std::string& bytes, const std::string& name, bool binary) {
 
 MeshFile read_mesh_file(const std::string& path) { return parse_mesh(read_file(path), path); }
 
+std::string mesh_format(const std::string& bytes, const std::string& path) {
+  const std::string ext = path == "-" ? std::string() : extension_of(path);
+  if (ext == "off" || ext == "obj" || ext == "ply" || ext == "stl") return ext;
+  return sniff_extension(bytes);
+}
+
+std::string written_mesh_format(const std::string& path) {
+  std::string ext = extension_of(path);
+  if (path == "-" || ext.empty()) ext = "off";
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Error("cannot write '" + path + "': unknown mesh format '." + ext + "' (use .off .obj .ply .stl)");
+  return ext;
+}
+
 MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   const std::string name = path == "-" ? std::string("stdin") : "'" + path + "'";
   if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(name + " is empty");
-  std::string ext = path == "-" ? std::string() : extension_of(path);
-  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl") ext = sniff_extension(bytes);
+  const std::string ext = mesh_format(bytes, path);
 
   MeshFile out;
   Mesh raw;  // vertices and their properties, as the file has them
@@ -828,10 +841,7 @@ void write_mesh_ply(const std::string& path, const Mesh& mesh,
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh) {
-  std::string ext = extension_of(path);
-  if (path == "-" || ext.empty()) ext = "off";
-  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-    throw Error("cannot write '" + path + "': unknown mesh format '." + ext + "' (use .off .obj .ply .stl)");
+  const std::string ext = written_mesh_format(path);
   if (ext == "off") {  // written here: OpenMesh's stream writer is slow on millions of vertices
     std::string text = "OFF\n" + std::to_string(mesh.n_vertices()) + " " + std::to_string(mesh.n_faces()) + " 0\n";
     text.reserve(text.size() + mesh.n_vertices() * 40 + mesh.n_faces() * 24);

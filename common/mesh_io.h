@@ -35,6 +35,12 @@ Mesh read_mesh(const std::string& path);
 // The same from bytes already read; `path` names the source in messages and
 // gives the format by its extension ("-": sniffed from the content).
 MeshFile parse_mesh(const std::string& bytes, const std::string& path);
+// The format parse_mesh reads `bytes` from `path` in: "off" | "obj" | "ply" |
+// "stl" (by the extension, else sniffed from the content).
+std::string mesh_format(const std::string& bytes, const std::string& path);
+// The format write_mesh writes to `path` in (by the extension; "-" or none:
+// "off"). Throws pfc::Error on another extension.
+std::string written_mesh_format(const std::string& path);
 
 // The field `name` of `file` (#V values); throws pfc::Error naming `path` if absent.
 const std::vector<double>& require_field(const MeshFile& file, const std::string& name,

@@ -74,7 +74,12 @@ def stage_commands(bin_dir, mesh, name, out, params, threads):
     """The per-mesh chain as (stage, command) in order."""
     t = [] if threads == 0 else ["--threads", str(threads)]
     p = lambda s: os.path.join(out, name + s)
-    return [
+    smooth = []
+    if params.get("SMOOTH", "0") != "0":  # as match.mk: the later stages read the smoothed copy
+        smooth = [("smooth", [bin_dir + "/pfc-smooth", "-q", "--iterations", params["SMOOTH"], "--min-noise",
+                              params["SMOOTH_NOISE"], *t, mesh, "-o", p(".smooth.off")])]
+        mesh = p(".smooth.off")
+    return smooth + [
         ("curvature", [bin_dir + "/pfc-curvature", "-q", "--radius", params["RADIUS"], *t, mesh, "-o", p(".curv.ply")]),
         ("critical", [bin_dir + "/pfc-critical", "-q", p(".curv.ply"), "-o", p(".crit.json")]),
         ("persistence", [bin_dir + "/pfc-persistence", "-q", "--kappa", params["KAPPA"], p(".crit.json"),
@@ -132,6 +137,8 @@ def stages_once(args, params, mesh_a, mesh_b, out, threads, sym=None, truth=None
     for mesh, name in ((mesh_a, na), (mesh_b, nb)):
         for stage, cmd in stage_commands(args.bin, mesh, name, out, params, threads):
             res[(stage, name)] = run(cmd)
+    if params.get("SMOOTH", "0") != "0":
+        mesh_a = os.path.join(out, na + ".smooth.off")  # evaluated on mesh a as the stages saw it
     for stage, cmd in pair_commands(args.bin, mesh_a, na, nb, out, params, threads, sym, truth):
         res[(stage, "pair")] = run(cmd)
     with open(os.path.join(out, "evaluation.json")) as f:

@@ -4,6 +4,9 @@
 #        [SYM=cat.sym.txt] [TRUTH=map.txt] [KAPPA=...] [TAU=...] [-j2]
 #
 # Every intermediate file stays in $(OUT) for inspection (pfc-info FILE):
+#   <name>.smooth.off   the mesh every later stage reads (pfc-smooth): smoothed
+#                       when it measures as noisy, else a copy (SMOOTH=0: no
+#                       such file, the stages read the input)
 #   <name>.curv.ply     curvature (pfc-curvature)
 #   <name>.crit.json    critical cells (pfc-critical)
 #   <name>.pers.json    persistence pairs and feature points X (pfc-persistence)
@@ -14,7 +17,8 @@
 #   correspondences.json  final correspondences Σ3 (pfc-complete)
 #   correspondences.png the picture (pfc-render; RENDER=0 skips it)
 #   evaluation.json     correspondence error C and counts (pfc-evaluate), when
-#                       ground truth is given (SYM or TRUTH) or EVALUATE=1
+#                       ground truth is given (SYM or TRUTH) or EVALUATE=1;
+#                       measured on mesh a as the stages saw it (<a>.smooth.off)
 # Swap any stage for another command: PFC_KERNEL=./my-kernel, and add flags
 # with KERNEL_FLAGS=...; the same holds for every stage.
 
@@ -45,6 +49,7 @@ OUT ?= out/match
 MESH_DIR ?= $(OUT)
 
 BIN ?= $(abspath $(PIPELINES)../build/bin)
+PFC_SMOOTH ?= $(BIN)/pfc-smooth
 PFC_CURVATURE ?= $(BIN)/pfc-curvature
 PFC_CRITICAL ?= $(BIN)/pfc-critical
 PFC_PERSISTENCE ?= $(BIN)/pfc-persistence
@@ -58,6 +63,7 @@ PFC_RENDER ?= $(BIN)/pfc-render
 # RENDER=0 skips the picture of the result.
 RENDER ?= 1
 
+SMOOTH_FLAGS ?=
 CURVATURE_FLAGS ?=
 CRITICAL_FLAGS ?=
 PERSISTENCE_FLAGS ?=
@@ -74,7 +80,7 @@ RENDER_FLAGS ?=
 # recipes without a shell, saving a bash start (~6 ms) per stage; a swapped
 # stage or added flags may want bash's -eu -o pipefail, so then every recipe
 # runs through bash as above.
-STAGE_VARS := CURVATURE CRITICAL PERSISTENCE SAMPLE FEATURES ASSIGN KERNEL COMPLETE EVALUATE RENDER
+STAGE_VARS := SMOOTH CURVATURE CRITICAL PERSISTENCE SAMPLE FEATURES ASSIGN KERNEL COMPLETE EVALUATE RENDER
 GIVEN_STAGE_VARS := $(filter-out file undefined,$(foreach s,$(STAGE_VARS),$(origin PFC_$(s)) $(origin $(s)_FLAGS)))
 ifeq ($(GIVEN_STAGE_VARS),)
 SHELL := /bin/sh
@@ -88,6 +94,7 @@ NAME_B := $(NAME_B)-b
 endif
 
 # The full command of each stage; its stamp file changes only when it does.
+CMD_smooth      = $(PFC_SMOOTH) -q --iterations $(SMOOTH) --min-noise $(SMOOTH_NOISE) $(SMOOTH_FLAGS)
 CMD_curvature   = $(PFC_CURVATURE) -q --radius $(RADIUS) $(CURVATURE_FLAGS)
 CMD_critical    = $(PFC_CRITICAL) -q $(CRITICAL_FLAGS)
 CMD_persistence = $(PFC_PERSISTENCE) -q --kappa $(KAPPA) $(PERSISTENCE_FLAGS)
@@ -99,7 +106,7 @@ CMD_complete    = $(PFC_COMPLETE) -q --tau $(TAU) $(COMPLETE_FLAGS)
 CMD_render      = $(PFC_RENDER) -q matches $(RENDER_FLAGS)
 CMD_evaluate    = $(PFC_EVALUATE) --geodesic $(GEODESIC) $(EVALUATE_FLAGS) \
                   $(if $(TRUTH),--truth $(TRUTH)) $(if $(SYM),--sym $(SYM))
-STAGES := curvature critical persistence sample features assign kernel complete evaluate render
+STAGES := smooth curvature critical persistence sample features assign kernel complete evaluate render
 CMD := $(OUT)/.cmd
 MCMD := $(MESH_DIR)/.cmd
 
@@ -129,7 +136,7 @@ endif
 endef
 $(foreach s,$(STAGES),$(eval $(call refresh_stamp,$(CMD)/$(s),CMD_$(s))))
 ifneq ($(MCMD),$(CMD))
-$(foreach s,curvature critical persistence sample features,$(eval $(call refresh_stamp,$(MCMD)/$(s),CMD_$(s))))
+$(foreach s,smooth curvature critical persistence sample features,$(eval $(call refresh_stamp,$(MCMD)/$(s),CMD_$(s))))
 endif
 
 # The per-mesh chain, for side $(1) = name, $(2) = mesh file.
@@ -145,8 +152,23 @@ $(MESH_DIR)/$(1).samples.json: $(2) $(MCMD)/sample $(call tool,SAMPLE) | $(MESH_
 $(MESH_DIR)/$(1).desc.json: $(MESH_DIR)/$(1).pers.json $(MESH_DIR)/$(1).samples.json $(2) $(MCMD)/features $(call tool,FEATURES)
 	$(CMD_features) $$< --mesh $(2) --samples $(MESH_DIR)/$(1).samples.json -o $$@
 endef
-$(eval $(call mesh_chain,$(NAME_A),$(A)))
-$(eval $(call mesh_chain,$(NAME_B),$(B)))
+
+# The mesh the stages read: the input through pfc-smooth, or (SMOOTH=0) the input.
+ifeq ($(strip $(SMOOTH)),0)
+MESH_A := $(A)
+MESH_B := $(B)
+else
+MESH_A := $(MESH_DIR)/$(NAME_A).smooth.off
+MESH_B := $(MESH_DIR)/$(NAME_B).smooth.off
+define smooth_rule
+$(MESH_DIR)/$(1).smooth.off: $(2) $(MCMD)/smooth $(call tool,SMOOTH) | $(MESH_DIR)
+	$(CMD_smooth) $(2) -o $$@
+endef
+$(eval $(call smooth_rule,$(NAME_A),$(A)))
+$(eval $(call smooth_rule,$(NAME_B),$(B)))
+endif
+$(eval $(call mesh_chain,$(NAME_A),$(MESH_A)))
+$(eval $(call mesh_chain,$(NAME_B),$(MESH_B)))
 
 $(OUT)/sigma1.json: $(MESH_DIR)/$(NAME_A).desc.json $(MESH_DIR)/$(NAME_B).desc.json $(CMD)/assign $(call tool,ASSIGN) | $(OUT)
 	$(CMD_assign) $(MESH_DIR)/$(NAME_A).desc.json $(MESH_DIR)/$(NAME_B).desc.json -o $@
@@ -154,11 +176,11 @@ $(OUT)/sigma2.json: $(OUT)/sigma1.json $(CMD)/kernel $(call tool,KERNEL)
 	$(CMD_kernel) $< -o $@
 $(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete $(call tool,COMPLETE)
 	$(CMD_complete) $< -o $@
-$(OUT)/evaluation.json: $(OUT)/correspondences.json $(A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM)
-	$(CMD_evaluate) $< --mesh-a $(A) -o $@
+$(OUT)/evaluation.json: $(OUT)/correspondences.json $(MESH_A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM)
+	$(CMD_evaluate) $< --mesh-a $(MESH_A) -o $@
 
 # The picture: both meshes side by side, each pair in its colour and joined by
 # a line (green/orange/red by correct/symmetric/mismatch with ground truth).
-$(OUT)/correspondences.png: $(OUT)/correspondences.json $(A) $(B) $(CMD)/render $(call tool,RENDER) \
+$(OUT)/correspondences.png: $(OUT)/correspondences.json $(MESH_A) $(MESH_B) $(CMD)/render $(call tool,RENDER) \
                             $(if $(HAS_TRUTH),$(OUT)/evaluation.json)
-	$(CMD_render) --mesh-a $(A) --mesh-b $(B) $< $(if $(HAS_TRUTH),--evaluation $(OUT)/evaluation.json) -o $@
+	$(CMD_render) --mesh-a $(MESH_A) --mesh-b $(MESH_B) $< $(if $(HAS_TRUTH),--evaluation $(OUT)/evaluation.json) -o $@

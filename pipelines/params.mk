@@ -3,6 +3,12 @@
 # exactly the stages it affects (each stage's command line is kept in a stamp
 # file under $(OUT)/.cmd/ that its outputs depend on).
 
+# pfc-smooth: Taubin lambda|mu iterations for a mesh whose noise estimate is
+# at least SMOOTH_NOISE mean edge lengths (clean TOSCA meshes: at most 0.03,
+# pfc-degrade noise level 1: about 0.09); a cleaner mesh passes unchanged.
+# SMOOTH=0 drops the stage (the other stages read the input meshes).
+SMOOTH ?= 10
+SMOOTH_NOISE ?= 0.06
 # pfc-curvature: neighbourhood radius, fraction of sqrt(surface area).
 RADIUS ?= 0.02
 # pfc-persistence: persistence threshold, relative to the robust range of the

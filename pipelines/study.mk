@@ -73,13 +73,13 @@ CROSS ?= centaur0--horse0 cat0--horse0
 PICTURE_LEVEL ?= 2
 
 # Every run also depends on the programs it calls and on the match pipeline.
-STAGE_BINS := $(wildcard $(addprefix $(BIN)/pfc-,curvature critical persistence sample \
+STAGE_BINS := $(wildcard $(addprefix $(BIN)/pfc-,smooth curvature critical persistence sample \
               features assign kernel complete evaluate))
 MATCH_DEPS := $(MATCH) $(PIPELINES)params.mk $(STAGE_BINS)
 
 # The parameters of this study, kept in a stamp file rewritten only when they
 # change (at parse time, so `make -q` stays true when nothing changed).
-PARAMS_TEXT := RADIUS=$(RADIUS) KAPPA=$(KAPPA) SAMPLES=$(SAMPLES) GEODESIC=$(GEODESIC) TAU=$(TAU) \
+PARAMS_TEXT := SMOOTH=$(SMOOTH) SMOOTH_NOISE=$(SMOOTH_NOISE) RADIUS=$(RADIUS) KAPPA=$(KAPPA) SAMPLES=$(SAMPLES) GEODESIC=$(GEODESIC) TAU=$(TAU) \
                SEED=$(SEED) DEGRADE_FLAGS=$(DEGRADE_FLAGS) DATA=$(DATA) BIN=$(BIN) MATCH_ARGS=$(MATCH_ARGS)
 PARAMS := $(STUDY_OUT)/.params
 $(shell mkdir -p $(STUDY_OUT) && { printf '%s\n' '$(PARAMS_TEXT)' | cmp -s - $(PARAMS) 2>/dev/null || \
@@ -96,7 +96,8 @@ SWEEP := $(STUDY_OUT)/sweep
 # -j2 here runs two of them at a time, and `make -q` never starts one. Stage
 # parameters are passed explicitly; MATCH_ARGS adds more (KERNEL_FLAGS=...).
 SUBMAKE := MAKEFLAGS= MFLAGS= $(MAKE) -s --no-print-directory -j1 -f $(MATCH) BIN=$(BIN) \
-           RADIUS=$(RADIUS) SAMPLES=$(SAMPLES) GEODESIC=$(GEODESIC) $(MATCH_ARGS)
+           SMOOTH=$(SMOOTH) SMOOTH_NOISE=$(SMOOTH_NOISE) RADIUS=$(RADIUS) SAMPLES=$(SAMPLES) \
+           GEODESIC=$(GEODESIC) $(MATCH_ARGS)
 
 # A timed match run (for use inside eval'd rules): $(1) = OUT dir, $(2) =
 # match.mk arguments. Records the wall time in seconds in $(1)/wall_seconds

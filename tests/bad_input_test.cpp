@@ -88,6 +88,7 @@ std::vector<std::string> mesh_command(const std::string& stage, const std::strin
     return {bin(stage), "-q", "missing.pers.json", "--mesh", m, "--samples", "missing.json", "-o", out};
   if (stage == "render") return {bin(stage), "-q", "points", m, "-o", out};
   if (stage == "remesh") return {bin(stage), "-q", "loop", m, "-o", out};
+  if (stage == "smooth") return {bin(stage), "-q", "--min-noise", "0", m, "-o", out};
   return {};
 }
 
@@ -99,7 +100,7 @@ void mesh_corpus_case(const std::string& stage, const std::string& prefix) {
     const std::string name = fs::path(f).filename().string();
     const std::string local = dir.path + "/" + name;
     fs::copy_file(f, local);
-    const std::string out = stage == "info" ? "" : (stage == "degrade" || stage == "remesh" ? "out.off" : stage == "render" ? "out.png" : "out.file");
+    const std::string out = stage == "info" ? "" : (stage == "degrade" || stage == "remesh" || stage == "smooth" ? "out.off" : stage == "render" ? "out.png" : "out.file");
     INFO("pfc-" << stage << " on " << name);
     const RunResult r = run(mesh_command(stage, name, out), dir.path, 60);
     if (prefix == "bad-")
@@ -131,6 +132,9 @@ TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes a
 TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-remesh", "[bad_input]") {
   mesh_corpus_case("remesh", "bad-");
 }
+TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-smooth", "[bad_input]") {
+  mesh_corpus_case("smooth", "bad-");
+}
 TEST_CASE("bad input: edge-case meshes (single triangle, duplicates, components, ...) are read cleanly by pfc-curvature", "[bad_input]") {
   mesh_corpus_case("curvature", "edge-");
 }
@@ -145,6 +149,10 @@ TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-info", "[bad_inpu
 }
 TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-remesh", "[bad_input]") {
   mesh_corpus_case("remesh", "edge-");
+}
+
+TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-smooth", "[bad_input]") {
+  mesh_corpus_case("smooth", "edge-");
 }
 
 TEST_CASE("bad input: a mesh too small for R samples gives fewer samples from pfc-sample", "[bad_input]") {

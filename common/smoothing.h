@@ -1,0 +1,68 @@
+#pragma once
+// Taubin's lambda|mu smoothing (Taubin 1995, "A signal processing approach to
+// fair surface design"): a low-pass filter on vertex positions that removes
+// high-frequency noise without the shrinking of plain Laplacian smoothing.
+//
+// One iteration is two passes over all vertices, each
+//   p_i <- p_i + w (mean of p_j over the edge neighbours j of i - p_i)
+// with w = lambda (> 0, smoothing) and then w = mu (< -lambda, inflating);
+// the pair passes frequencies below k_pb = 1/lambda + 1/mu and damps those
+// above it. Every pass reads the positions of the previous pass only, so the
+// result does not depend on vertex order or thread count.
+//
+// Why pfc has it: Gaussian noise on the positions lengthens every geodesic
+// (on TOSCA cat1 with noise of 0.3 mean edge lengths per coordinate, fast
+// marching distances grow by a median of 7 %, the 90th percentile by 20 %),
+// which eats the stretch tolerance tau, and it floods the curvature field with
+// extrema. Ten iterations bring those distances back to within 0.3 % (90th
+// percentile 1.2 %) and change the clean mesh's by 0.1 %.
+//
+// Boundary vertices and vertices without neighbours stay where they are (a
+// hole or a cut keeps its rim). Vertex ids, connectivity and the face list
+// are unchanged, so ground-truth vertex maps stay valid.
+//
+// Smoothing a clean mesh is not free: it rounds off claws and ears and moves
+// feature points, and the matching is sensitive to that (on the 22 TOSCA
+// pairs, smoothing both clean sides raises the mean C from 0.0054 to 0.0176).
+// So pfc smooths only what measures as noisy: estimate_noise separates the
+// smooth part of the surface from white noise by a second difference.
+//   u_i = n_i . (mean of p_j over the neighbours j of i - p_i) / e
+// (n_i the unit area-weighted normal, e the mean edge length) is the normal
+// part of the umbrella Laplacian; on a smooth surface it follows the mean
+// curvature and varies slowly, noise makes it jump from vertex to vertex. The
+// estimate is the median over interior vertices of |u_i - mean of u_j|, in
+// mean edge lengths. Measured: clean TOSCA meshes 0.004 - 0.027 (decimated to
+// 5,000 vertices up to 0.042, Loop-subdivided to 110,000 at most 0.005);
+// Gaussian noise of sigma = 0.1 / 0.2 / 0.3 mean edge lengths per coordinate
+// (pfc-degrade noise 1 / 2 / 3) gives 0.09 - 0.11 / 0.17 - 0.21 / 0.23 - 0.27
+// at every one of those resolutions. Outliers (0.4 % of the vertices), holes,
+// cuts and handles leave it at the clean value.
+#include "mesh.h"
+
+namespace pfc {
+
+struct SmoothParams {
+  int iterations = 10;   // lambda|mu pairs, >= 0 (0: positions unchanged)
+  double lambda = 0.5;   // the shrinking step, 0 < lambda < 1
+  double mu = -0.53;     // the inflating step, -1 < mu < -lambda
+  double min_noise = 0.06;  // smooth only if estimate_noise >= this (mean edge lengths); 0 = always
+  int threads = 0;       // 0 = all cores; the result is the same for any count
+};
+
+// Throws pfc::Error naming the parameter if `params` is out of range.
+void check_smooth_params(const SmoothParams& params);
+
+// The noise estimate above, in mean edge lengths (0 for a mesh without an
+// interior vertex or without edges).
+double estimate_noise(const Mesh& mesh);
+
+// Whether `params` smooths a mesh with noise estimate `noise`:
+// iterations > 0 and noise >= min_noise.
+bool should_smooth(const SmoothParams& params, double noise);
+
+// A copy of `mesh` with smoothed positions (uniform weights over the edge
+// neighbours), whatever its noise estimate. Throws pfc::Error on bad
+// parameters.
+Mesh taubin_smooth(const Mesh& mesh, const SmoothParams& params);
+
+}  // namespace pfc

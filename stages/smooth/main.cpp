@@ -1,0 +1,69 @@
+// pfc-smooth: Taubin lambda|mu smoothing of a noisy mesh, applied only when the
+// mesh measures as noisy (see common/smoothing.h), before curvature and
+// geodesics see it.
+#include "smoothing.h"
+
+#include <cstdio>
+
+#include "atomic_file.h"
+#include "mesh_io.h"
+#include "stage.h"
+
+int main(int argc, char** argv) {
+  pfc::Stage stage(
+      "smooth",
+      "Smooth a noisy mesh (Taubin's lambda|mu filter, uniform weights), or pass a clean one on.\n"
+      "The noise estimate is the median over interior vertices of |u_i - mean of u_j over the\n"
+      "neighbours j|, u_i = n_i . (mean neighbour - p_i) / mean edge length: clean TOSCA meshes\n"
+      "measure 0.004 - 0.04, Gaussian noise of sigma = 0.1 mean edge lengths about 0.1.\n"
+      "At or above --min-noise the mesh gets --iterations lambda|mu pairs; below it the mesh is\n"
+      "written unchanged (a byte copy of the input when -o has the input's format).\n"
+      "Boundary vertices stay put; vertex ids and faces never change, so ground-truth maps of\n"
+      "the input hold for the output. Output format by extension of -o (.off .obj .ply .stl;\n"
+      "'-' = OFF on stdout). --print-noise prints the estimate on stdout and writes no mesh.",
+      argc, argv);
+  std::string input = "-", output = "-";
+  pfc::SmoothParams params;
+  bool print_noise = false;
+  stage.add_input(input, "mesh (OFF, OBJ, PLY, STL)");
+  stage.add_output(output, "mesh, format by extension");
+  CLI::App& app = stage.app();
+  app.add_option("-n,--iterations", params.iterations, "INT >= 0: lambda|mu pairs (0: never smooth)")
+      ->capture_default_str()->check(CLI::Range(0, 100000));
+  app.add_option("--lambda", params.lambda, "REAL in (0, 1): the shrinking step")->capture_default_str();
+  app.add_option("--mu", params.mu, "REAL in (-1, -lambda): the inflating step")->capture_default_str();
+  app.add_option("--min-noise", params.min_noise,
+                 "REAL >= 0: smooth only at this noise estimate or above, in mean edge lengths (0: always)")
+      ->capture_default_str();
+  app.add_option("--threads", params.threads, "INT >= 0: threads (0 = all cores); same output for any")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_flag("--print-noise", print_noise, "print the noise estimate on stdout, write no mesh");
+
+  return stage.run([&] {
+    pfc::check_smooth_params(params);
+    const std::string out_format = print_noise ? std::string() : pfc::written_mesh_format(output);
+    const std::string bytes = pfc::read_file(input);
+    const pfc::Mesh mesh = pfc::parse_mesh(bytes, input).mesh;
+    const double noise = pfc::estimate_noise(mesh);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4f", noise);
+    if (print_noise) {
+      pfc::write_file_atomic("-", std::string(buf) + "\n");
+      return;
+    }
+    char limit[64];
+    std::snprintf(limit, sizeof limit, "%.4g", params.min_noise);
+    if (pfc::should_smooth(params, noise)) {
+      stage.log(std::string("noise estimate ") + buf + " mean edge lengths >= " + limit + ": " +
+                std::to_string(params.iterations) + " lambda|mu iterations");
+      pfc::write_mesh(output, pfc::taubin_smooth(mesh, params));
+    } else {
+      stage.log(std::string("noise estimate ") + buf + " mean edge lengths" +
+                (params.iterations > 0 ? std::string(" < ") + limit : std::string()) + ": unchanged");
+      if (out_format == pfc::mesh_format(bytes, input))
+        pfc::write_file_atomic(output, bytes);
+      else
+        pfc::write_mesh(output, mesh);
+    }
+  });
+}
