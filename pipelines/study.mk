@@ -144,6 +144,9 @@ endef
 run_dir = $(RUNS)/$(1)/$(1)$(2).$(if $(filter clean,$(3)),clean,$(3)$(4))
 run_b = $(if $(filter clean,$(3)),$(DATA)/$(1)$(2).off,$(MESHES)/$(1)/$(1)$(2).$(3)$(4).off)
 run_truth = $(if $(filter clean,$(3)),,$(MESHES)/$(1)/$(1)$(2).$(3)$(4).map)
+# The mesh match.mk's stages read for mesh $(2) of class $(1): its pfc-smooth
+# output in the class's MESH_DIR (a copy when it measures clean), or the mesh.
+stage_mesh = $(if $(filter 0,$(strip $(SMOOTH))),$(2),$(MESHDIR)/$(1)/$(basename $(notdir $(2))).smooth.off)
 define run_rule
 $(call run_dir,$(1),$(2),$(3),$(4))/.done: $(call run_b,$(1),$(2),$(3),$(4)) $(call run_truth,$(1),$(2),$(3),$(4)) \
     $(DATA)/$(1)0.off $(DATA)/$(1).sym.txt $(MESHDIR)/$(1)/.null.done $(MATCH_DEPS) $(PARAMS)
@@ -151,7 +154,9 @@ $(call run_dir,$(1),$(2),$(3),$(4))/.done: $(call run_b,$(1),$(2),$(3),$(4)) $(c
 	  MESH_DIR=$(MESHDIR)/$(1) SYM=$(DATA)/$(1).sym.txt $(if $(call run_truth,$(1),$(2),$(3),$(4)),TRUTH=$(call run_truth,$(1),$(2),$(3),$(4))) \
 	  RENDER=0 KAPPA=$(KAPPA) TAU=$(TAU))
 	@printf '%s\n' class=$(1) pose=$(1)$(2) degradation=$(3) level=$(4) kappa=$(KAPPA) tau=$(TAU) \
-	  R=$(SAMPLES) a=$(DATA)/$(1)0.off b=$(call run_b,$(1),$(2),$(3),$(4)) > $(call run_dir,$(1),$(2),$(3),$(4))/run.txt
+	  R=$(SAMPLES) a=$(DATA)/$(1)0.off b=$(call run_b,$(1),$(2),$(3),$(4)) \
+	  mesh_a=$(call stage_mesh,$(1),$(DATA)/$(1)0.off) mesh_b=$(call stage_mesh,$(1),$(call run_b,$(1),$(2),$(3),$(4))) \
+	  > $(call run_dir,$(1),$(2),$(3),$(4))/run.txt
 	@touch $$@
 endef
 
@@ -215,7 +220,7 @@ define picture_rule
 $(PICTURES)/$(1)-$(2).png: $(foreach p,$(POSES_$(1)),$(call run_dir,$(1),$(p),$(2),$(PICTURE_LEVEL))/.done) $(PFC_RENDER)
 	@mkdir -p $(PICTURES)
 	d=$$$$($(TABLE) median $(foreach p,$(POSES_$(1)),$(call run_dir,$(1),$(p),$(2),$(PICTURE_LEVEL)))); \
-	a=$$$$(sed -n 's/^a=//p' $$$$d/run.txt); b=$$$$(sed -n 's/^b=//p' $$$$d/run.txt); \
+	a=$$$$(sed -n 's/^mesh_a=//p' $$$$d/run.txt); b=$$$$(sed -n 's/^mesh_b=//p' $$$$d/run.txt); \
 	$(PFC_RENDER) -q matches --mesh-a $$$$a --mesh-b $$$$b $$$$d/correspondences.json \
 	  --evaluation $$$$d/evaluation.json -o $$@; \
 	echo "$$@: $$$$d" > $$@.source

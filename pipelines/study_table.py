@@ -14,6 +14,7 @@ status (ok | failed), wall_seconds, evaluation.json, sigma1.json, sigma2.json
 and correspondences.json. Standard library only."""
 import argparse
 import csv
+import filecmp
 import json
 import os
 import sys
@@ -24,7 +25,7 @@ TARGETS = {"noise": [0.03, 0.03, 0.03], "outliers": [0.03, 0.03, 0.03],
            "holes": [0.03, 0.03, 0.03], "partial": [0.05, 0.08, 0.12]}
 COLUMNS = ["class", "pose", "degradation", "level", "kappa", "tau", "R", "status",
            "X", "X_tilde", "sigma1", "sigma2", "sigma3", "n_correct", "n_symmetric",
-           "n_mismatch", "C", "geodesic_diameter", "unverified", "wall_seconds", "run_dir"]
+           "n_mismatch", "C", "geodesic_diameter", "unverified", "smoothed", "wall_seconds", "run_dir"]
 
 
 def load(path):
@@ -70,6 +71,10 @@ def read_run(d):
                 "run_dir": d})
     w = read_text(os.path.join(d, "wall_seconds"))
     row["wall_seconds"] = float(w) if w else None
+    # Whether pfc-smooth changed mesh b (it copies a mesh that measures clean).
+    b, mesh_b = kv.get("b"), kv.get("mesh_b")
+    if b and mesh_b and os.path.exists(b) and os.path.exists(mesh_b):
+        row["smoothed"] = os.path.abspath(b) != os.path.abspath(mesh_b) and not filecmp.cmp(b, mesh_b, shallow=False)
     try:
         e = load(os.path.join(d, "evaluation.json"))
         s1 = load(os.path.join(d, "sigma1.json"))
@@ -215,17 +220,18 @@ def cmd_summary(args):
     L.append("## Matches by category, summed over all classes")
     L.append("")
     L.append("| degradation | level | runs | Σ3 | correct | symmetric | mismatch | runs with C ≤ 0.03 "
-             "| unverified runs (C > 0.03) |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
+             "| unverified runs (C > 0.03) | B smoothed |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
     for deg in DEGRADATIONS:
         for lv in ([0] if deg == "clean" else [1, 2, 3]):
             g = [r for r in ok if r["degradation"] == deg and r["level"] == lv]
-            L.append("| %s | %s | %d | %d | %d | %d | %d | %d | %d (%d) |" % (
+            L.append("| %s | %s | %d | %d | %d | %d | %d | %d | %d (%d) | %d |" % (
                 deg, "-" if lv == 0 else lv, len(g), sum(r["sigma3"] for r in g),
                 sum(r["n_correct"] for r in g), sum(r["n_symmetric"] for r in g),
                 sum(r["n_mismatch"] for r in g), sum(1 for r in g if r["C"] <= 0.03),
                 sum(1 for r in g if r["unverified"]),
-                sum(1 for r in g if r["unverified"] and r["C"] > 0.03)))
+                sum(1 for r in g if r["unverified"] and r["C"] > 0.03),
+                sum(1 for r in g if r["smoothed"])))
     L.append("")
     L.append("## Issue 5 targets (mean C per level)")
     L.append("")
