@@ -102,7 +102,8 @@ TEST_CASE("pipeline: the benchmark prints every stage with figures, and the scal
   const auto report = load(out + "/bench/benchmark.json");
   REQUIRE(report["pairs"].size() == 1);
   const auto& pair = report["pairs"][0];
-  CHECK(pair["stages"].size() == 14);  // 5 per mesh, 4 for the pair
+  CHECK(pair["stages"].size() == 16);  // 6 per mesh (smooth first), 4 for the pair
+  CHECK(pair["stages"][0]["stage"] == "smooth");
   for (const auto& s : pair["stages"]) {
     INFO(s.dump());
     CHECK(s["wall_1_thread"].get<double>() > 0);
