@@ -8,7 +8,6 @@
 
 #include "error.h"
 #include "parallel.h"
-#include "shapes.h"
 
 namespace pfc {
 
@@ -24,47 +23,68 @@ void check_smooth_params(const SmoothParams& params) {
 }
 
 double estimate_noise(const Mesh& mesh) {
+  // Flat passes over faces and edges (no per-vertex circulators: at 1.8M
+  // vertices this is a tenth of the cost of reading the mesh).
   const std::size_t n = mesh.n_vertices();
-  const double e_mean = mean_edge_length(mesh);
+  if (n == 0 || mesh.n_edges() == 0) return 0;
+  const OpenMesh::Vec3d* p = mesh.points();
+
+  // Area-weighted vertex normals (sum of the incident faces' cross products).
+  std::vector<OpenMesh::Vec3d> normal(n, OpenMesh::Vec3d(0, 0, 0));
+  for (auto f : mesh.faces()) {
+    auto h = mesh.halfedge_handle(f);
+    const int i0 = mesh.to_vertex_handle(h).idx();
+    h = mesh.next_halfedge_handle(h);
+    const int i1 = mesh.to_vertex_handle(h).idx();
+    h = mesh.next_halfedge_handle(h);
+    const int i2 = mesh.to_vertex_handle(h).idx();
+    const OpenMesh::Vec3d c = OpenMesh::cross(p[i1] - p[i0], p[i2] - p[i0]);
+    normal[static_cast<std::size_t>(i0)] += c;
+    normal[static_cast<std::size_t>(i1)] += c;
+    normal[static_cast<std::size_t>(i2)] += c;
+  }
+
+  // Neighbour sums and counts, boundary marks and the mean edge length in one pass over the edges.
+  std::vector<OpenMesh::Vec3d> sum(n, OpenMesh::Vec3d(0, 0, 0));
+  std::vector<int> count(n, 0);
+  std::vector<char> boundary(n, 0);
+  double edge_sum = 0;
+  for (auto e : mesh.edges()) {
+    const auto h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
+    const std::size_t a = static_cast<std::size_t>(mesh.to_vertex_handle(h1).idx());
+    const std::size_t b = static_cast<std::size_t>(mesh.to_vertex_handle(h0).idx());
+    sum[a] += p[b];
+    sum[b] += p[a];
+    ++count[a];
+    ++count[b];
+    edge_sum += (p[a] - p[b]).norm();
+    if (mesh.is_boundary(h0) || mesh.is_boundary(h1)) boundary[a] = boundary[b] = 1;
+  }
+  const double e_mean = edge_sum / static_cast<double>(mesh.n_edges());
   if (!(e_mean > 0)) return 0;
 
-  // u_i for every vertex with neighbours (NaN: none, or no normal).
+  // u_i for every vertex with neighbours and a normal (NaN otherwise).
   std::vector<double> u(n, std::numeric_limits<double>::quiet_NaN());
-  for (auto v : mesh.vertices()) {
-    OpenMesh::Vec3d normal(0, 0, 0);
-    for (auto f : mesh.vf_range(v)) {
-      auto it = mesh.cfv_iter(f);
-      const OpenMesh::Vec3d a = mesh.point(*it), b = mesh.point(*++it), c = mesh.point(*++it);
-      normal += OpenMesh::cross(b - a, c - a);  // twice the area, outward for a consistent orientation
-    }
-    const double len = normal.norm();
-    if (!(len > 0)) continue;
-    OpenMesh::Vec3d mean(0, 0, 0);
-    int k = 0;
-    for (auto w : mesh.vv_range(v)) {
-      mean += mesh.point(w);
-      ++k;
-    }
-    if (k == 0) continue;
-    u[static_cast<std::size_t>(v.idx())] =
-        OpenMesh::dot(mean / static_cast<double>(k) - mesh.point(v), normal / len) / e_mean;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double len = normal[i].norm();
+    if (count[i] == 0 || !(len > 0)) continue;
+    u[i] = OpenMesh::dot(sum[i] / static_cast<double>(count[i]) - p[i], normal[i] / len) / e_mean;
+  }
+
+  // Mean of u over each vertex's neighbours that have one.
+  std::vector<double> u_sum(n, 0);
+  std::vector<int> u_count(n, 0);
+  for (auto e : mesh.edges()) {
+    const std::size_t a = static_cast<std::size_t>(mesh.to_vertex_handle(mesh.halfedge_handle(e, 1)).idx());
+    const std::size_t b = static_cast<std::size_t>(mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
+    if (!std::isnan(u[b])) u_sum[a] += u[b], ++u_count[a];
+    if (!std::isnan(u[a])) u_sum[b] += u[a], ++u_count[b];
   }
 
   std::vector<double> r;
   r.reserve(n);
-  for (auto v : mesh.vertices()) {
-    const double ui = u[static_cast<std::size_t>(v.idx())];
-    if (mesh.is_boundary(v) || std::isnan(ui)) continue;
-    double sum = 0;
-    int k = 0;
-    for (auto w : mesh.vv_range(v)) {
-      const double uj = u[static_cast<std::size_t>(w.idx())];
-      if (std::isnan(uj)) continue;
-      sum += uj;
-      ++k;
-    }
-    if (k > 0) r.push_back(std::fabs(ui - sum / k));
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!boundary[i] && !std::isnan(u[i]) && u_count[i] > 0) r.push_back(std::fabs(u[i] - u_sum[i] / u_count[i]));
   if (r.empty()) return 0;
   auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
   std::nth_element(r.begin(), mid, r.end());
