@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -20,13 +21,31 @@ void check_smooth_params(const SmoothParams& params) {
     throw Error("smooth: mu must be in (-1, -lambda) (got " + std::to_string(params.mu) + ")");
   if (!(params.min_noise >= 0) || !std::isfinite(params.min_noise))
     throw Error("smooth: min_noise must be >= 0 (got " + std::to_string(params.min_noise) + ")");
+  if (!(params.spike >= 0) || !std::isfinite(params.spike))
+    throw Error("smooth: spike must be >= 0 (got " + std::to_string(params.spike) + ")");
+  if (!(params.spike_ratio >= 1) || !std::isfinite(params.spike_ratio))
+    throw Error("smooth: spike ratio must be >= 1 (got " + std::to_string(params.spike_ratio) + ")");
+  if (params.spike_rounds < 0)
+    throw Error("smooth: spike rounds must be >= 0 (got " + std::to_string(params.spike_rounds) + ")");
 }
 
-double estimate_noise(const Mesh& mesh) {
-  // Flat passes over faces and edges (no per-vertex circulators: at 1.8M
-  // vertices this is a tenth of the cost of reading the mesh).
+namespace {
+
+// The umbrella operator's normal part and what it is made of, by flat passes
+// over faces and edges (no per-vertex circulators: at 1.8M vertices this is
+// a tenth of the cost of reading the mesh).
+struct Umbrella {
+  double e_mean = 0;                  // mean edge length (0: no edges)
+  std::vector<OpenMesh::Vec3d> mean;  // mean of the edge neighbours' positions
+  std::vector<int> count;             // number of edge neighbours
+  std::vector<char> boundary;         // on a boundary edge
+  std::vector<double> u;              // n_i . (mean_i - p_i) / e_mean; NaN without neighbours or normal
+};
+
+Umbrella umbrella(const Mesh& mesh) {
+  Umbrella um;
   const std::size_t n = mesh.n_vertices();
-  if (n == 0 || mesh.n_edges() == 0) return 0;
+  if (n == 0 || mesh.n_edges() == 0) return um;
   const OpenMesh::Vec3d* p = mesh.points();
 
   // Area-weighted vertex normals (sum of the incident faces' cross products).
@@ -45,50 +64,95 @@ double estimate_noise(const Mesh& mesh) {
   }
 
   // Neighbour sums and counts, boundary marks and the mean edge length in one pass over the edges.
-  std::vector<OpenMesh::Vec3d> sum(n, OpenMesh::Vec3d(0, 0, 0));
-  std::vector<int> count(n, 0);
-  std::vector<char> boundary(n, 0);
+  um.mean.assign(n, OpenMesh::Vec3d(0, 0, 0));
+  um.count.assign(n, 0);
+  um.boundary.assign(n, 0);
   double edge_sum = 0;
   for (auto e : mesh.edges()) {
     const auto h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
     const std::size_t a = static_cast<std::size_t>(mesh.to_vertex_handle(h1).idx());
     const std::size_t b = static_cast<std::size_t>(mesh.to_vertex_handle(h0).idx());
-    sum[a] += p[b];
-    sum[b] += p[a];
-    ++count[a];
-    ++count[b];
+    um.mean[a] += p[b];
+    um.mean[b] += p[a];
+    ++um.count[a];
+    ++um.count[b];
     edge_sum += (p[a] - p[b]).norm();
-    if (mesh.is_boundary(h0) || mesh.is_boundary(h1)) boundary[a] = boundary[b] = 1;
+    if (mesh.is_boundary(h0) || mesh.is_boundary(h1)) um.boundary[a] = um.boundary[b] = 1;
   }
-  const double e_mean = edge_sum / static_cast<double>(mesh.n_edges());
-  if (!(e_mean > 0)) return 0;
+  um.e_mean = edge_sum / static_cast<double>(mesh.n_edges());
 
-  // u_i for every vertex with neighbours and a normal (NaN otherwise).
-  std::vector<double> u(n, std::numeric_limits<double>::quiet_NaN());
+  um.u.assign(n, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t i = 0; i < n; ++i) {
+    if (um.count[i] == 0) continue;
+    um.mean[i] /= static_cast<double>(um.count[i]);
     const double len = normal[i].norm();
-    if (count[i] == 0 || !(len > 0)) continue;
-    u[i] = OpenMesh::dot(sum[i] / static_cast<double>(count[i]) - p[i], normal[i] / len) / e_mean;
+    if (!(len > 0) || !(um.e_mean > 0)) continue;
+    um.u[i] = OpenMesh::dot(um.mean[i] - p[i], normal[i] / len) / um.e_mean;
   }
+  return um;
+}
+
+// Vertex ids at the two ends of edge e.
+inline std::pair<std::size_t, std::size_t> ends(const Mesh& mesh, OpenMesh::EdgeHandle e) {
+  return {static_cast<std::size_t>(mesh.to_vertex_handle(mesh.halfedge_handle(e, 1)).idx()),
+          static_cast<std::size_t>(mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx())};
+}
+
+}  // namespace
+
+double estimate_noise(const Mesh& mesh) {
+  const Umbrella um = umbrella(mesh);
+  if (!(um.e_mean > 0)) return 0;
+  const std::size_t n = mesh.n_vertices();
 
   // Mean of u over each vertex's neighbours that have one.
   std::vector<double> u_sum(n, 0);
   std::vector<int> u_count(n, 0);
   for (auto e : mesh.edges()) {
-    const std::size_t a = static_cast<std::size_t>(mesh.to_vertex_handle(mesh.halfedge_handle(e, 1)).idx());
-    const std::size_t b = static_cast<std::size_t>(mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
-    if (!std::isnan(u[b])) u_sum[a] += u[b], ++u_count[a];
-    if (!std::isnan(u[a])) u_sum[b] += u[a], ++u_count[b];
+    const auto [a, b] = ends(mesh, e);
+    if (!std::isnan(um.u[b])) u_sum[a] += um.u[b], ++u_count[a];
+    if (!std::isnan(um.u[a])) u_sum[b] += um.u[a], ++u_count[b];
   }
 
   std::vector<double> r;
   r.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
-    if (!boundary[i] && !std::isnan(u[i]) && u_count[i] > 0) r.push_back(std::fabs(u[i] - u_sum[i] / u_count[i]));
+    if (!um.boundary[i] && !std::isnan(um.u[i]) && u_count[i] > 0)
+      r.push_back(std::fabs(um.u[i] - u_sum[i] / u_count[i]));
   if (r.empty()) return 0;
   auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
   std::nth_element(r.begin(), mid, r.end());
   return *mid;
+}
+
+int remove_spikes(Mesh& mesh, const SmoothParams& params) {
+  check_smooth_params(params);
+  if (!(params.spike > 0)) return 0;
+  const std::size_t n = mesh.n_vertices();
+  int moved = 0;
+  for (int round = 0; round < params.spike_rounds; ++round) {
+    const Umbrella um = umbrella(mesh);
+    if (!(um.e_mean > 0)) break;
+    // The largest |u| among each vertex's neighbours.
+    std::vector<double> nb_max(n, 0);
+    for (auto e : mesh.edges()) {
+      const auto [a, b] = ends(mesh, e);
+      if (!std::isnan(um.u[b])) nb_max[a] = std::max(nb_max[a], std::fabs(um.u[b]));
+      if (!std::isnan(um.u[a])) nb_max[b] = std::max(nb_max[b], std::fabs(um.u[a]));
+    }
+    // Decided on this round's positions, then moved: two neighbours can never
+    // both be spikes (each would need more than twice the other's |u|).
+    std::vector<std::size_t> spikes;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ui = std::fabs(um.u[i]);
+      if (um.boundary[i] || std::isnan(ui)) continue;
+      if (ui > params.spike && ui > params.spike_ratio * nb_max[i]) spikes.push_back(i);
+    }
+    if (spikes.empty()) break;
+    for (std::size_t i : spikes) mesh.set_point(mesh.vertex_handle(static_cast<unsigned>(i)), um.mean[i]);
+    moved += static_cast<int>(spikes.size());
+  }
+  return moved;
 }
 
 bool should_smooth(const SmoothParams& params, double noise) {

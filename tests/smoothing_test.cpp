@@ -200,6 +200,62 @@ TEST_CASE("smoothing: degenerate meshes give an estimate of 0 and smooth without
   CHECK(pfc::taubin_smooth(Mesh(), pfc::SmoothParams{}).n_vertices() == 0);
 }
 
+TEST_CASE("smoothing: spikes are moved back onto the surface, clean shapes have none", "[smoothing]") {
+  const pfc::SmoothParams defaults;
+  // (At 642 vertices, subdivision 3, one tip of the creature is sharp enough to count.)
+  for (int sub : {4, 5})
+    for (Mesh clean : {pfc::make_icosphere(1.0, sub), pfc::make_creature(0, sub), pfc::make_creature(2, sub)}) {
+      INFO("subdivisions " << sub);
+      const Mesh before = clean;
+      CHECK(pfc::remove_spikes(clean, defaults) == 0);
+      for (auto v : clean.vertices()) REQUIRE(clean.point(v) == before.point(v));
+    }
+
+  // Ten vertices far apart pushed 3 mean edge lengths out of an icosphere.
+  const Mesh sphere = pfc::make_icosphere(1.0, 4);
+  const double e = pfc::mean_edge_length(sphere);
+  Mesh spiky = sphere;
+  std::vector<int> ids;
+  for (int k = 0; k < 10; ++k) ids.push_back(k * 250 + 7);
+  for (int i : ids) {
+    const auto v = spiky.vertex_handle(static_cast<unsigned>(i));
+    spiky.set_point(v, spiky.point(v) * (1 + 3 * e));
+  }
+  Mesh fixed = spiky;
+  CHECK(pfc::remove_spikes(fixed, defaults) == 10);
+  for (auto v : fixed.vertices()) {
+    const bool pushed = std::find(ids.begin(), ids.end(), v.idx()) != ids.end();
+    if (pushed)
+      CHECK(std::fabs(fixed.point(v).norm() - 1.0) < 0.1 * e);
+    else
+      CHECK(fixed.point(v) == spiky.point(v));
+  }
+  // Pushed inwards too; and spike = 0 keeps them.
+  Mesh dent = sphere;
+  const auto v0 = dent.vertex_handle(100);
+  dent.set_point(v0, dent.point(v0) * (1 - 3 * e));
+  CHECK(pfc::remove_spikes(dent, defaults) == 1);
+  pfc::SmoothParams off;
+  off.spike = 0;
+  Mesh kept = spiky;
+  CHECK(pfc::remove_spikes(kept, off) == 0);
+  for (auto v : kept.vertices()) CHECK(kept.point(v) == spiky.point(v));
+  // A spike of under 1 mean edge length is not one.
+  Mesh low = sphere;
+  low.set_point(low.vertex_handle(7), low.point(low.vertex_handle(7)) * (1 + 0.5 * e));
+  CHECK(pfc::remove_spikes(low, defaults) == 0);
+
+  pfc::SmoothParams bad;
+  bad.spike = -1;
+  CHECK_THROWS_AS(pfc::remove_spikes(fixed, bad), pfc::Error);
+  bad = {};
+  bad.spike_ratio = 0.5;
+  CHECK_THROWS_AS(pfc::remove_spikes(fixed, bad), pfc::Error);
+  bad = {};
+  bad.spike_rounds = -1;
+  CHECK_THROWS_AS(pfc::check_smooth_params(bad), pfc::Error);
+}
+
 TEST_CASE("smoothing: pfc-smooth copies a clean mesh byte for byte and smooths a noisy one", "[smoothing]") {
   using pfc_test::run;
   pfc_test::TempDir dir;
@@ -239,6 +295,25 @@ TEST_CASE("smoothing: pfc-smooth copies a clean mesh byte for byte and smooths a
   REQUIRE(run({tool, "-q", "--iterations", "0", "noisy.off", "-o", "n0.off"}, dir.path).code == 0);
   CHECK(pfc_test::slurp(dir.path + "/n0.off") == pfc_test::slurp(dir.path + "/noisy.off"));
 
+  // Spikes: removed, so no byte copy; --spike 0 keeps them (a copy again).
+  {
+    Mesh spiky = clean;
+    const double e = pfc::mean_edge_length(clean);
+    for (int i : {10, 500, 1500}) {
+      const auto v = spiky.vertex_handle(static_cast<unsigned>(i));
+      OpenMesh::Vec3d n(0, 0, 0);
+      for (auto f : spiky.vf_range(v)) n += spiky.calc_face_normal(f);
+      spiky.set_point(v, spiky.point(v) + 4 * e * n.normalized());
+    }
+    pfc::write_mesh(dir.path + "/spiky.off", spiky);
+    r = run({tool, "spiky.off", "-o", "s.off"}, dir.path);
+    REQUIRE(r.code == 0);
+    CHECK(r.err.find("3 spikes removed") != std::string::npos);
+    CHECK(pfc_test::slurp(dir.path + "/s.off") != pfc_test::slurp(dir.path + "/spiky.off"));
+    REQUIRE(run({tool, "-q", "--spike", "0", "spiky.off", "-o", "s0.off"}, dir.path).code == 0);
+    CHECK(pfc_test::slurp(dir.path + "/s0.off") == pfc_test::slurp(dir.path + "/spiky.off"));
+  }
+
   // --print-noise: the estimate on stdout, no mesh.
   r = run({tool, "--print-noise", "noisy.off"}, dir.path, 60, dir.path + "/noise.txt");
   REQUIRE(r.code == 0);
@@ -250,7 +325,8 @@ TEST_CASE("smoothing: pfc-smooth copies a clean mesh byte for byte and smooths a
            {"--mu", "-0.2", "noisy.off", "-o", "bad.off"},
            {"noisy.off", "-o", "bad.xyz"},
            {"missing.off", "-o", "bad.off"},
-           {"--min-noise", "-1", "noisy.off", "-o", "bad.off"}}) {
+           {"--min-noise", "-1", "noisy.off", "-o", "bad.off"},
+           {"--spike-ratio", "0.5", "noisy.off", "-o", "bad.off"}}) {
     std::vector<std::string> argv{tool};
     argv.insert(argv.end(), args.begin(), args.end());
     r = run(argv, dir.path);
@@ -275,6 +351,32 @@ TEST_CASE("smoothing: TOSCA cat1 measures clean, its noisy copies noisy, and smo
   if (!data_available(path)) return;
   const Mesh cat = pfc::read_mesh(path);
   const pfc::SmoothParams defaults;
+  {
+    Mesh copy = cat;
+    CHECK(pfc::remove_spikes(copy, defaults) == 0);
+  }
+  // Outliers (pfc-degrade level 1): most are found and put back near their place.
+  {
+    pfc::DegradeParams p;
+    p.type = pfc::DegradeType::Outliers;
+    p.level = 1;
+    const Mesh out = pfc::degrade(cat, p).mesh;
+    std::vector<int> pushed;
+    for (auto v : cat.vertices())
+      if (out.point(v) != cat.point(v)) pushed.push_back(v.idx());
+    REQUIRE(pushed.size() > 50);
+    Mesh fixed = out;
+    const int moved = pfc::remove_spikes(fixed, defaults);
+    const double e = pfc::mean_edge_length(cat);
+    int back = 0;
+    for (int i : pushed) {
+      const auto v = cat.vertex_handle(static_cast<unsigned>(i));
+      back += (fixed.point(v) - cat.point(v)).norm() < 0.5 * e;
+    }
+    INFO(pushed.size() << " outliers, " << moved << " moves, " << back << " back within half an edge");
+    CHECK(back >= 0.8 * pushed.size());
+    CHECK(moved <= static_cast<int>(pushed.size()) + 5);
+  }
   const double n0 = pfc::estimate_noise(cat);
   CHECK(n0 < 0.03);
   const Mesh n3 = noisy(cat, 3);

@@ -1,6 +1,6 @@
-// pfc-smooth: Taubin lambda|mu smoothing of a noisy mesh, applied only when the
-// mesh measures as noisy (see common/smoothing.h), before curvature and
-// geodesics see it.
+// pfc-smooth: spike removal, then Taubin lambda|mu smoothing of a mesh that
+// measures as noisy (see common/smoothing.h), before curvature and geodesics
+// see it.
 #include "smoothing.h"
 
 #include <cstdio>
@@ -12,12 +12,15 @@
 int main(int argc, char** argv) {
   pfc::Stage stage(
       "smooth",
-      "Smooth a noisy mesh (Taubin's lambda|mu filter, uniform weights), or pass a clean one on.\n"
+      "Remove spikes (single vertices off the surface: shot noise, outliers), then smooth a noisy\n"
+      "mesh (Taubin's lambda|mu filter, uniform weights); pass a clean one on.\n"
+      "A spike: an interior vertex with |u_i| > --spike and > --spike-ratio x |u_j| of every\n"
+      "neighbour j; it moves to its neighbours' mean (rounds until none, --spike-rounds at most).\n"
       "The noise estimate is the median over interior vertices of |u_i - mean of u_j over the\n"
       "neighbours j|, u_i = n_i . (mean neighbour - p_i) / mean edge length: clean TOSCA meshes\n"
       "measure 0.004 - 0.04, Gaussian noise of sigma = 0.1 mean edge lengths about 0.1.\n"
       "At or above --min-noise the mesh gets --iterations lambda|mu pairs; below it the mesh is\n"
-      "written unchanged (a byte copy of the input when -o has the input's format).\n"
+      "not smoothed (without spikes: a byte copy of the input when -o has the input's format).\n"
       "Boundary vertices stay put; vertex ids and faces never change, so ground-truth maps of\n"
       "the input hold for the output. Output format by extension of -o (.off .obj .ply .stl;\n"
       "'-' = OFF on stdout). --print-noise prints the estimate on stdout and writes no mesh.",
@@ -37,13 +40,22 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--threads", params.threads, "INT >= 0: threads (0 = all cores); same output for any")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_flag("--print-noise", print_noise, "print the noise estimate on stdout, write no mesh");
+  app.add_option("--spike", params.spike,
+                 "REAL >= 0: a vertex whose |u| exceeds this (mean edge lengths) and --spike-ratio\n"
+                 "times every neighbour's is a spike, moved to its neighbours' mean (0: keep spikes)")
+      ->capture_default_str();
+  app.add_option("--spike-ratio", params.spike_ratio, "REAL >= 1: see --spike")->capture_default_str();
+  app.add_option("--spike-rounds", params.spike_rounds, "INT >= 0: rounds of spike removal at most")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_flag("--print-noise", print_noise,
+               "print the noise estimate (after spike removal) on stdout, write no mesh");
 
   return stage.run([&] {
     pfc::check_smooth_params(params);
     const std::string out_format = print_noise ? std::string() : pfc::written_mesh_format(output);
     const std::string bytes = pfc::read_file(input);
-    const pfc::Mesh mesh = pfc::parse_mesh(bytes, input).mesh;
+    pfc::Mesh mesh = pfc::parse_mesh(bytes, input).mesh;
+    const int spikes = pfc::remove_spikes(mesh, params);
     const double noise = pfc::estimate_noise(mesh);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.4f", noise);
@@ -53,14 +65,16 @@ int main(int argc, char** argv) {
     }
     char limit[64];
     std::snprintf(limit, sizeof limit, "%.4g", params.min_noise);
+    const std::string spiked = std::to_string(spikes) + (spikes == 1 ? " spike" : " spikes") + " removed; ";
     if (pfc::should_smooth(params, noise)) {
-      stage.log(std::string("noise estimate ") + buf + " mean edge lengths >= " + limit + ": " +
+      stage.log(spiked + "noise estimate " + buf + " mean edge lengths >= " + limit + ": " +
                 std::to_string(params.iterations) + " lambda|mu iterations");
       pfc::write_mesh(output, pfc::taubin_smooth(mesh, params));
     } else {
-      stage.log(std::string("noise estimate ") + buf + " mean edge lengths" +
-                (params.iterations > 0 ? std::string(" < ") + limit : std::string()) + ": unchanged");
-      if (out_format == pfc::mesh_format(bytes, input))
+      stage.log(spiked + "noise estimate " + buf + " mean edge lengths" +
+                (params.iterations > 0 ? std::string(" < ") + limit : std::string()) + ": not smoothed" +
+                (spikes == 0 ? ", unchanged" : ""));
+      if (spikes == 0 && out_format == pfc::mesh_format(bytes, input))
         pfc::write_file_atomic(output, bytes);
       else
         pfc::write_mesh(output, mesh);
