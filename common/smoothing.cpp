@@ -25,6 +25,8 @@ void check_smooth_params(const SmoothParams& params) {
     throw Error("smooth: spike must be >= 0 (got " + std::to_string(params.spike) + ")");
   if (!(params.spike_ratio >= 1) || !std::isfinite(params.spike_ratio))
     throw Error("smooth: spike ratio must be >= 1 (got " + std::to_string(params.spike_ratio) + ")");
+  if (!(params.spike_noise >= 0) || !std::isfinite(params.spike_noise))
+    throw Error("smooth: spike noise factor must be >= 0 (got " + std::to_string(params.spike_noise) + ")");
   if (params.spike_rounds < 0)
     throw Error("smooth: spike rounds must be >= 0 (got " + std::to_string(params.spike_rounds) + ")");
 }
@@ -129,6 +131,9 @@ int remove_spikes(Mesh& mesh, const SmoothParams& params) {
   check_smooth_params(params);
   if (!(params.spike > 0)) return 0;
   const std::size_t n = mesh.n_vertices();
+  // A spike must stand out from the noise as well (the median is blind to
+  // the few spikes, so this is measured once, before any is moved).
+  const double threshold = std::max(params.spike, params.spike_noise * estimate_noise(mesh));
   int moved = 0;
   for (int round = 0; round < params.spike_rounds; ++round) {
     const Umbrella um = umbrella(mesh);
@@ -146,7 +151,7 @@ int remove_spikes(Mesh& mesh, const SmoothParams& params) {
     for (std::size_t i = 0; i < n; ++i) {
       const double ui = std::fabs(um.u[i]);
       if (um.boundary[i] || std::isnan(ui)) continue;
-      if (ui > params.spike && ui > params.spike_ratio * nb_max[i]) spikes.push_back(i);
+      if (ui > threshold && ui > params.spike_ratio * nb_max[i]) spikes.push_back(i);
     }
     if (spikes.empty()) break;
     for (std::size_t i : spikes) mesh.set_point(mesh.vertex_handle(static_cast<unsigned>(i)), um.mean[i]);

@@ -48,6 +48,7 @@ struct SmoothParams {
   double min_noise = 0.06;  // smooth only if estimate_noise >= this (mean edge lengths); 0 = always
   double spike = 1.0;       // remove_spikes: |u| above this (mean edge lengths) ... (0: no spike removal)
   double spike_ratio = 3;   // ... and above this many times every neighbour's |u| makes a spike (>= 1)
+  double spike_noise = 8;   // ... and above this many times the mesh's noise estimate (>= 0)
   int spike_rounds = 5;     // remove_spikes: at most this many rounds (>= 0)
   int threads = 0;       // 0 = all cores; the result is the same for any count
 };
@@ -67,20 +68,25 @@ bool should_smooth(const SmoothParams& params, double noise);
 // make them and pfc-degrade's outliers do) is not white noise: the median
 // above does not see 0.4 % of the vertices, and Taubin smoothing would only
 // spread each spike into a bump. A spike is an interior vertex whose |u_i|
-// exceeds params.spike (1 mean edge length) and params.spike_ratio (3) times
-// the |u_j| of each of its neighbours (a spike's neighbours see a sixth of
-// it; pfc-degrade's level-1 outliers: a median of about 5 times, 95 % above
-// 3; of the clean TOSCA meshes, one vertex of cat9 and one of horse7 pass 2.5
-// times and none passes 3); it moves to the mean of its neighbours. Rounds
-// repeat (normals and u recomputed) until none is found or
-// params.spike_rounds have run. Measured, at the defaults:
-// no vertex of the clean TOSCA meshes (nor of their hole, partial and topology
-// versions, nor of them decimated to 5,000 vertices) is a spike; but a tip
-// made of one vertex is one: the 642-vertex creature of pfc-shape
-// (--subdivisions 3) loses a tip, from 2,562 vertices on none. Set spike = 0
-// for such coarse meshes. pfc-degrade outliers level 1 on cat1: 107 moves.
-// Returns the number of moves. Throws pfc::Error on bad
-// parameters.
+//   - exceeds params.spike (1 mean edge length),
+//   - exceeds params.spike_ratio (3) times the |u_j| of each of its
+//     neighbours (a spike's neighbours see about a sixth of it; pfc-degrade's
+//     level-1 outliers: a median ratio of about 5, 95 % above 3; of the clean
+//     TOSCA meshes one vertex of cat9 and one of horse7 pass 2.5, none 3),
+//   - and exceeds params.spike_noise (8) times the mesh's noise estimate,
+//     taken before any spike moves (on a noisy mesh the largest noise samples
+//     look like small spikes: pfc-degrade's noise 3 has 90 vertices past the
+//     first test and twice their neighbours, none past 8 x its estimate of
+//     about 0.2; Taubin smoothing takes care of them, and moving them changed
+//     the noise results by chance: cat's mean C at noise 3 0.023 -> 0.033).
+// A spike moves to the mean of its neighbours. Rounds repeat (normals and u
+// recomputed) until none is found or params.spike_rounds have run.
+// Measured at the defaults: no vertex of the clean TOSCA meshes, of their
+// hole, partial and topology versions, or of them decimated to 5,000 vertices
+// is a spike; pfc-degrade outliers level 1 on cat1: 107 moves. But a tip made
+// of one vertex is one: the 642-vertex creature of pfc-shape (--subdivisions
+// 3) loses a tip; from 2,562 vertices on none. Set spike = 0 for such coarse
+// meshes. Returns the number of moves. Throws pfc::Error on bad parameters.
 int remove_spikes(Mesh& mesh, const SmoothParams& params);
 
 // A copy of `mesh` with smoothed positions (uniform weights over the edge

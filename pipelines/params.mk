@@ -3,9 +3,10 @@
 # exactly the stages it affects (each stage's command line is kept in a stamp
 # file under $(OUT)/.cmd/ that its outputs depend on).
 
-# pfc-smooth: Taubin lambda|mu iterations for a mesh whose noise estimate is
-# at least SMOOTH_NOISE mean edge lengths (clean TOSCA meshes: at most 0.03,
-# pfc-degrade noise level 1: about 0.09); a cleaner mesh passes unchanged.
+# pfc-smooth: first moves spikes (single vertices off the surface) back, then
+# gives a mesh whose noise estimate is at least SMOOTH_NOISE mean edge lengths
+# (clean TOSCA meshes: at most 0.03, pfc-degrade noise level 1: about 0.09)
+# SMOOTH Taubin lambda|mu iterations; a mesh with neither passes unchanged.
 # SMOOTH=0 drops the stage (the other stages read the input meshes).
 SMOOTH ?= 10
 SMOOTH_NOISE ?= 0.06

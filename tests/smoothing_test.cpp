@@ -240,6 +240,17 @@ TEST_CASE("smoothing: spikes are moved back onto the surface, clean shapes have 
   Mesh kept = spiky;
   CHECK(pfc::remove_spikes(kept, off) == 0);
   for (auto v : kept.vertices()) CHECK(kept.point(v) == spiky.point(v));
+  // On a noisy surface the noise samples are not spikes, a real one still is.
+  {
+    Mesh rough = noisy(pfc::make_creature(0, 5), 3);
+    const Mesh before = rough;
+    CHECK(pfc::remove_spikes(rough, defaults) == 0);
+    const auto v = rough.vertex_handle(4000);
+    OpenMesh::Vec3d nrm(0, 0, 0);
+    for (auto f : rough.vf_range(v)) nrm += rough.calc_face_normal(f);
+    rough.set_point(v, rough.point(v) + 6 * pfc::mean_edge_length(before) * nrm.normalized());
+    CHECK(pfc::remove_spikes(rough, defaults) == 1);
+  }
   // A spike of under 1 mean edge length is not one.
   Mesh low = sphere;
   low.set_point(low.vertex_handle(7), low.point(low.vertex_handle(7)) * (1 + 0.5 * e));
@@ -251,6 +262,9 @@ TEST_CASE("smoothing: spikes are moved back onto the surface, clean shapes have 
   bad = {};
   bad.spike_ratio = 0.5;
   CHECK_THROWS_AS(pfc::remove_spikes(fixed, bad), pfc::Error);
+  bad = {};
+  bad.spike_noise = -1;
+  CHECK_THROWS_AS(pfc::check_smooth_params(bad), pfc::Error);
   bad = {};
   bad.spike_rounds = -1;
   CHECK_THROWS_AS(pfc::check_smooth_params(bad), pfc::Error);

@@ -14,8 +14,9 @@ int main(int argc, char** argv) {
       "smooth",
       "Remove spikes (single vertices off the surface: shot noise, outliers), then smooth a noisy\n"
       "mesh (Taubin's lambda|mu filter, uniform weights); pass a clean one on.\n"
-      "A spike: an interior vertex with |u_i| > --spike and > --spike-ratio x |u_j| of every\n"
-      "neighbour j; it moves to its neighbours' mean (rounds until none, --spike-rounds at most).\n"
+      "A spike: an interior vertex with |u_i| > --spike, > --spike-ratio x |u_j| of every neighbour\n"
+      "j and > --spike-noise x the noise estimate; it moves to its neighbours' mean (rounds until\n"
+      "none, --spike-rounds at most).\n"
       "The noise estimate is the median over interior vertices of |u_i - mean of u_j over the\n"
       "neighbours j|, u_i = n_i . (mean neighbour - p_i) / mean edge length: clean TOSCA meshes\n"
       "measure 0.004 - 0.04, Gaussian noise of sigma = 0.1 mean edge lengths about 0.1.\n"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
                  "times every neighbour's is a spike, moved to its neighbours' mean (0: keep spikes)")
       ->capture_default_str();
   app.add_option("--spike-ratio", params.spike_ratio, "REAL >= 1: see --spike")->capture_default_str();
+  app.add_option("--spike-noise", params.spike_noise, "REAL >= 0: see --spike")->capture_default_str();
   app.add_option("--spike-rounds", params.spike_rounds, "INT >= 0: rounds of spike removal at most")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_flag("--print-noise", print_noise,
