@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_support.h"
+
 #include "atomic_file.h"
 #include "degrade.h"
 #include "error.h"
@@ -128,13 +130,7 @@ double max_edge_length(const Mesh& mesh) {
   return m;
 }
 
-bool data_available(const std::string& path) {
-  if (std::ifstream(path).good()) return true;
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true") FAIL("missing test data " << path);
-  WARN("skipped: missing test data " << path);
-  return false;
-}
+using pfc_test::data_available;
 
 int run(const std::string& args) {
   const std::string cmd = std::string(PFC_BIN_DIR) + "/pfc-degrade " + args;

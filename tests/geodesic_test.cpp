@@ -12,6 +12,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_support.h"
+
 #include "error.h"
 #include "geodesic.h"
 #include "mesh.h"
@@ -110,13 +112,7 @@ ErrorStats relative_errors(const std::vector<double>& d, const std::vector<doubl
   return s;
 }
 
-bool data_available(const std::string& path) {
-  if (std::ifstream(path).good()) return true;
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true") FAIL("missing test data " << path);
-  WARN("skipped: missing test data " << path);
-  return false;
-}
+using pfc_test::data_available;
 
 // Exact distances from sources 0, 1000, 5000, 10000, 15000 (5 x #V).
 std::vector<std::vector<double>> read_reference(const std::string& path) {

@@ -82,13 +82,7 @@ std::string bytes_of(const Mesh& mesh, const std::string& ext) {
   return b;
 }
 
-bool data_available(const std::string& path) {
-  if (std::ifstream(path).good()) return true;
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true") FAIL("missing test data " << path);
-  WARN("skipped: missing test data " << path);
-  return false;
-}
+using pfc_test::data_available;
 
 // The refusal contract: exit `code`, one line "pfc-remesh: <kind>...", no output, no .tmp.
 void check_refused(const pfc_test::RunResult& r, int code, const std::string& dir, const std::string& out,

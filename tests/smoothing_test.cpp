@@ -49,13 +49,7 @@ double mean_radius(const Mesh& mesh) {
   return s / mesh.n_vertices();
 }
 
-bool data_available(const std::string& path) {
-  if (std::ifstream(path).good()) return true;
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true") FAIL("missing test data " << path);
-  WARN("skipped: missing test data " << path);
-  return false;
-}
+using pfc_test::data_available;
 
 }  // namespace
 
@@ -78,6 +72,19 @@ TEST_CASE("smoothing: parameters out of range are refused", "[smoothing]") {
   p.min_noise = -0.1;
   CHECK_THROWS_AS(pfc::check_smooth_params(p), pfc::Error);
   p.min_noise = std::nan("");
+  CHECK_THROWS_AS(pfc::check_smooth_params(p), pfc::Error);
+  p = {};
+  p.spike = -1;
+  CHECK_THROWS_AS(pfc::check_smooth_params(p), pfc::Error);
+  p = {};
+  p.spike_ratio = 0.5;
+  Mesh copy = m;
+  CHECK_THROWS_AS(pfc::remove_spikes(copy, p), pfc::Error);
+  p = {};
+  p.spike_noise = -1;
+  CHECK_THROWS_AS(pfc::check_smooth_params(p), pfc::Error);
+  p = {};
+  p.spike_rounds = -1;
   CHECK_THROWS_AS(pfc::check_smooth_params(p), pfc::Error);
   CHECK_NOTHROW(pfc::check_smooth_params(pfc::SmoothParams{}));
 }
@@ -256,18 +263,6 @@ TEST_CASE("smoothing: spikes are moved back onto the surface, clean shapes have 
   low.set_point(low.vertex_handle(7), low.point(low.vertex_handle(7)) * (1 + 0.5 * e));
   CHECK(pfc::remove_spikes(low, defaults) == 0);
 
-  pfc::SmoothParams bad;
-  bad.spike = -1;
-  CHECK_THROWS_AS(pfc::remove_spikes(fixed, bad), pfc::Error);
-  bad = {};
-  bad.spike_ratio = 0.5;
-  CHECK_THROWS_AS(pfc::remove_spikes(fixed, bad), pfc::Error);
-  bad = {};
-  bad.spike_noise = -1;
-  CHECK_THROWS_AS(pfc::check_smooth_params(bad), pfc::Error);
-  bad = {};
-  bad.spike_rounds = -1;
-  CHECK_THROWS_AS(pfc::check_smooth_params(bad), pfc::Error);
 }
 
 TEST_CASE("smoothing: pfc-smooth copies a clean mesh byte for byte and smooths a noisy one", "[smoothing]") {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -14,6 +15,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 namespace pfc_test {
 
@@ -106,5 +109,16 @@ struct TempDir {
     fs::remove_all(path, ec);
   }
 };
+
+// Whether the test data file `path` (e.g. under ../shared/data) is there:
+// without it a test is skipped with a warning, except under CI=true, where
+// it fails.
+inline bool data_available(const std::string& path) {
+  if (std::ifstream(path).good()) return true;
+  const char* ci = std::getenv("CI");
+  if (ci && std::string(ci) == "true") FAIL("missing test data " << path);
+  WARN("skipped: missing test data " << path);
+  return false;
+}
 
 }  // namespace pfc_test
