@@ -130,10 +130,16 @@ double estimate_noise(const Mesh& mesh) {
 int remove_spikes(Mesh& mesh, const SmoothParams& params) {
   check_smooth_params(params);
   if (!(params.spike > 0)) return 0;
+  return remove_spikes(mesh, params, estimate_noise(mesh));
+}
+
+int remove_spikes(Mesh& mesh, const SmoothParams& params, double noise) {
+  check_smooth_params(params);
+  if (!(params.spike > 0)) return 0;
   const std::size_t n = mesh.n_vertices();
   // A spike must stand out from the noise as well (the median is blind to
   // the few spikes, so this is measured once, before any is moved).
-  const double threshold = std::max(params.spike, params.spike_noise * estimate_noise(mesh));
+  const double threshold = std::max(params.spike, params.spike_noise * noise);
   int moved = 0;
   for (int round = 0; round < params.spike_rounds; ++round) {
     const Umbrella um = umbrella(mesh);

@@ -88,6 +88,9 @@ bool should_smooth(const SmoothParams& params, double noise);
 // 3) loses a tip; from 2,562 vertices on none. Set spike = 0 for such coarse
 // meshes. Returns the number of moves. Throws pfc::Error on bad parameters.
 int remove_spikes(Mesh& mesh, const SmoothParams& params);
+// The same with the mesh's estimate_noise already known (a caller that needs
+// it anyway saves a pass); `noise` must be estimate_noise(mesh) as given.
+int remove_spikes(Mesh& mesh, const SmoothParams& params, double noise);
 
 // A copy of `mesh` with smoothed positions (uniform weights over the edge
 // neighbours), whatever its noise estimate. Throws pfc::Error on bad

@@ -57,8 +57,9 @@ int main(int argc, char** argv) {
     const std::string out_format = print_noise ? std::string() : pfc::written_mesh_format(output);
     const std::string bytes = pfc::read_file(input);
     pfc::Mesh mesh = pfc::parse_mesh(bytes, input).mesh;
-    const int spikes = pfc::remove_spikes(mesh, params);
-    const double noise = pfc::estimate_noise(mesh);
+    const double noise_in = pfc::estimate_noise(mesh);
+    const int spikes = pfc::remove_spikes(mesh, params, noise_in);
+    const double noise = spikes == 0 ? noise_in : pfc::estimate_noise(mesh);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.4f", noise);
     if (print_noise) {
