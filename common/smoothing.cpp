@@ -152,7 +152,7 @@ int remove_spikes(Mesh& mesh, const SmoothParams& params, double noise) {
       if (!std::isnan(um.u[a])) nb_max[b] = std::max(nb_max[b], std::fabs(um.u[a]));
     }
     // Decided on this round's positions, then moved: two neighbours can never
-    // both be spikes (each would need more than twice the other's |u|).
+    // both be spikes (each would need a larger |u| than the other; spike_ratio >= 1).
     std::vector<std::size_t> spikes;
     for (std::size_t i = 0; i < n; ++i) {
       const double ui = std::fabs(um.u[i]);
