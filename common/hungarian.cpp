@@ -132,13 +132,54 @@ Eigen::MatrixXd dissimilarity_matrix(const std::vector<std::vector<double>>& a,
   return psi;
 }
 
+Dissimilarity parse_dissimilarity(const std::string& name) {
+  if (name == "vectors") return Dissimilarity::Vectors;
+  if (name == "area") return Dissimilarity::Area;
+  throw Error("unknown dissimilarity '" + name + "' (expected one of: vectors, area)");
+}
+
+std::string to_string(Dissimilarity d) { return d == Dissimilarity::Area ? "area" : "vectors"; }
+
+std::vector<std::string> dissimilarity_names() { return {"vectors", "area"}; }
+
+std::vector<double> area_function(const std::vector<double>& f, double s, double r0, int steps) {
+  if (!(s > 0) || !(r0 > 0) || steps < 1) throw Error("area function: needs s > 0, r0 > 0 and steps >= 1");
+  if (f.empty()) throw Error("area function: empty feature vector");
+  // g = s (1/f - 1) decreases along the non-decreasing f, so the entries
+  // within r are a suffix of f: f >= 1/(1 + r/s). Unreachable samples (f = 0) never count.
+  std::vector<double> out(static_cast<size_t>(steps));
+  const double per_sample = s * s / static_cast<double>(f.size());
+  for (int k = 1; k <= steps; ++k) {
+    const double r = r0 * k / steps;
+    const double f_min = 1.0 / (1.0 + r / s);
+    const auto first = std::lower_bound(f.begin(), f.end(), f_min);
+    out[static_cast<size_t>(k - 1)] = per_sample * static_cast<double>(f.end() - first);
+  }
+  return out;
+}
+
+Eigen::MatrixXd psi_matrix(const Descriptors& a, const Descriptors& b, const AssignParams& params) {
+  if (params.dissimilarity == Dissimilarity::Vectors) return dissimilarity_matrix(a.vectors, b.vectors);
+  if (!(params.area_radius > 0)) throw Error("assign: the area radius must be > 0");
+  const double r0 = params.area_radius * std::max(a.side.scale, b.side.scale);
+  auto functions = [&](const Descriptors& d) {
+    std::vector<std::vector<double>> out;
+    out.reserve(d.vectors.size());
+    for (const auto& f : d.vectors) out.push_back(area_function(f, d.side.scale, r0, params.area_steps));
+    return out;
+  };
+  const auto fa = functions(a), fb = functions(b);
+  Eigen::MatrixXd psi = dissimilarity_matrix(fa, fb);
+  return psi / (3.14159265358979323846 * r0 * r0);
+}
+
 std::vector<MatchPair> assign_features(const Descriptors& a, const Descriptors& b,
                                        const AssignParams& params) {
   const auto& fa = a.side.features;
   const auto& fb = b.side.features;
   if (a.vectors.size() != fa.size() || b.vectors.size() != fb.size())
     throw Error("assign: number of feature vectors differs from number of features");
-  const Eigen::MatrixXd psi = dissimilarity_matrix(a.vectors, b.vectors);
+  const Eigen::MatrixXd psi = psi_matrix(a, b, params);
   Eigen::MatrixXd cost = psi;
   if (!params.allow_mixed_types)
     for (size_t i = 0; i < fa.size(); ++i)
@@ -164,7 +205,7 @@ std::vector<MatchPair> alternative_pairs(const Descriptors& a, const Descriptors
   std::vector<MatchPair> out;
   const int na = static_cast<int>(a.vectors.size()), nb = static_cast<int>(b.vectors.size());
   if (params.alternatives <= 0 || na == 0 || nb == 0) return out;
-  const Eigen::MatrixXd psi = dissimilarity_matrix(a.vectors, b.vectors);
+  const Eigen::MatrixXd psi = psi_matrix(a, b, params);
   auto allowed = [&](int i, int j) {
     return params.allow_mixed_types || a.side.features[i].type == b.side.features[j].type;
   };

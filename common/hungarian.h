@@ -4,6 +4,7 @@
 // correspondences Σ1 of the paper (section 3.2): the dissimilarity Ψ of every
 // feature vector of S against every one of S̃, then the assignment.
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,10 +41,35 @@ double dissimilarity(const std::vector<double>& a, const std::vector<double>& b)
 Eigen::MatrixXd dissimilarity_matrix(const std::vector<std::vector<double>>& a,
                                      const std::vector<std::vector<double>>& b);
 
+// What Ψ of a pair compares.
+enum class Dissimilarity {
+  Vectors,  // "vectors": the paper's Ψ, mean |f_j - f~_j| over the R sorted entries
+  Area      // "area": the geodesic area functions of both points up to a radius
+};
+// "vectors" | "area"; throws pfc::Error on another name.
+Dissimilarity parse_dissimilarity(const std::string& name);
+std::string to_string(Dissimilarity d);
+std::vector<std::string> dissimilarity_names();
+
 struct AssignParams {
   bool allow_mixed_types = false;  // let a minimum match a maximum (else such entries are forbidden)
-  int alternatives = 3;            // also list each feature's this many lowest-Ψ partners (both ways)
+  int alternatives = 10;           // also list each feature's this many lowest-Ψ partners (both ways)
+  Dissimilarity dissimilarity = Dissimilarity::Area;
+  double area_radius = 0.2;        // Area: r0 as a fraction of the larger of the two scales s
+  int area_steps = 64;             // Area: radii r0 k / steps, k = 1..steps
 };
+
+// The geodesic area function of a feature point, from its sorted feature
+// vector f (R entries, f = 1/(1 + g/s)): A(r) = s^2 |{samples y: g(x, y) <= r}| / R,
+// the surface area within geodesic distance r when the R samples cover the
+// surface evenly (farthest-point samples do), at r = r0 k / steps, k = 1..steps.
+// Mesh units (area), so a partial surface's points keep the values of the
+// whole one as far as the cut is farther than r.
+std::vector<double> area_function(const std::vector<double>& f, double s, double r0, int steps);
+
+// The |a| x |b| matrix of Ψ under `params` (Vectors: dissimilarity_matrix of
+// the vectors; Area: mean |A(r_k) - A~(r_k)| / (pi r0^2)).
+Eigen::MatrixXd psi_matrix(const Descriptors& a, const Descriptors& b, const AssignParams& params);
 
 // Alternatives to the assignment for the kernel to choose from: for every
 // feature of either side its `params.alternatives` lowest-Ψ partners of an

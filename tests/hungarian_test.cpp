@@ -1,5 +1,6 @@
 // Tests of common/hungarian.h: the assignment solver against brute force, and Σ1.
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -117,14 +118,16 @@ TEST_CASE("hungarian: assign_features keeps types apart unless mixed allowed", "
   // a0 (min) resembles b0 (max) most; a1 (max) resembles b1 (min) most.
   a.vectors = {{0.9, 0.9}, {0.1, 0.1}, {0.5, 0.6}};
   b.vectors = {{0.9, 0.8}, {0.1, 0.2}};
-  std::vector<pfc::MatchPair> pairs = pfc::assign_features(a, b);
+  pfc::AssignParams paper;
+  paper.dissimilarity = pfc::Dissimilarity::Vectors;
+  std::vector<pfc::MatchPair> pairs = pfc::assign_features(a, b, paper);
   REQUIRE(pairs.size() == 2);
   CHECK(pairs[0].pair.a == 0);
   CHECK(pairs[0].pair.b == 1);  // min with min
   CHECK(pairs[0].cost == Approx(0.75));
   CHECK(pairs[1].pair.b == 0);  // a max with the only max of b: the closer of a1, a2
   CHECK(pairs[1].pair.a == 2);
-  pfc::AssignParams mixed;
+  pfc::AssignParams mixed = paper;
   mixed.allow_mixed_types = true;
   pairs = pfc::assign_features(a, b, mixed);
   REQUIRE(pairs.size() == 2);
@@ -132,4 +135,86 @@ TEST_CASE("hungarian: assign_features keeps types apart unless mixed allowed", "
   CHECK(pairs[0].pair.b == 0);
   CHECK(pairs[1].pair.a == 1);
   CHECK(pairs[1].pair.b == 1);
+}
+
+namespace {
+
+// The sorted feature vector (f = 1/(1 + g/s), non-decreasing) of a point
+// whose samples lie at the geodesic distances `g`.
+std::vector<double> vector_of(std::vector<double> g, double s) {
+  std::vector<double> f;
+  for (double d : g) f.push_back(std::isinf(d) ? 0.0 : 1.0 / (1.0 + d / s));
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("hungarian: the area function counts the samples within each radius", "[hungarian]") {
+  // s = 2, R = 4: each sample stands for s^2 / R = 1 unit of area.
+  const std::vector<double> f = vector_of({0.5, 1.0, 1.0, 3.0}, 2.0);
+  const std::vector<double> a = pfc::area_function(f, 2.0, 2.0, 4);  // r = 0.5, 1, 1.5, 2
+  REQUIRE(a.size() == 4);
+  CHECK(a[0] == Approx(1.0));
+  CHECK(a[1] == Approx(3.0));
+  CHECK(a[2] == Approx(3.0));
+  CHECK(a[3] == Approx(3.0));
+  // An unreachable sample (f = 0) never counts; nor does one beyond r0.
+  CHECK(pfc::area_function({0.0, 0.0, 1.0 / 1.25}, 1.0, 1.0, 1)[0] == Approx(1.0 / 3));
+  CHECK(pfc::area_function(vector_of({5.0}, 1.0), 1.0, 1.0, 2) == std::vector<double>{0.0, 0.0});
+  CHECK_THROWS_AS(pfc::area_function(f, 0.0, 1.0, 4), pfc::Error);
+  CHECK_THROWS_AS(pfc::area_function(f, 2.0, 0.0, 4), pfc::Error);
+  CHECK_THROWS_AS(pfc::area_function(f, 2.0, 1.0, 0), pfc::Error);
+  CHECK_THROWS_AS(pfc::area_function({}, 2.0, 1.0, 4), pfc::Error);
+  CHECK(pfc::parse_dissimilarity("area") == pfc::Dissimilarity::Area);
+  CHECK(pfc::to_string(pfc::parse_dissimilarity("vectors")) == "vectors");
+  CHECK_THROWS_AS(pfc::parse_dissimilarity("euclid"), pfc::Error);
+}
+
+TEST_CASE("hungarian: the area dissimilarity ignores what a part lacks beyond the radius", "[hungarian]") {
+  // The whole surface: area 400 (s = 20), R = 200 samples. Point x sees
+  // samples spread evenly in area within distance 10 (the part of the
+  // surface it keeps after a cut 10 away) and the rest 10-40 away.
+  // The part: area 200 (s = sqrt(200)), the same R = 200 samples over half
+  // the area, so twice as many within each radius below 10, none beyond.
+  const double s_whole = 20, s_part = std::sqrt(200.0);
+  std::vector<double> whole, part, other;
+  for (int k = 0; k < 200; ++k) {
+    // Evenly in area: the k-th nearest of 25 samples within 10 at 10 sqrt(k / 25).
+    whole.push_back(k < 25 ? 10 * std::sqrt((k + 0.5) / 25) : 10 + 30 * (k - 25 + 0.5) / 175);
+    // The part: 50 samples within 10 (two per sample of the whole), the rest
+    // just beyond, before the cut.
+    part.push_back(k < 50 ? 10 * std::sqrt((k / 2 + 0.5) / 25) : 10 + 0.02 * (k - 50));
+    other.push_back(4 + 36 * (k + 0.5) / 200);  // a point with no sample within 4
+  }
+  pfc::Descriptors a, b;
+  using T = pfc::FeatureType;
+  a.side.features = {{1, T::Max, 0, 1}, {2, T::Max, 0, 1}};
+  a.side.scale = s_whole;
+  a.vectors = {vector_of(whole, s_whole), vector_of(other, s_whole)};
+  b.side.features = {{3, T::Max, 0, 1}};
+  b.side.scale = s_part;
+  b.vectors = {vector_of(part, s_part)};
+  pfc::AssignParams area;
+  area.dissimilarity = pfc::Dissimilarity::Area;
+  area.area_radius = 0.45;  // r0 = 9 < 10, the cut's distance
+  const Eigen::MatrixXd psi = pfc::psi_matrix(a, b, area);
+  REQUIRE(psi.rows() == 2);
+  REQUIRE(psi.cols() == 1);
+  CHECK(psi(0, 0) < 0.03);           // the same point on the whole and on the part
+  CHECK(psi(1, 0) > 0.01);           // another point
+  CHECK(psi(1, 0) > 10 * psi(0, 0));
+  // The paper's Ψ, over the whole vectors, cannot tell the two apart: the
+  // part lacks the far samples of the whole (here 0.089 against 0.090).
+  pfc::AssignParams paper;
+  paper.dissimilarity = pfc::Dissimilarity::Vectors;
+  const Eigen::MatrixXd psi_paper = pfc::psi_matrix(a, b, paper);
+  CHECK(psi_paper(0, 0) > 0.9 * psi_paper(1, 0));
+  CHECK(psi_paper(0, 0) > 0.05);
+  const std::vector<pfc::MatchPair> pairs = pfc::assign_features(a, b, area);
+  REQUIRE(pairs.size() == 1);
+  CHECK(pairs[0].pair.a == 0);
+  CHECK(pairs[0].cost == Approx(psi(0, 0)));
+  area.area_radius = 0;
+  CHECK_THROWS_AS(pfc::psi_matrix(a, b, area), pfc::Error);
 }
