@@ -123,29 +123,50 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   // best pair first (the first pairs fix the map's orientation, so a bad
   // start cannot decide it), and the run that keeps the most pairs wins.
   const bool orient_on = orientation.enabled && bear_a.size() > 0 && bear_b.size() > 0;
+  // Every test of a pair is a function of the pair and the kept set, which
+  // only grows during a run. So a pair refused for a used point or a failed
+  // consistency stays refused (`dead`), and one the orientation or observers
+  // refused is refused again until the kept set grows (`refused_at`, the
+  // kept size then): skipping those repeats leaves every run's result as it was.
   struct Run {
     std::vector<int> accepted;
     std::vector<char> used_a, used_b;
     ObserverCheck check;
+    std::vector<char> dead;
+    std::vector<int> refused_at;
   };
   const ObserverCheck blank(side_a, side_b, observers);  // copies share its read-only part
   auto new_run = [&]() {
-    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0), blank};
+    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0), blank,
+            std::vector<char>(n, 0), std::vector<int>(n, -1)};
     return run;
   };
   auto try_add = [&](Run& run, int i) {
-    if (run.used_a[pairs[i].a] || run.used_b[pairs[i].b]) return;
+    if (run.dead[i]) return;
+    if (run.used_a[pairs[i].a] || run.used_b[pairs[i].b]) {
+      run.dead[i] = 1;
+      return;
+    }
     for (int k : run.accepted)
-      if (c(i, k) < params.tau || near(i, k)) return;
+      if (c(i, k) < params.tau || near(i, k)) {
+        run.dead[i] = 1;
+        return;
+      }
+    const int kept = static_cast<int>(run.accepted.size());
+    if (run.refused_at[i] == kept) return;
     if (orient_on && run.accepted.size() >= 2) {
       std::vector<FeaturePair> kept_pairs;
       for (int k : run.accepted) kept_pairs.push_back(pairs[k]);
       if (orientation_rejects(orientation_votes(pairs[i], kept_pairs, bear_a, bear_b, orientation),
-                              orientation))
+                              orientation)) {
+        run.refused_at[i] = kept;
         return;
+      }
     }
-    if (orientation.enabled && run.check.available() && run.check.rejects(pairs[i]))
+    if (orientation.enabled && run.check.available() && run.check.rejects(pairs[i])) {
+      run.refused_at[i] = kept;
       return;
+    }
     run.accepted.push_back(i);
     run.check.add(pairs[i]);
     run.used_a[pairs[i].a] = run.used_b[pairs[i].b] = 1;
