@@ -434,3 +434,32 @@ TEST_CASE("bad input: pfc-info refuses bad JSON with one line and accepts unknow
   CHECK(r.signal == 0);
   CHECK(r.code == 0);
 }
+
+TEST_CASE("bad input: pfc-assign refuses a bad dissimilarity and records the one it used", "[bad_input]") {
+  REQUIRE(chain().ok);
+  TempDir dir;
+  for (const std::string f : {"a.desc.json", "b.desc.json"})
+    fs::copy_file(chain().dir + "/" + f, dir.path + "/" + f);
+  for (const std::vector<std::string>& flags : std::vector<std::vector<std::string>>{
+           {"--dissimilarity", "euclid"}, {"--area-radius", "0"}, {"--area-steps", "0"}}) {
+    std::vector<std::string> argv{bin("assign"), "-q"};
+    argv.insert(argv.end(), flags.begin(), flags.end());
+    for (const std::string a : {"a.desc.json", "b.desc.json", "-o", "out.json"}) argv.push_back(a);
+    const RunResult r = run(argv, dir.path);
+    INFO(flags[0] << " " << flags[1] << ": " << r.err);
+    CHECK(r.signal == 0);
+    CHECK(r.code != 0);
+    CHECK(lines_of(r.err).size() == 1);
+    CHECK_FALSE(fs::exists(dir.path + "/out.json"));
+    CHECK_FALSE(tmp_left(dir.path));
+  }
+  for (const std::string d : {"area", "vectors"}) {
+    const RunResult r = run({bin("assign"), "-q", "--dissimilarity", d, "a.desc.json", "b.desc.json", "-o",
+                             d + ".json"},
+                            dir.path);
+    REQUIRE(r.code == 0);
+    const json m = json::parse(slurp(dir.path + "/" + d + ".json"));
+    CHECK(m["history"]["assign"]["dissimilarity"] == d);
+    CHECK(m["pairs"].size() > 0);
+  }
+}
