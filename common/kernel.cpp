@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "error.h"
@@ -88,14 +89,49 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   auto near = [&](int i, int j) {
     return sep > 0 && (geo_a(pairs[i].a, pairs[j].a) < sep || geo_b(pairs[i].b, pairs[j].b) < sep);
   };
-  const Eigen::MatrixXd c = consistency_matrix(pairs, geo_a, geo_b, slack);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
+  for (const FeaturePair& p : pairs)
+    if (p.a < 0 || p.a >= geo_a.rows() || p.b < 0 || p.b >= geo_b.rows())
+      throw Error("kernel: pair index out of range of the geodesic matrices");
+  // M is mostly zeros (a pair agrees with few others at tau): kept as sparse
+  // rows (CSR, columns ascending, the unit diagonal in its place), and
+  // `ok(i, j)` = whether i and j may share a kernel (consistent at tau, not
+  // too near), one byte a cell instead of a dense double matrix.
+  auto cons = [&](int i, int j) {  // i < j, as consistency_matrix computes it
+    return pair_consistency(geo_a(pairs[i].a, pairs[j].a), geo_b(pairs[i].b, pairs[j].b), slack);
+  };
+  std::vector<std::uint8_t> ok(static_cast<size_t>(n) * n, 0);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      if (i == j || c(i, j) < params.tau || near(i, j)) continue;
-      m(i, j) = params.weight == KernelWeight::Ratio ? c(i, j)
-                                                     : (c(i, j) - params.tau) / (1 - params.tau);
+    for (int j = i + 1; j < n; ++j) {
+      if (cons(i, j) < params.tau || near(i, j)) continue;
+      ok[static_cast<size_t>(i) * n + j] = ok[static_cast<size_t>(j) * n + i] = 1;
     }
+  std::vector<int> row_first(n + 1, 0), cols;
+  std::vector<double> vals;
+  for (int i = 0; i < n; ++i) {
+    const std::uint8_t* oki = ok.data() + static_cast<size_t>(i) * n;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) {
+        cols.push_back(i);
+        vals.push_back(1.0);
+        continue;
+      }
+      if (!oki[j]) continue;
+      const double cij = cons(std::min(i, j), std::max(i, j));
+      cols.push_back(j);
+      vals.push_back(params.weight == KernelWeight::Ratio ? cij : (cij - params.tau) / (1 - params.tau));
+    }
+    row_first[i + 1] = static_cast<int>(cols.size());
+  }
+  auto times_m = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) {
+      double acc = 0;
+      for (int k = row_first[i]; k < row_first[i + 1]; ++k) acc += vals[k] * x[cols[k]];
+      y[i] = acc;
+    }
+    return y;
+  };
+  auto consistent = [&](int i, int j) { return ok[static_cast<size_t>(i) * n + j] != 0; };
 
   // Power iteration from the all-ones vector: M is non-negative with a
   // positive diagonal, so the iterates stay non-negative and converge to the
@@ -103,7 +139,7 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n) / std::sqrt(static_cast<double>(n));
   int it = 0;
   for (; it < params.max_iterations; ++it) {
-    Eigen::VectorXd y = m * x;
+    Eigen::VectorXd y = times_m(x);
     y /= y.norm();
     const double change = (y - x).norm();
     x = y;
@@ -113,7 +149,7 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
     }
   }
   result.eigenvector = x;
-  result.eigenvalue = x.dot(m * x);
+  result.eigenvalue = x.dot(times_m(x));
   result.iterations = it;
 
   std::vector<int> order(n);
@@ -148,7 +184,7 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
       return;
     }
     for (int k : run.accepted)
-      if (c(i, k) < params.tau || near(i, k)) {
+      if (!consistent(i, k)) {
         run.dead[i] = 1;
         return;
       }
