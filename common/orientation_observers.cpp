@@ -174,10 +174,38 @@ bool ObserverCheck::strict() const {
 }
 
 bool ObserverCheck::rejects(const FeaturePair& cand) {
-  const ObserverViews v = views(cand);
-  const int n = v.good + v.bad;
+  // views(cand), then bad > fraction x views, stopping as soon as the rest
+  // of the observers cannot change the verdict (the same verdict: a view
+  // not yet seen adds at most one good or one bad).
+  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return false;
+  if (!located_) locate();
+  const double fraction = strict() ? params_.strict_max_bad : params_.max_bad_fraction;
+  const double near = params_.min_distance * a_.scale;
+  const double limit = strict() ? params_.strict_residual : params_.max_residual;
+  const double* dist = t_->dist_a.col(cand.a).data();
+  const double* bear_x = t_->bear_a.col(cand.a).data();
+  const double* bear_y = t_->bear_b.col(cand.b).data();
+  const int m = static_cast<int>(sum_.cols());
+  int good = 0, bad = 0;
+  for (int k = 0; k < m; ++k) {
+    const int q = partner_[k];
+    if (q < 0) continue;
+    if (!(dist[k] >= near)) continue;
+    const double x = bear_x[k], y = bear_y[q];
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    if (std::abs(wrap_angle(y - x - theta_[k])) <= limit)
+      ++good;
+    else
+      ++bad;
+    const int rest = m - 1 - k, n = good + bad;
+    // Refused even if every other observer gives a good view.
+    if (n >= params_.min_views && bad > fraction * (n + rest) + 1e-6) return true;
+    // Kept even if every other observer gives a bad view, or too few views.
+    if (n + rest < params_.min_views || bad + rest + 1e-6 <= fraction * (n + rest)) return false;
+  }
+  const int n = good + bad;
   if (n == 0 || n < params_.min_views) return false;
-  return v.bad > (strict() ? params_.strict_max_bad : params_.max_bad_fraction) * n;
+  return bad > fraction * n;
 }
 
 }  // namespace pfc
