@@ -141,20 +141,40 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
   out.observer_distances.assign(nx, std::vector<double>(m, kUnreachable));
   out.observer_bearings.assign(nx, std::vector<double>(m, kUnreachable));
 
+  // Each field is read at few vertices (samples, features, the one-rings of
+  // the features and observers): the fields give just those, `query` in
+  // slots, and the rings hold slots instead of vertex ids.
+  std::vector<int> query, slot(static_cast<size_t>(n), -1);
+  auto slot_of = [&](int v) {
+    if (slot[v] < 0) {
+      slot[v] = static_cast<int>(query.size());
+      query.push_back(v);
+    }
+    return slot[v];
+  };
+  std::vector<int> sample_slot(r), feature_slot(nx);
+  for (int k = 0; k < r; ++k) sample_slot[k] = slot_of(samples[k]);
+  for (int j = 0; j < nx; ++j) feature_slot[j] = slot_of(features[j]);
+  for (auto* ring_set : {&rings, &observer_rings})
+    for (auto& ring : *ring_set)
+      for (RingFace& rf : ring)
+        for (int& w : rf.w) w = slot_of(w);
+
   auto row = [&](int i) {
-    const auto d = solver.distances({features[i]});
+    thread_local std::vector<double> d;
+    solver.distances_at({features[i]}, query, d);
     auto& f = out.vectors[i];
     for (int k = 0; k < r; ++k) {
-      const double g = d[samples[k]];
+      const double g = d[sample_slot[k]];
       f[k] = g == kUnreachable ? 0.0 : 1.0 / (1.0 + g / out.scale);
     }
     std::sort(f.begin(), f.end());
-    for (int j = 0; j < nx; ++j) raw[i][j] = d[features[j]];
+    for (int j = 0; j < nx; ++j) raw[i][j] = d[feature_slot[j]];
     // Row i writes column i of the bearings: distinct cells per thread.
     for (int j = 0; j < nx; ++j)
       if (j != i) out.bearings[j][i] = bearing(rings[j], frames[j], d);
     for (int k = 0; k < m; ++k) {
-      out.observer_distances[i][k] = d[samples[k]];
+      out.observer_distances[i][k] = d[sample_slot[k]];
       if (samples[k] != features[i])
         out.observer_bearings[i][k] = bearing(observer_rings[k], observer_frames[k], d);
     }

@@ -173,7 +173,15 @@ struct GeodesicSolver::Impl {
   // lowering `dist` (#V values) to the new distances where smaller.
   // Appends the mesh ids of the accepted vertices to `*accepted` unless null.
   void propagate(const std::vector<int>& seeds, double limit, std::vector<double>& dist,
-                 std::vector<int>* accepted = nullptr) const;
+                 std::vector<int>* accepted = nullptr) const {
+    run<true>(seeds, limit, &dist, accepted, nullptr, nullptr);
+  }
+  // The propagation itself. kWrite: lowers `*dist` as propagate says; else
+  // writes nothing per vertex and, once done, `query_out[i]` = the distance
+  // at mesh vertex `(*queries)[i]` (kUnreachable where not reached).
+  template <bool kWrite>
+  void run(const std::vector<int>& seeds, double limit, std::vector<double>* dist, std::vector<int>* accepted,
+           const std::vector<int>* queries, double* query_out) const;
   void check_source(int source) const;
 };
 
@@ -383,8 +391,10 @@ void GeodesicSolver::Impl::build(const Mesh& mesh) {
   });
 }
 
-void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit,
-                                     std::vector<double>& dist, std::vector<int>* accepted) const {
+template <bool kWrite>
+void GeodesicSolver::Impl::run(const std::vector<int>& seeds, double limit, std::vector<double>* dist,
+                               std::vector<int>* accepted, const std::vector<int>* queries,
+                               double* query_out) const {
   thread_local Scratch s;
   if (static_cast<int>(s.value.size()) < n) {
     s.value.assign(n, kUnreachable);
@@ -427,9 +437,11 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     if (key > stop) break;
     const double du = value[u];
     done[u] = 1;
-    double& du_out = dist[order[u]];
-    if (du < du_out) du_out = du;
-    if (accepted) accepted->push_back(order[u]);
+    if (kWrite) {
+      double& du_out = (*dist)[order[u]];
+      if (du < du_out) du_out = du;
+      if (accepted) accepted->push_back(order[u]);
+    }
     const Entry* e_end = entries_data + first_data[u + 1];
     for (const Entry* e = entries_data + first_data[u]; e != e_end; ++e) {
       const int v = e->v;
@@ -454,6 +466,8 @@ void GeodesicSolver::Impl::propagate(const std::vector<int>& seeds, double limit
     }
   }
   heap.clear();
+  if (!kWrite)
+    for (size_t i = 0; i < queries->size(); ++i) query_out[i] = value[rank[(*queries)[i]]];
   for (int t : s.touched) {
     value[t] = kUnreachable;
     done[t] = 0;
@@ -488,6 +502,17 @@ std::vector<double> GeodesicSolver::distances(const std::vector<int>& sources) c
   std::vector<double> dist(impl_->n, kUnreachable);
   impl_->propagate(sources, kUnreachable, dist);
   return dist;
+}
+
+void GeodesicSolver::distances_at(const std::vector<int>& sources, const std::vector<int>& queries,
+                                  std::vector<double>& out) const {
+  for (int src : sources) impl_->check_source(src);
+  for (int q : queries)
+    if (q < 0 || q >= impl_->n)
+      throw Error("geodesic query vertex " + std::to_string(q) + " out of range [0, " +
+                  std::to_string(impl_->n) + ")");
+  out.resize(queries.size());
+  impl_->run<false>(sources, kUnreachable, nullptr, nullptr, &queries, out.data());
 }
 
 void GeodesicSolver::add_source(int source, std::vector<double>& dist) const {

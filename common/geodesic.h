@@ -42,6 +42,12 @@ class GeodesicSolver {
   // vertex ids) to every vertex; kUnreachable where no source reaches. Several
   // sources propagate together in one pass. Throws pfc::Error on a bad id.
   std::vector<double> distances(const std::vector<int>& sources) const;
+  // The same distances at `queries` only (mesh vertex ids): out[i] is
+  // distances(sources)[queries[i]], bit for bit, without the #V field (for
+  // callers that need a few values from many fields). Throws pfc::Error on
+  // a bad id.
+  void distances_at(const std::vector<int>& sources, const std::vector<int>& queries,
+                    std::vector<double>& out) const;
 
   // Lowers `dist` (#V values, mesh units) to min(dist, distances({source})),
   // bit for bit, visiting only the vertices of the source's component closer
