@@ -207,18 +207,55 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
     run.check.add(pairs[i]);
     run.used_a[pairs[i].a] = run.used_b[pairs[i].b] = 1;
   };
-  auto greedy = [&](int first) {
-    Run run = new_run();
-    try_add(run, order[first]);
-    // Passes over the order until one adds nothing: a pair refused while the
-    // kernel was small (its orientation votes and observers few) is judged
-    // again against the larger kernel.
+  // Passes over the order until one adds nothing: a pair refused while the
+  // kernel was small (its orientation votes and observers few) is judged
+  // again against the larger kernel.
+  auto passes = [&](Run& run) {
     for (int pass = 0; pass < params.passes; ++pass) {
       const size_t before = run.accepted.size();
       for (int i : order) try_add(run, i);
       if (run.accepted.size() == before) break;
     }
-    return run.accepted;
+  };
+  // The first pairs of a run are accepted before the checks can judge them
+  // (the orientation votes need two kept pairs, the observers min_kept): a
+  // mirrored pair of symmetric points accepted first stays, and the run that
+  // keeps it is the largest, since distances cannot tell it from the true
+  // pair. So once the run is over, each of those pairs is judged against
+  // the whole kernel (the others for the votes; the observers located from
+  // the kernel itself), and the run is redone without the refused ones.
+  auto early_refused = [&](Run& run) {
+    std::vector<int> out;
+    const int k = static_cast<int>(run.accepted.size());
+    const bool observers_on = orientation.enabled && run.check.available();
+    const int early = std::max(orient_on ? 2 : 0, observers_on ? observers.min_kept : 0);
+    for (int t = 0; t < std::min(early, k); ++t) {
+      const int i = run.accepted[t];
+      bool refuse = false;
+      if (orient_on && t < 2 && k >= 3) {
+        std::vector<FeaturePair> others;
+        for (int j : run.accepted)
+          if (j != i) others.push_back(pairs[j]);
+        refuse = orientation_rejects(orientation_votes(pairs[i], others, bear_a, bear_b, orientation), orientation);
+      }
+      if (!refuse && observers_on && t < observers.min_kept && k > observers.min_kept)
+        refuse = run.check.rejects(pairs[i]);
+      if (refuse) out.push_back(i);
+    }
+    return out;
+  };
+  auto greedy = [&](int first) {
+    Run run = new_run();
+    try_add(run, order[first]);
+    passes(run);
+    if (!params.rejudge) return run.accepted;
+    const std::vector<int> drop = early_refused(run);
+    if (drop.empty()) return run.accepted;
+    Run again = new_run();
+    for (int i : drop) again.dead[i] = 1;
+    for (int i : run.accepted) try_add(again, i);
+    passes(again);
+    return again.accepted;
   };
   const int runs = std::max(1, std::min(params.restarts, n));
   std::vector<std::vector<int>> found, found_sorted;  // distinct kernels, in run order

@@ -242,6 +242,37 @@ TEST_CASE("geodesic: several components and isolated vertices are unreachable, n
   }
 }
 
+TEST_CASE("geodesic: distances_at gives the field's values at the queries, bit for bit") {
+  // Two components, so some queries are unreachable; repeated and unordered queries.
+  Mesh mesh = jittered_grid(8, 0.2, 3);
+  const int n1 = static_cast<int>(mesh.n_vertices());
+  const Mesh second = icosphere(1, 1.0);
+  std::vector<Mesh::VertexHandle> vh;
+  for (auto v : second.vertices()) vh.push_back(mesh.add_vertex(second.point(v) + Mesh::Point(5, 0, 0)));
+  for (auto f : second.faces()) {
+    std::vector<Mesh::VertexHandle> fv;
+    for (auto v : second.fv_range(f)) fv.push_back(vh[v.idx()]);
+    mesh.add_face(fv);
+  }
+  const int n = static_cast<int>(mesh.n_vertices());
+  const std::vector<int> queries{7, 0, n - 1, 7, n1, 40, 3};
+  for (auto method : {pfc::GeodesicMethod::FastMarching, pfc::GeodesicMethod::Dijkstra}) {
+    const pfc::GeodesicSolver solver(mesh, {method});
+    for (const std::vector<int>& sources : {std::vector<int>{3}, std::vector<int>{3, n1 + 2}}) {
+      const auto full = solver.distances(sources);
+      std::vector<double> at(99, -1.0);  // resized to the queries
+      solver.distances_at(sources, queries, at);
+      REQUIRE(at.size() == queries.size());
+      for (size_t i = 0; i < queries.size(); ++i) CHECK(at[i] == full[queries[i]]);
+    }
+    std::vector<double> at;
+    solver.distances_at({3}, queries, at);
+    CHECK(at[2] == pfc::kUnreachable);  // on the sphere
+    CHECK_THROWS_AS(solver.distances_at({3}, {0, n}, at), pfc::Error);
+    CHECK_THROWS_AS(solver.distances_at({-1}, {0}, at), pfc::Error);
+  }
+}
+
 TEST_CASE("geodesic: add_source lowers a field to the minimum of both fields") {
   const Mesh mesh = icosphere(3, 1.0);
   const pfc::GeodesicSolver solver(mesh);

@@ -74,6 +74,36 @@ TEST_CASE("pipeline: horse0 against horse14 end to end, C and correspondences", 
   std::system(("rm -rf " + out).c_str());
 }
 
+TEST_CASE("pipeline: cat0 against cat6 decimated to 5,000 vertices comes out unmirrored", "[pipeline][slow]") {
+  // At 5,000 vertices the largest greedy kernel once began with two mirrored
+  // pairs (left and right swapped), accepted before the orientation and
+  // observer checks could judge them; pfc-kernel now judges a run's first
+  // pairs against its whole kernel (--rejudge).
+  const std::string data = std::string(PFC_DATA_DIR) + "/tosca/";
+  if (!std::ifstream(data + "cat0.off").good()) {
+    const char* ci = std::getenv("CI");
+    if (ci && std::string(ci) == "true") FAIL("TOSCA data missing in CI: " << data);
+    WARN("TOSCA data missing, skipped");
+    return;
+  }
+  const std::string out = temp_dir("dec5000");
+  const std::string remesh = std::string(PFC_BIN_DIR) + "/pfc-remesh ";
+  REQUIRE(std::system((remesh + "decimate --vertices 5000 " + data + "cat0.off -o " + out + "/a.off --map " + out +
+                       "/a.map --sym " + data + "cat.sym.txt --sym-out " + out + "/a.sym.txt")
+                          .c_str()) == 0);
+  REQUIRE(std::system((remesh + "transfer --like " + out + "/a.off --map " + out + "/a.map " + data + "cat6.off -o " +
+                       out + "/b.off")
+                          .c_str()) == 0);
+  REQUIRE(run_match(out + "/a.off", out + "/b.off", out, "SYM=" + out + "/a.sym.txt") == 0);
+  const auto e = load(out + "/evaluation.json");
+  INFO(e.dump());
+  CHECK(e["n_correspondences"].get<int>() >= 15);
+  CHECK(e["n_symmetric"].get<int>() == 0);
+  CHECK(e["C"].get<double>() <= 0.01);
+  CHECK(load(out + "/sigma2.json")["history"]["kernel"]["rejudge"] == true);
+  std::system(("rm -rf " + out).c_str());
+}
+
 TEST_CASE("pipeline: the demo pair from pfc-shape matches with a small error", "[pipeline]") {
   const std::string out = temp_dir("demo");
   const std::string shape = std::string(PFC_BIN_DIR) + "/pfc-shape creature --subdivisions 5 --pose ";

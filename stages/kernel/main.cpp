@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
   stage.app().add_flag("--alternatives,!--no-alternatives", use_alternatives,
                        "choose among the assignment and the alternatives pfc-assign listed")
       ->capture_default_str();
+  stage.app().add_flag("--rejudge,!--no-rejudge", params.rejudge,
+                       "judge each run's first pairs, accepted before the orientation and observer\n"
+                       "checks could judge them, against the run's whole kernel; redo the run without\n"
+                       "those refused")
+      ->capture_default_str();
   stage.app().add_option("--restarts", params.restarts,
                          "INT >= 1: greedy runs from the best pairs; the largest kernel wins")
       ->capture_default_str()->check(CLI::Range(1, 100000));
@@ -131,6 +136,7 @@ int main(int argc, char** argv) {
                        {"tolerance", params.tolerance},
                        {"alternatives", use_alternatives},
                        {"restarts", params.restarts},
+                       {"rejudge", params.rejudge},
                        {"passes", params.passes},
                        {"separation", params.separation},
                        {"slack", params.slack},
