@@ -66,9 +66,10 @@ struct KernelParams {
   double slack = 0;                          // delta of pair_consistency, fraction of s (the mean of the
                                              // two sides' scales; mesh units where no sides are given)
   int proposals = 8;                         // KernelResult::proposals: at most this many distinct kernels
-  bool rejudge = true;                       // judge a run's first pairs (accepted before the orientation
+  bool rejudge = false;                      // judge a run's first pairs (accepted before the orientation
                                              // and observer checks could judge them) against its whole
-                                             // kernel, and redo the run without those refused
+                                             // kernel, and redo the run without those refused (better on
+                                             // clean pairs, worse on degraded ones: see README)
 };
 
 // The n x n matrix of c_ij for `pairs` (n entries, indices into the rows and

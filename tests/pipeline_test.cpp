@@ -74,11 +74,12 @@ TEST_CASE("pipeline: horse0 against horse14 end to end, C and correspondences", 
   std::system(("rm -rf " + out).c_str());
 }
 
-TEST_CASE("pipeline: cat0 against cat6 decimated to 5,000 vertices comes out unmirrored", "[pipeline][slow]") {
-  // At 5,000 vertices the largest greedy kernel once began with two mirrored
+TEST_CASE("pipeline: cat0 against cat6 decimated to 5,000 vertices comes out unmirrored with --rejudge",
+          "[pipeline][slow]") {
+  // At 5,000 vertices the largest greedy kernel begins with two mirrored
   // pairs (left and right swapped), accepted before the orientation and
-  // observer checks could judge them; pfc-kernel now judges a run's first
-  // pairs against its whole kernel (--rejudge).
+  // observer checks could judge them; pfc-kernel --rejudge judges a run's
+  // first pairs against its whole kernel (without it: 2 of 28 symmetric).
   const std::string data = std::string(PFC_DATA_DIR) + "/tosca/";
   if (!std::ifstream(data + "cat0.off").good()) {
     const char* ci = std::getenv("CI");
@@ -94,7 +95,7 @@ TEST_CASE("pipeline: cat0 against cat6 decimated to 5,000 vertices comes out unm
   REQUIRE(std::system((remesh + "transfer --like " + out + "/a.off --map " + out + "/a.map " + data + "cat6.off -o " +
                        out + "/b.off")
                           .c_str()) == 0);
-  REQUIRE(run_match(out + "/a.off", out + "/b.off", out, "SYM=" + out + "/a.sym.txt") == 0);
+  REQUIRE(run_match(out + "/a.off", out + "/b.off", out, "SYM=" + out + "/a.sym.txt KERNEL_FLAGS=--rejudge") == 0);
   const auto e = load(out + "/evaluation.json");
   INFO(e.dump());
   CHECK(e["n_correspondences"].get<int>() >= 15);

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   stage.app().add_flag("--rejudge,!--no-rejudge", params.rejudge,
                        "judge each run's first pairs, accepted before the orientation and observer\n"
                        "checks could judge them, against the run's whole kernel; redo the run without\n"
-                       "those refused")
+                       "those refused (off by default: it helps clean pairs and hurts degraded ones)")
       ->capture_default_str();
   stage.app().add_option("--restarts", params.restarts,
                          "INT >= 1: greedy runs from the best pairs; the largest kernel wins")
