@@ -146,7 +146,8 @@ double ObserverCheck::rotation(int k) {
   return theta_.at(k);
 }
 
-ObserverViews ObserverCheck::views(const FeaturePair& cand) {
+template <class Stop>
+ObserverViews ObserverCheck::count_views(const FeaturePair& cand, Stop stop) {
   ObserverViews v;
   if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return v;
   if (!located_) locate();
@@ -155,7 +156,8 @@ ObserverViews ObserverCheck::views(const FeaturePair& cand) {
   const double* dist = t_->dist_a.col(cand.a).data();
   const double* bear_x = t_->bear_a.col(cand.a).data();
   const double* bear_y = t_->bear_b.col(cand.b).data();
-  for (Eigen::Index k = 0; k < sum_.cols(); ++k) {
+  const int m = static_cast<int>(sum_.cols());
+  for (int k = 0; k < m; ++k) {
     const int q = partner_[k];
     if (q < 0) continue;
     if (!(dist[k] >= near)) continue;
@@ -165,8 +167,13 @@ ObserverViews ObserverCheck::views(const FeaturePair& cand) {
       ++v.good;
     else
       ++v.bad;
+    if (stop(v, m - 1 - k)) break;
   }
   return v;
+}
+
+ObserverViews ObserverCheck::views(const FeaturePair& cand) {
+  return count_views(cand, [](const ObserverViews&, int) { return false; });
 }
 
 bool ObserverCheck::strict() const {
@@ -174,38 +181,23 @@ bool ObserverCheck::strict() const {
 }
 
 bool ObserverCheck::rejects(const FeaturePair& cand) {
-  // views(cand), then bad > fraction x views, stopping as soon as the rest
-  // of the observers cannot change the verdict (the same verdict: a view
-  // not yet seen adds at most one good or one bad).
-  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return false;
-  if (!located_) locate();
+  // bad > fraction x views, the views counted only until the observers not
+  // yet seen (`rest`, each adding at most one good or one bad view) can no
+  // longer change the verdict.
   const double fraction = strict() ? params_.strict_max_bad : params_.max_bad_fraction;
-  const double near = params_.min_distance * a_.scale;
-  const double limit = strict() ? params_.strict_residual : params_.max_residual;
-  const double* dist = t_->dist_a.col(cand.a).data();
-  const double* bear_x = t_->bear_a.col(cand.a).data();
-  const double* bear_y = t_->bear_b.col(cand.b).data();
-  const int m = static_cast<int>(sum_.cols());
-  int good = 0, bad = 0;
-  for (int k = 0; k < m; ++k) {
-    const int q = partner_[k];
-    if (q < 0) continue;
-    if (!(dist[k] >= near)) continue;
-    const double x = bear_x[k], y = bear_y[q];
-    if (!std::isfinite(x) || !std::isfinite(y)) continue;
-    if (std::abs(wrap_angle(y - x - theta_[k])) <= limit)
-      ++good;
-    else
-      ++bad;
-    const int rest = m - 1 - k, n = good + bad;
+  int verdict = -1;  // -1 open, 0 kept, 1 refused
+  const ObserverViews v = count_views(cand, [&](const ObserverViews& seen, int rest) {
+    const int n = seen.good + seen.bad;
     // Refused even if every other observer gives a good view.
-    if (n >= params_.min_views && bad > fraction * (n + rest) + 1e-6) return true;
+    if (n >= params_.min_views && seen.bad > fraction * (n + rest) + 1e-6) verdict = 1;
     // Kept even if every other observer gives a bad view, or too few views.
-    if (n + rest < params_.min_views || bad + rest + 1e-6 <= fraction * (n + rest)) return false;
-  }
-  const int n = good + bad;
+    else if (n + rest < params_.min_views || seen.bad + rest + 1e-6 <= fraction * (n + rest)) verdict = 0;
+    return verdict >= 0;
+  });
+  if (verdict >= 0) return verdict == 1;
+  const int n = v.good + v.bad;
   if (n == 0 || n < params_.min_views) return false;
-  return bad > fraction * n;
+  return v.bad > fraction * n;
 }
 
 }  // namespace pfc

@@ -79,6 +79,9 @@ class ObserverCheck {
 
  private:
   void locate();  // partner_ and theta_ for the current K
+  // views(cand), counting until `stop(views so far, observers not yet seen)`.
+  template <class Stop>
+  ObserverViews count_views(const FeaturePair& cand, Stop stop);
 
   const FeatureSide& a_;
   const FeatureSide& b_;

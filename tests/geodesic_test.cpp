@@ -168,6 +168,18 @@ void check_against_exact(const std::string& name) {
   CHECK(sd.mean > s.mean);  // the accurate method beats edge paths
 }
 
+// Adds a unit icosphere 5 units along x: a second component.
+void add_far_sphere(Mesh& mesh) {
+  const Mesh second = icosphere(1, 1.0);
+  std::vector<Mesh::VertexHandle> vh;
+  for (auto v : second.vertices()) vh.push_back(mesh.add_vertex(second.point(v) + Mesh::Point(5, 0, 0)));
+  for (auto f : second.faces()) {
+    std::vector<Mesh::VertexHandle> fv;
+    for (auto v : second.fv_range(f)) fv.push_back(vh[v.idx()]);
+    mesh.add_face(fv);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("geodesic: method names round trip") {
@@ -216,14 +228,7 @@ TEST_CASE("geodesic: sphere great-circle distance") {
 TEST_CASE("geodesic: several components and isolated vertices are unreachable, never NaN") {
   Mesh mesh = jittered_grid(6, 0.2, 1);
   const int n1 = static_cast<int>(mesh.n_vertices());
-  const Mesh second = icosphere(1, 1.0);
-  std::vector<Mesh::VertexHandle> vh;
-  for (auto v : second.vertices()) vh.push_back(mesh.add_vertex(second.point(v) + Mesh::Point(5, 0, 0)));
-  for (auto f : second.faces()) {
-    std::vector<Mesh::VertexHandle> fv;
-    for (auto v : second.fv_range(f)) fv.push_back(vh[v.idx()]);
-    mesh.add_face(fv);
-  }
+  add_far_sphere(mesh);
   const int isolated = mesh.add_vertex(Mesh::Point(0, 0, 9)).idx();
   for (auto method : {pfc::GeodesicMethod::FastMarching, pfc::GeodesicMethod::Dijkstra}) {
     const pfc::GeodesicSolver solver(mesh, {method});
@@ -246,14 +251,7 @@ TEST_CASE("geodesic: distances_at gives the field's values at the queries, bit f
   // Two components, so some queries are unreachable; repeated and unordered queries.
   Mesh mesh = jittered_grid(8, 0.2, 3);
   const int n1 = static_cast<int>(mesh.n_vertices());
-  const Mesh second = icosphere(1, 1.0);
-  std::vector<Mesh::VertexHandle> vh;
-  for (auto v : second.vertices()) vh.push_back(mesh.add_vertex(second.point(v) + Mesh::Point(5, 0, 0)));
-  for (auto f : second.faces()) {
-    std::vector<Mesh::VertexHandle> fv;
-    for (auto v : second.fv_range(f)) fv.push_back(vh[v.idx()]);
-    mesh.add_face(fv);
-  }
+  add_far_sphere(mesh);
   const int n = static_cast<int>(mesh.n_vertices());
   const std::vector<int> queries{7, 0, n - 1, 7, n1, 40, 3};
   for (auto method : {pfc::GeodesicMethod::FastMarching, pfc::GeodesicMethod::Dijkstra}) {
