@@ -24,8 +24,9 @@ if(PFC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library every stage is a thin program over: one algorithm per common/<name>.h/.cpp.
-file(GLOB PFC_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+# The library every stage is a thin program over: one algorithm per
+# common/<area>/<name>.h/.cpp, included as "<area>/<name>.h" (ARCHITECTURE.md).
+file(GLOB PFC_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*/*.cpp)
 add_library(pfc_common STATIC ${PFC_COMMON_SOURCES})
 target_include_directories(pfc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_compile_definitions(pfc_common PUBLIC PFC_VERSION="${PROJECT_VERSION}" _USE_MATH_DEFINES)

@@ -12,12 +12,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "curvature.h"
-#include "geodesic.h"
-#include "mesh_io.h"
-#include "morse.h"
-#include "persistence.h"
-#include "repeatability.h"
+#include "geometry/curvature.h"
+#include "geometry/geodesic.h"
+#include "io/mesh_io.h"
+#include "topology/critical.h"
+#include "topology/persistence.h"
+#include "eval/repeatability.h"
 
 namespace {
 

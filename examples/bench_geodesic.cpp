@@ -14,11 +14,11 @@
 
 #include <thread>
 
-#include "descriptors.h"
-#include "geodesic.h"
-#include "mesh.h"
-#include "mesh_io.h"
-#include "sampling.h"
+#include "matching/features.h"
+#include "geometry/geodesic.h"
+#include "core/mesh.h"
+#include "io/mesh_io.h"
+#include "geometry/sample.h"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "mesh_io.h"
-#include "render.h"
-#include "shapes.h"
+#include "io/mesh_io.h"
+#include "render/render.h"
+#include "synthetic/shape.h"
 
 namespace {
 

@@ -1,9 +1,13 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-file(GLOB PFC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# tests/<area>/<name>_test.cpp mirrors common/<area>/<name>.h; tests/stages/
+# holds the command-line and pipeline tests (tests/fuzz/ is built by fuzz.sh).
+file(GLOB PFC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 add_executable(pfc_tests ${PFC_TEST_SOURCES})
 target_link_libraries(pfc_tests PRIVATE pfc_common Catch2::Catch2)
+target_include_directories(pfc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Tests find the stage executables and the shared data through these.
 target_compile_definitions(pfc_tests PRIVATE
   PFC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"

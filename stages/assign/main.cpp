@@ -3,9 +3,9 @@
 // of S̃ (by default of their geodesic area functions, or the paper's mean
 // absolute difference of the sorted feature vectors), then the minimum-cost
 // assignment (Hungarian algorithm). Output: pfc.matches with stage "sigma1".
-#include "hungarian.h"
-#include "matches.h"
-#include "stage.h"
+#include "matching/assign.h"
+#include "io/matches.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("assign",

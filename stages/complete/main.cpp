@@ -1,20 +1,20 @@
 // pfc-complete: the final correspondences Σ3 = Σ2 plus symmetric nearest
 // neighbours among the rejected feature points, by feature vectors with
-// respect to the matched points of Σ2 (see common/completion.h).
-// Then the leave-one-out verification (common/verification.h) drops the pairs
+// respect to the matched points of Σ2 (see common/matching/complete.h).
+// Then the leave-one-out verification (common/matching/verification.h) drops the pairs
 // the others contradict; they are listed under "rejected". With --select (the
 // default) the same is done for every kernel the kernel stage proposed, and
 // Σ3 is the result of Σ2 unless a proposal ends with clearly more pairs, or
-// Σ2's is unverified and a proposal's is not (common/selection.h).
+// Σ2's is unverified and a proposal's is not (common/matching/selection.h).
 // Output: pfc.matches with stage "sigma3"; added pairs have origin "completion".
 #include <string>
 
-#include "completion.h"
-#include "matches.h"
-#include "orientation_options.h"
-#include "selection.h"
-#include "stage.h"
-#include "verification.h"
+#include "matching/complete.h"
+#include "io/matches.h"
+#include "matching/orientation_options.h"
+#include "matching/selection.h"
+#include "core/stage.h"
+#include "matching/verification.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("complete",
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   stage.app().add_flag("--verify,!--no-verify", verify.enabled,
                        "then drop, one at a time, the pair most contradicted by the others (leave-one-out:\n"
                        "some point farther than --verify-exclusion fits its vectors w.r.t. the other pairs\n"
-                       "better than its partner does; see common/verification.h); default on")
+                       "better than its partner does; see common/matching/verification.h); default on")
       ->capture_default_str();
   stage.app().add_option("--verify-exclusion", verify.exclusion,
                          "REAL >= 0, fraction of s: alternatives this near the pair's point don't contradict it")

@@ -1,8 +1,8 @@
 // pfc-critical: critical cells of a per-vertex field (discrete Morse theory,
 // ProcessLowerStars of Robins, Wood & Sheppard 2011), written as pfc.critical JSON.
-#include "mesh_io.h"
-#include "morse.h"
-#include "stage.h"
+#include "io/mesh_io.h"
+#include "topology/critical.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("critical",

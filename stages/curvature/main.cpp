@@ -1,8 +1,8 @@
 // pfc-curvature: per-vertex Gaussian curvature of a mesh, written as PLY with
 // the vertex properties gauss_curv and mean_curv (and quality = gauss_curv).
-#include "curvature.h"
-#include "mesh_io.h"
-#include "stage.h"
+#include "geometry/curvature.h"
+#include "io/mesh_io.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("curvature",

@@ -1,13 +1,13 @@
 // pfc-degrade: a degraded copy of a mesh (noise, outliers, holes, partial
 // model, topological noise; paper section 4.1) and the vertex map from its
 // vertices to the input's, for scoring against the ground truth.
-#include "degrade.h"
+#include "synthetic/degrade.h"
 
 #include <memory>
 
-#include "atomic_file.h"
-#include "mesh_io.h"
-#include "stage.h"
+#include "io/atomic_file.h"
+#include "io/mesh_io.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage(

@@ -4,12 +4,12 @@
 // Output: pfc.evaluation; one summary line on stderr.
 #include <cstdio>
 
-#include "evaluation.h"
-#include "geodesic.h"
-#include "matches.h"
-#include "mesh_io.h"
-#include "stage.h"
-#include "target_distances.h"
+#include "eval/evaluate.h"
+#include "geometry/geodesic.h"
+#include "io/matches.h"
+#include "io/mesh_io.h"
+#include "core/stage.h"
+#include "geometry/target_distances.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("evaluate",

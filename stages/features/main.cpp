@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "descriptors.h"
-#include "geodesic.h"
-#include "mesh_io.h"
-#include "proxy.h"
-#include "stage.h"
+#include "matching/features.h"
+#include "geometry/geodesic.h"
+#include "io/mesh_io.h"
+#include "geometry/proxy.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("features",

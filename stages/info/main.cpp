@@ -1,8 +1,8 @@
 // pfc-info: what a pfc file or a mesh holds, for people inspecting results.
 #include <iostream>
 
-#include "inspect.h"
-#include "stage.h"
+#include "io/info.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("info",

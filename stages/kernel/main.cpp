@@ -1,12 +1,12 @@
 // pfc-kernel: the near-isometrically consistent kernel Σ2 ⊆ Σ1 (spectral
-// method of Leordeanu & Hebert with greedy acceptance; see common/kernel.h).
+// method of Leordeanu & Hebert with greedy acceptance; see common/matching/kernel.h).
 // Output: pfc.matches with stage "sigma2"; every two of its pairs satisfy
 // c_ij >= tau.
-#include "kernel.h"
-#include "matches.h"
-#include "orientation_options.h"
-#include "parallel.h"
-#include "stage.h"
+#include "matching/kernel.h"
+#include "io/matches.h"
+#include "matching/orientation_options.h"
+#include "core/parallel.h"
+#include "core/stage.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,10 +1,10 @@
 // pfc-persistence: persistence pairs of the extrema of the field in a
 // pfc.critical file, and the feature points (extrema of relative persistence
 // above kappa), written as pfc.persistence JSON.
-#include "envelope.h"
-#include "mesh_io.h"
-#include "persistence.h"
-#include "stage.h"
+#include "io/envelope.h"
+#include "io/mesh_io.h"
+#include "topology/persistence.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage(

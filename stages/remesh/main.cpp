@@ -1,13 +1,13 @@
 // pfc-remesh: a resolution series of a mesh that keeps the vertex-id ground
 // truth: Loop subdivision (finer), quadric decimation with a vertex map
 // (coarser), and transfer of a decimated connectivity to another pose.
-#include "remesh.h"
+#include "synthetic/remesh.h"
 
-#include "atomic_file.h"
-#include "degrade.h"
-#include "evaluation.h"
-#include "mesh_io.h"
-#include "stage.h"
+#include "io/atomic_file.h"
+#include "synthetic/degrade.h"
+#include "eval/evaluate.h"
+#include "io/mesh_io.h"
+#include "core/stage.h"
 
 namespace {
 

@@ -3,11 +3,11 @@
 // their correspondences; optionally the same scene as PLY for MeshLab.
 #include <cstdio>
 
-#include "atomic_file.h"
-#include "matches.h"
-#include "mesh_io.h"
-#include "render.h"
-#include "stage.h"
+#include "io/atomic_file.h"
+#include "io/matches.h"
+#include "io/mesh_io.h"
+#include "render/render.h"
+#include "core/stage.h"
 
 namespace {
 

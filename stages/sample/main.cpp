@@ -1,10 +1,10 @@
 // pfc-sample: R reference points spread over a mesh by geodesic
 // farthest-point sampling (the set Y of the paper, section 3.2).
-#include "geodesic.h"
-#include "mesh_io.h"
-#include "proxy.h"
-#include "sampling.h"
-#include "stage.h"
+#include "geometry/geodesic.h"
+#include "io/mesh_io.h"
+#include "geometry/proxy.h"
+#include "geometry/sample.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("sample",

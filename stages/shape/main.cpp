@@ -1,7 +1,7 @@
 // pfc-shape: test surfaces with known answers, so demos and tests need no data.
-#include "mesh_io.h"
-#include "shapes.h"
-#include "stage.h"
+#include "io/mesh_io.h"
+#include "synthetic/shape.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("shape",

@@ -1,13 +1,13 @@
 // pfc-smooth: spike removal, then Taubin lambda|mu smoothing of a mesh that
-// measures as noisy (see common/smoothing.h), before curvature and geodesics
+// measures as noisy (see common/geometry/smooth.h), before curvature and geodesics
 // see it.
-#include "smoothing.h"
+#include "geometry/smooth.h"
 
 #include <cstdio>
 
-#include "atomic_file.h"
-#include "mesh_io.h"
-#include "stage.h"
+#include "io/atomic_file.h"
+#include "io/mesh_io.h"
+#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage(

@@ -10,11 +10,11 @@
 #include <cstdio>
 #include <string>
 
-#include "atomic_file.h"
-#include "envelope.h"
-#include "error.h"
-#include "matches.h"
-#include "morse.h"
+#include "io/atomic_file.h"
+#include "io/envelope.h"
+#include "core/error.h"
+#include "io/matches.h"
+#include "topology/critical.h"
 
 namespace {
 std::string temp_path() {

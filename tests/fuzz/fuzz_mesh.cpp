@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string>
 
-#include "error.h"
-#include "mesh_io.h"
-#include "smoothing.h"
+#include "core/error.h"
+#include "io/mesh_io.h"
+#include "geometry/smooth.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

@@ -1,0 +1,36 @@
+#pragma once
+// Geodesic farthest-point sampling: R reference points spread evenly over a
+// surface (the set Y of the paper, section 3.2).
+#include <vector>
+
+#include "geometry/geodesic.h"
+#include "core/mesh.h"
+
+namespace pfc {
+
+struct SamplingParams {
+  int count = 800;  // number of samples R (>= 1); fewer when the mesh has fewer usable vertices
+};
+
+// Result of farthest_point_samples.
+struct Sampling {
+  std::vector<int> samples;       // R vertex ids (0-based), in the order chosen
+  std::vector<double> distance;   // #V distances (mesh units) to the nearest sample, by the solver
+  double covering_radius = 0;     // largest `distance` over the vertices of sampled components
+};
+
+// Deterministic geodesic farthest-point sampling with `solver` on `mesh`.
+//
+// Start, independent of vertex numbering: for each connected component (of
+// the faces; vertices without faces are never sampled), the vertex nearest
+// (Euclidean) to its area-weighted centroid is found, and the component's
+// first sample is the vertex geodesically farthest from that one. Components
+// are taken in decreasing order of area; every component gets its first
+// sample before any gets a second (if R < #components, only the R largest
+// are sampled). Then each next sample is the vertex farthest from all samples
+// so far (ties: lowest id), and the distance field is lowered by
+// GeodesicSolver::add_source, never recomputed in full.
+Sampling farthest_point_samples(const GeodesicSolver& solver, const Mesh& mesh,
+                                const SamplingParams& params = {});
+
+}  // namespace pfc

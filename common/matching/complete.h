@@ -1,0 +1,78 @@
+#pragma once
+// The final correspondences Σ3 ⊇ Σ2 (paper section 3.2, "Final
+// Correspondences"): a modified geodesic triangulation.
+//
+// The rejected points X_R (features of S in no pair of Σ2) and X̃_R get
+// feature vectors with respect to the matched points of Σ2, in Σ2's order
+// (not sorted): f(x) = (1/(1 + g(x, c_k)/s))_k, k = 0 .. |Σ2|-1, with g the
+// geodesic distance between feature points (mesh units) and s the scale of
+// that surface. Ψ is the mean absolute difference over the |Σ2| entries (as for
+// Σ1). A candidate (x, x̃) is a pair of symmetric nearest neighbours under Ψ:
+// x̃ is the nearest of x among X̃_R and x the nearest of x̃ among X_R (only
+// partners of the same type unless mixed types are allowed; ties: lower
+// index). Candidates are examined by increasing Ψ (ties: lower index into X)
+// and kept only if c >= tau (see matching/kernel.h) with EVERY pair of Σ2 and with every
+// candidate kept before. The vectors are computed once w.r.t. Σ2 (the added
+// pairs do not extend them). Hence Σ3 satisfies c_ij >= tau for all its pairs.
+//
+// Further rounds (pfc's addition, `rounds`): every pair kept so far becomes
+// an anchor, the vectors of the still unmatched points are recomputed, and
+// the candidates (each point's `candidates` least-Ψ partners both ways, or
+// the Hungarian assignment) are examined by increasing Ψ with the same tests;
+// until a round adds nothing. A small Σ2 clustered on a few limbs places the
+// far points poorly; the anchors added by each round spread over the shape.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/matches.h"
+#include "matching/orientation.h"
+#include "matching/orientation_observers.h"
+
+namespace pfc {
+
+struct CompletionParams {
+  double tau = 0.75;               // stretching tolerance, 0 < tau < 1 (as for the kernel)
+  bool allow_mixed_types = false;  // let a minimum match a maximum
+  int rounds = 10;                 // further rounds after the paper's step: the still unmatched points,
+                                   // vectors w.r.t. ALL pairs kept so far, Hungarian assignment, same tests
+  int candidates = 3;              // in the further rounds, each point's this many least-Ψ partners (both
+                                   // ways) are candidates instead of the Hungarian assignment (0)
+  double slack = 0;                // delta of pair_consistency (matching/kernel.h), fraction of (s_a + s_b)/2
+};
+
+// An added correspondence and its Ψ.
+struct CompletionPair {
+  FeaturePair pair;  // indices into X and X̃
+  double cost = 0;   // Ψ of the vectors w.r.t. Σ2
+};
+
+// The pairs to add to `sigma2` (indices into the |X| x |X| `geo_a` and
+// |X̃| x |X̃| `geo_b`, mesh units; `types_a`/`types_b` |X| and |X̃| entries;
+// `scale_a`/`scale_b` mesh units), in the order they were accepted. Empty if
+// Σ2 is empty. Throws pfc::Error if tau is not in (0, 1) or a scale is not > 0.
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const std::vector<FeatureType>& types_a,
+    const std::vector<FeatureType>& types_b, double scale_a, double scale_b,
+    const CompletionParams& params = {});
+
+// The same, and a candidate is also refused when its orientation votes
+// against Σ2 and the pairs added before reject it (matching/orientation.h).
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
+    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
+    double scale_a, double scale_b, const CompletionParams& params,
+    const OrientationParams& orientation);
+
+// The same on two sides (geodesics, bearings and observers of `a` and `b`),
+// and a candidate is also refused when the observers located by Σ2 and the
+// pairs added before see it mirrored (matching/orientation_observers.h; when
+// orientation and observers are enabled and both sides have observers).
+std::vector<CompletionPair> complete_correspondences(
+    const std::vector<FeaturePair>& sigma2, const FeatureSide& a, const FeatureSide& b,
+    const CompletionParams& params, const OrientationParams& orientation,
+    const ObserverParams& observers);
+
+}  // namespace pfc

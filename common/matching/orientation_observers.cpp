@@ -1,0 +1,203 @@
+#include "matching/orientation_observers.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace pfc {
+
+double wrap_angle(double x) {
+  const double two_pi = 2 * M_PI;
+  // The common case (a difference of two wrapped angles) without fmod.
+  if (x > -M_PI && x <= M_PI) return x;
+  if (x > M_PI && x <= 3 * M_PI) {
+    const double y = x - two_pi;
+    if (y > -M_PI && y <= M_PI) return y;
+  } else if (x > -3 * M_PI && x <= -M_PI) {
+    const double y = x + two_pi;
+    if (y > -M_PI && y <= M_PI) return y;
+  }
+  double y = std::fmod(x + M_PI, two_pi);
+  if (y < 0) y += two_pi;
+  return y - M_PI;
+}
+
+double circular_median(const std::vector<double>& angles) {
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  for (double t : angles) {
+    double cost = 0;
+    for (double u : angles) cost += std::abs(wrap_angle(u - t));
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = t;
+    }
+  }
+  return best;
+}
+
+ObserverCheck::ObserverCheck(const FeatureSide& a, const FeatureSide& b, const ObserverParams& params)
+    : a_(a), b_(b), params_(params) {
+  const Eigen::Index ma = a.observer_distances.cols(), mb = b.observer_distances.cols();
+  available_ = params.enabled && ma > 0 && mb > 0 &&
+               a.observer_distances.rows() == static_cast<Eigen::Index>(a.features.size()) &&
+               b.observer_distances.rows() == static_cast<Eigen::Index>(b.features.size()) &&
+               a.observer_bearings.rows() == a.observer_distances.rows() &&
+               a.observer_bearings.cols() == ma && b.observer_bearings.rows() == b.observer_distances.rows() &&
+               b.observer_bearings.cols() == mb;
+  if (!available_) return;
+  sum_ = Eigen::MatrixXd::Zero(mb, ma);
+  count_ = Eigen::MatrixXi::Zero(mb, ma);
+  auto t = std::make_shared<Transposed>();
+  t->dist_a = a.observer_distances.transpose();
+  t->bear_a = a.observer_bearings.transpose();
+  t->bear_b = b.observer_bearings.transpose();
+  t_ = std::move(t);
+}
+
+void ObserverCheck::add(const FeaturePair& pair) {
+  kept_.push_back(pair);
+  located_ = false;
+  if (!available_) return;
+  if (pair.a < 0 || pair.a >= a_.observer_distances.rows() || pair.b < 0 ||
+      pair.b >= b_.observer_distances.rows())
+    throw Error("observers: pair index out of range");
+  const Eigen::Index ma = sum_.cols(), mb = sum_.rows();
+  const Eigen::VectorXd u = a_.observer_distances.row(pair.a).transpose();
+  const Eigen::VectorXd v = b_.observer_distances.row(pair.b).transpose();
+  // (|v - u| is |u - v| bit for bit: IEEE subtraction is antisymmetric.)
+  if (u.allFinite() && v.allFinite()) {
+    // The common case, vectorized: every term is finite.
+    for (Eigen::Index k = 0; k < ma; ++k) sum_.col(k).array() += (v.array() - u[k]).abs();
+    ++full_count_;
+    return;
+  }
+  partial_ = true;
+  for (Eigen::Index k = 0; k < ma; ++k) {
+    if (!std::isfinite(u[k])) continue;
+    for (Eigen::Index q = 0; q < mb; ++q) {
+      if (!std::isfinite(v[q])) continue;
+      sum_(q, k) += std::abs(v[q] - u[k]);
+      ++count_(q, k);
+    }
+  }
+}
+
+void ObserverCheck::locate() {
+  located_ = true;
+  const Eigen::Index ma = sum_.cols(), mb = sum_.rows();
+  partner_.assign(ma, -1);
+  theta_.assign(ma, 0.0);
+  const int n = static_cast<int>(kept_.size());
+  std::vector<double> diffs;
+  for (Eigen::Index k = 0; k < ma; ++k) {
+    double best = std::numeric_limits<double>::infinity();
+    int best_q = -1;
+    const double* sum = sum_.col(k).data();
+    if (!partial_ && full_count_ >= n && full_count_ > 0) {
+      // Every count is full_count_: the first q of the least sum / count,
+      // found without a division per q. Rounded division is monotone, so the
+      // least quotient is min(sum) / count; a sum above min(sum) (1 + 1e-12)
+      // has a larger quotient, only those below it need dividing.
+      const double c = full_count_;
+      double m = sum[0];
+      for (Eigen::Index q = 1; q < mb; ++q) m = std::min(m, sum[q]);
+      if (m > 1e-250 && std::isfinite(m)) {  // (no denormal quotients)
+        const double target = m / c, bound = m * (1 + 1e-12);
+        for (Eigen::Index q = 0; q < mb; ++q)
+          if (sum[q] <= bound && sum[q] / c == target) {
+            best_q = static_cast<int>(q);
+            break;
+          }
+      }
+    }
+    if (best_q < 0) {
+      for (Eigen::Index q = 0; q < mb; ++q) {
+        const int count = full_count_ + count_(q, k);
+        if (count < n) continue;  // every pair of K must reach both observers
+        const double cost = sum[q] / count;
+        if (cost < best) {
+          best = cost;
+          best_q = static_cast<int>(q);
+        }
+      }
+    }
+    if (best_q < 0) continue;
+    diffs.clear();
+    for (const FeaturePair& p : kept_) {
+      const double x = t_->bear_a(k, p.a), y = t_->bear_b(best_q, p.b);
+      if (std::isfinite(x) && std::isfinite(y)) diffs.push_back(wrap_angle(y - x));
+    }
+    if (static_cast<int>(diffs.size()) < params_.min_kept) continue;
+    partner_[k] = best_q;
+    theta_[k] = circular_median(diffs);
+  }
+}
+
+int ObserverCheck::partner(int k) {
+  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return -1;
+  if (!located_) locate();
+  return partner_.at(k);
+}
+
+double ObserverCheck::rotation(int k) {
+  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return 0.0;
+  if (!located_) locate();
+  return theta_.at(k);
+}
+
+template <class Stop>
+ObserverViews ObserverCheck::count_views(const FeaturePair& cand, Stop stop) {
+  ObserverViews v;
+  if (!available_ || static_cast<int>(kept_.size()) < params_.min_kept) return v;
+  if (!located_) locate();
+  const double near = params_.min_distance * a_.scale;
+  const double limit = strict() ? params_.strict_residual : params_.max_residual;
+  const double* dist = t_->dist_a.col(cand.a).data();
+  const double* bear_x = t_->bear_a.col(cand.a).data();
+  const double* bear_y = t_->bear_b.col(cand.b).data();
+  const int m = static_cast<int>(sum_.cols());
+  for (int k = 0; k < m; ++k) {
+    const int q = partner_[k];
+    if (q < 0) continue;
+    if (!(dist[k] >= near)) continue;
+    const double x = bear_x[k], y = bear_y[q];
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    if (std::abs(wrap_angle(y - x - theta_[k])) <= limit)
+      ++v.good;
+    else
+      ++v.bad;
+    if (stop(v, m - 1 - k)) break;
+  }
+  return v;
+}
+
+ObserverViews ObserverCheck::views(const FeaturePair& cand) {
+  return count_views(cand, [](const ObserverViews&, int) { return false; });
+}
+
+bool ObserverCheck::strict() const {
+  return params_.strict_min_kept > 0 && static_cast<int>(kept_.size()) >= params_.strict_min_kept;
+}
+
+bool ObserverCheck::rejects(const FeaturePair& cand) {
+  // bad > fraction x views, the views counted only until the observers not
+  // yet seen (`rest`, each adding at most one good or one bad view) can no
+  // longer change the verdict.
+  const double fraction = strict() ? params_.strict_max_bad : params_.max_bad_fraction;
+  int verdict = -1;  // -1 open, 0 kept, 1 refused
+  const ObserverViews v = count_views(cand, [&](const ObserverViews& seen, int rest) {
+    const int n = seen.good + seen.bad;
+    // Refused even if every other observer gives a good view.
+    if (n >= params_.min_views && seen.bad > fraction * (n + rest) + 1e-6) verdict = 1;
+    // Kept even if every other observer gives a bad view, or too few views.
+    else if (n + rest < params_.min_views || seen.bad + rest + 1e-6 <= fraction * (n + rest)) verdict = 0;
+    return verdict >= 0;
+  });
+  if (verdict >= 0) return verdict == 1;
+  const int n = v.good + v.bad;
+  if (n == 0 || n < params_.min_views) return false;
+  return v.bad > fraction * n;
+}
+
+}  // namespace pfc

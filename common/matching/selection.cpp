@@ -1,0 +1,132 @@
+#include "matching/selection.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace pfc {
+
+ScaleMode parse_scale_mode(const std::string& name) {
+  if (name == "own") return ScaleMode::Own;
+  if (name == "common") return ScaleMode::Common;
+  if (name == "auto") return ScaleMode::Auto;
+  throw Error("unknown scale mode \"" + name + "\" (expected own, common or auto)");
+}
+
+std::string to_string(ScaleMode mode) {
+  switch (mode) {
+    case ScaleMode::Common: return "common";
+    case ScaleMode::Auto: return "auto";
+    default: return "own";
+  }
+}
+
+std::vector<std::vector<MatchPair>> kernels_to_try(const std::vector<MatchPair>& sigma2,
+                                                   const std::vector<std::vector<MatchPair>>& proposals,
+                                                   bool with_proposals) {
+  auto key_of = [](const std::vector<MatchPair>& k) {
+    std::vector<std::pair<int, int>> key;
+    for (const MatchPair& p : k) key.push_back({p.pair.a, p.pair.b});
+    std::sort(key.begin(), key.end());
+    return key;
+  };
+  std::vector<std::vector<MatchPair>> kernels{sigma2};
+  if (!with_proposals) return kernels;
+  std::vector<std::vector<std::pair<int, int>>> keys{key_of(sigma2)};
+  for (const std::vector<MatchPair>& k : proposals) {
+    auto key = key_of(k);
+    if (k.empty() || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    keys.push_back(std::move(key));
+    kernels.push_back(k);
+  }
+  return kernels;
+}
+
+int choose_outcome(const std::vector<KernelOutcome>& outcomes, double margin) {
+  int chosen = -1;
+  for (size_t k = 0; k < outcomes.size(); ++k) {
+    const KernelOutcome& o = outcomes[k];
+    if (chosen >= 0) {
+      const KernelOutcome& best = outcomes[chosen];
+      const bool more = static_cast<double>(o.pairs.size()) > margin * best.pairs.size();
+      const bool verified_instead = best.unverified && !o.unverified && o.pairs.size() >= best.pairs.size();
+      if (!more && !verified_instead) continue;
+    }
+    chosen = static_cast<int>(k);
+  }
+  return chosen;
+}
+
+namespace {
+
+// Every kernel completed and verified with the sides' scales as given.
+std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair>>& kernels,
+                                         const FeatureSide& a, const FeatureSide& b,
+                                         const CompletionParams& completion,
+                                         const OrientationParams& orientation,
+                                         const ObserverParams& observers,
+                                         const VerificationParams& verification, int threads) {
+  std::vector<FeatureType> types_a, types_b;
+  for (const Feature& x : a.features) types_a.push_back(x.type);
+  for (const Feature& x : b.features) types_b.push_back(x.type);
+  std::vector<KernelOutcome> outcomes(kernels.size());
+  parallel_strided(kernels.size(), worker_threads(threads, kernels.size()), [&](std::size_t k) {
+    const std::vector<MatchPair>& kernel = kernels[k];
+    KernelOutcome& o = outcomes[k];
+    std::vector<FeaturePair> sigma2;
+    for (const MatchPair& p : kernel) sigma2.push_back(p.pair);
+    const std::vector<CompletionPair> added =
+        complete_correspondences(sigma2, a, b, completion, orientation, observers);
+    std::vector<MatchPair> all = kernel;
+    for (const CompletionPair& c : added) {
+      MatchPair p;
+      p.pair = c.pair;
+      p.cost = c.cost;
+      p.origin = PairOrigin::Completion;
+      all.push_back(p);
+    }
+    std::vector<FeaturePair> flat;
+    for (const MatchPair& p : all) flat.push_back(p.pair);
+    const VerificationResult checked = verify_correspondences(flat, a.geodesics, b.geodesics, types_a,
+                                                              types_b, a.scale, b.scale, verification);
+    for (int i : checked.kept) o.pairs.push_back(all[i]);
+    for (int i : checked.removed) o.dropped.push_back(all[i]);
+    o.n_kernel = kernel.size();
+    o.n_added = added.size();
+    o.n_completed = all.size();
+    o.unverified = checked.floor_reached;
+  });
+  return outcomes;
+}
+
+}  // namespace
+
+SelectionResult complete_and_select(const Matches& m, const CompletionParams& completion,
+                                    const OrientationParams& orientation, const ObserverParams& observers,
+                                    const VerificationParams& verification, const SelectionParams& params) {
+  if (!(params.margin >= 1)) throw Error("select: margin must be >= 1");
+  const std::vector<std::vector<MatchPair>> kernels = kernels_to_try(m.pairs, m.proposals, params.select);
+  FeatureSide a = m.a, b = m.b;
+  auto run = [&](ScaleMode scale) {
+    if (scale == ScaleMode::Common) a.scale = b.scale = 0.5 * (m.a.scale + m.b.scale);
+    std::vector<KernelOutcome> outcomes =
+        complete_each(kernels, a, b, completion, orientation, observers, verification, params.threads);
+    SelectionResult r;
+    r.scale_used = scale;
+    for (const KernelOutcome& o : outcomes) r.sizes.push_back(o.pairs.size());
+    r.chosen = choose_outcome(outcomes, params.margin);
+    if (r.chosen >= 0) r.best = std::move(outcomes[r.chosen]);
+    return r;
+  };
+  SelectionResult result = run(params.scale == ScaleMode::Common ? ScaleMode::Common : ScaleMode::Own);
+  if (params.scale == ScaleMode::Auto && result.best.unverified) {
+    SelectionResult common = run(ScaleMode::Common);
+    if (!common.best.unverified || common.best.pairs.size() > result.best.pairs.size())
+      result = std::move(common);
+  }
+  return result;
+}
+
+}  // namespace pfc

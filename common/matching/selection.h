@@ -1,0 +1,68 @@
+#pragma once
+// Choosing Σ3 among several kernels (pfc's addition, used by pfc-complete).
+//
+// Each kernel to try (Σ2 first, then the distinct proposals of the kernel
+// stage) is completed (matching/complete.h) and verified (matching/verification.h). The
+// result of the first is kept unless a later one ends with more than
+// `margin` times as many pairs, or the one kept so far is unverified (its
+// verification stopped at the floor with pairs still contradicted) and the
+// later one is verified with at least as many pairs.
+//
+// The scale s of the vectors f = 1/(1 + g/s) in the completion and the
+// verification: each side's own sqrt(area) (Own), the mean of the two
+// (Common: the kernel's tau test compares raw geodesic lengths too, and a
+// partial surface's own s is too small for its geodesics), or Own and then
+// Common when the result chosen with Own is unverified (Auto).
+#include <string>
+#include <vector>
+
+#include "matching/complete.h"
+#include "io/matches.h"
+#include "matching/orientation.h"
+#include "matching/orientation_observers.h"
+#include "matching/verification.h"
+
+namespace pfc {
+
+enum class ScaleMode { Own, Common, Auto };
+ScaleMode parse_scale_mode(const std::string& name);  // "own" | "common" | "auto"; throws pfc::Error
+std::string to_string(ScaleMode mode);
+
+struct SelectionParams {
+  bool select = true;      // try the proposals too (false: Σ2 only)
+  double margin = 1.25;    // >= 1, see above
+  ScaleMode scale = ScaleMode::Own;
+  int threads = 0;         // kernels completed at once; 0 = all cores (the result does not depend on it)
+};
+
+// One kernel completed and verified.
+struct KernelOutcome {
+  std::vector<MatchPair> pairs;    // kept: the kernel's, then the added ones (origin Completion)
+  std::vector<MatchPair> dropped;  // removed by the verification, in the order of removal
+  size_t n_kernel = 0, n_added = 0, n_completed = 0;
+  bool unverified = false;  // the verification stopped at its floor, pairs still contradicted
+};
+
+struct SelectionResult {
+  KernelOutcome best;
+  int chosen = -1;             // index into the kernels tried (0 = Σ2)
+  std::vector<size_t> sizes;   // pairs each kernel tried ended with (at the scale used)
+  ScaleMode scale_used = ScaleMode::Own;
+};
+
+// Σ2 and the non-empty proposals that differ from it and from each other as
+// sets of (a, b) pairs, in order; Σ2 alone when `with_proposals` is false.
+std::vector<std::vector<MatchPair>> kernels_to_try(const std::vector<MatchPair>& sigma2,
+                                                   const std::vector<std::vector<MatchPair>>& proposals,
+                                                   bool with_proposals);
+
+// The index of the outcome kept by the rule above; -1 if `outcomes` is empty.
+int choose_outcome(const std::vector<KernelOutcome>& outcomes, double margin);
+
+// Completes, verifies and chooses; `m` holds Σ2 (pairs), its proposals and
+// both sides. Throws pfc::Error on bad parameters.
+SelectionResult complete_and_select(const Matches& m, const CompletionParams& completion,
+                                    const OrientationParams& orientation, const ObserverParams& observers,
+                                    const VerificationParams& verification, const SelectionParams& params);
+
+}  // namespace pfc

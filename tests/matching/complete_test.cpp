@@ -1,0 +1,159 @@
+// Tests of common/matching/complete.h: Σ3 adds only symmetric nearest neighbours
+// that respect tau with all of Σ2 and with one another.
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "matching/complete.h"
+#include "core/error.h"
+#include "matching/kernel.h"
+
+namespace {
+
+using T = pfc::FeatureType;
+
+Eigen::MatrixXd random_metric_like(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> uni(1.0, 3.0);
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) g(i, j) = g(j, i) = uni(rng);
+  return g;
+}
+
+// Points on a line at `x` (distances |x_i - x_j|).
+Eigen::MatrixXd line_distances(const std::vector<double>& x) {
+  const int n = static_cast<int>(x.size());
+  Eigen::MatrixXd g(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) g(i, j) = std::abs(x[i] - x[j]);
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("completion: never adds a pair that violates tau", "[completion]") {
+  std::mt19937 rng(99);
+  int total_added = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int na = 14, nb = 12;
+    const Eigen::MatrixXd ga = random_metric_like(na, rng);
+    // S̃ close to S on the shared points, so that candidates exist.
+    Eigen::MatrixXd gb = ga.topLeftCorner(nb, nb);
+    std::uniform_real_distribution<double> noise(0.8, 1.25);
+    for (int i = 0; i < nb; ++i)
+      for (int j = i + 1; j < nb; ++j) gb(i, j) = gb(j, i) = gb(i, j) * noise(rng);
+    std::vector<T> ta(na), tb(nb);
+    for (int i = 0; i < na; ++i) ta[i] = (i % 3 == 0) ? T::Max : T::Min;
+    for (int i = 0; i < nb; ++i) tb[i] = (i % 3 == 0) ? T::Max : T::Min;
+    std::vector<pfc::FeaturePair> sigma2;
+    for (int k = 0; k < 4; ++k) sigma2.push_back({k, k});
+    pfc::CompletionParams params;
+    params.tau = 0.6 + 0.005 * trial;
+    params.allow_mixed_types = trial % 2 == 1;
+    const auto added =
+        pfc::complete_correspondences(sigma2, ga, gb, ta, tb, 2.0, 2.1, params);
+    total_added += static_cast<int>(added.size());
+    std::vector<pfc::FeaturePair> all = sigma2;
+    for (const auto& c : added) {
+      INFO("trial " << trial << " pair " << c.pair.a << "," << c.pair.b);
+      for (const pfc::FeaturePair& p : all) {
+        CHECK(p.a != c.pair.a);
+        CHECK(p.b != c.pair.b);
+        CHECK(pfc::pair_consistency(ga(c.pair.a, p.a), gb(c.pair.b, p.b)) >= params.tau);
+      }
+      if (!params.allow_mixed_types) CHECK(ta[c.pair.a] == tb[c.pair.b]);
+      all.push_back(c.pair);
+    }
+  }
+  CHECK(total_added > 0);  // the test exercised additions at all
+}
+
+TEST_CASE("completion: a symmetric nearest neighbour breaking tau is refused", "[completion]") {
+  // Σ2: three anchors at 0, 10, 20 on both lines. The single rejected point
+  // is at 5 on S and at 4 on S̃: ratios 4/5 (to 0), 5/6 (to 10), 15/16 (to 20).
+  const Eigen::MatrixXd ga = line_distances({0, 10, 20, 5});
+  const Eigen::MatrixXd gb = line_distances({0, 10, 20, 4});
+  const std::vector<T> types(4, T::Min);
+  const std::vector<pfc::FeaturePair> sigma2 = {{0, 0}, {1, 1}, {2, 2}};
+  pfc::CompletionParams params;
+  params.tau = 0.75;  // 0.8 >= 0.75: added
+  auto added = pfc::complete_correspondences(sigma2, ga, gb, types, types, 1.0, 1.0, params);
+  REQUIRE(added.size() == 1);
+  CHECK(added[0].pair.a == 3);
+  CHECK(added[0].pair.b == 3);
+  // Ψ: mean |1/(1+5) - 1/(1+4)|, |1/6 - 1/7|, |1/16 - 1/17| over 3 entries.
+  CHECK(added[0].cost ==
+        Approx((1.0 / 5 - 1.0 / 6 + 1.0 / 6 - 1.0 / 7 + 1.0 / 16 - 1.0 / 17) / 3));
+  params.tau = 0.81;  // 0.8 < 0.81: refused although it is the only candidate
+  added = pfc::complete_correspondences(sigma2, ga, gb, types, types, 1.0, 1.0, params);
+  CHECK(added.empty());
+}
+
+TEST_CASE("completion: adds the true partners of rejected points on a line", "[completion]") {
+  // Anchors 0, 30, 100; rejected points at 12, 55, 80 on S, slightly moved on
+  // S̃ and listed in another order; S̃ also has a distractor of the other type.
+  const Eigen::MatrixXd ga = line_distances({0, 30, 100, 12, 55, 80});
+  const Eigen::MatrixXd gb = line_distances({0, 30, 100, 81, 13, 54, 56});
+  const std::vector<T> ta = {T::Min, T::Min, T::Max, T::Min, T::Max, T::Min};
+  const std::vector<T> tb = {T::Min, T::Min, T::Max, T::Min, T::Min, T::Max, T::Min};
+  const std::vector<pfc::FeaturePair> sigma2 = {{0, 0}, {1, 1}, {2, 2}};
+  pfc::CompletionParams params;
+  params.tau = 0.8;
+  const auto added = pfc::complete_correspondences(sigma2, ga, gb, ta, tb, 10.0, 10.0, params);
+  std::vector<std::pair<int, int>> got;
+  for (const auto& c : added) got.emplace_back(c.pair.a, c.pair.b);
+  std::sort(got.begin(), got.end());
+  CHECK(got == std::vector<std::pair<int, int>>{{3, 4}, {4, 5}, {5, 3}});
+  // Mixed types allowed: 55 (max) and 56 (min) are symmetric nearest
+  // neighbours under Ψ (56 is slightly nearer in Ψ than 54).
+  params.allow_mixed_types = true;
+  got.clear();
+  for (const auto& c : pfc::complete_correspondences(sigma2, ga, gb, ta, tb, 10.0, 10.0, params))
+    got.emplace_back(c.pair.a, c.pair.b);
+  std::sort(got.begin(), got.end());
+  CHECK(got == std::vector<std::pair<int, int>>{{3, 4}, {4, 6}, {5, 3}});
+}
+
+TEST_CASE("completion: empty Σ2 adds nothing; bad params refused", "[completion]") {
+  const Eigen::MatrixXd g = line_distances({0, 1});
+  const std::vector<T> types(2, T::Min);
+  CHECK(pfc::complete_correspondences({}, g, g, types, types, 1.0, 1.0).empty());
+  pfc::CompletionParams bad;
+  bad.tau = 0;
+  CHECK_THROWS_AS(pfc::complete_correspondences({{0, 0}}, g, g, types, types, 1.0, 1.0, bad),
+                  pfc::Error);
+  CHECK_THROWS_AS(pfc::complete_correspondences({{0, 0}}, g, g, types, types, 0.0, 1.0),
+                  pfc::Error);
+}
+
+TEST_CASE("completion: further rounds match points the first step cannot place", "[completion]") {
+  // One anchor at 0; rejected points 10, 11 on S and 10.6, 11.2 on S̃. From
+  // the anchor alone, 10.6 is nearest to 11, so 10 and 10.6 are no symmetric
+  // nearest neighbours and the paper's step adds (11, 11.2) only. A further
+  // round anchors on that pair too and places 10 at 10.6.
+  const Eigen::MatrixXd ga = line_distances({0, 10, 11});
+  const Eigen::MatrixXd gb = line_distances({0, 10.6, 11.2});
+  const std::vector<T> types(3, T::Min);
+  const std::vector<pfc::FeaturePair> sigma2 = {{0, 0}};
+  pfc::CompletionParams params;
+  params.tau = 0.55;
+  auto pairs_of = [&](const pfc::CompletionParams& p) {
+    std::vector<std::pair<int, int>> got;
+    for (const auto& c : pfc::complete_correspondences(sigma2, ga, gb, types, types, 10.0, 10.0, p))
+      got.emplace_back(c.pair.a, c.pair.b);
+    return got;
+  };
+  params.rounds = 0;
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}});
+  params.rounds = 10;
+  params.candidates = 3;
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}, {1, 1}});
+  params.candidates = 0;  // Hungarian rounds find it too
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}, {1, 1}});
+  params.tau = 0.9;  // ... but not against tau: 1 vs 0.6 between the two pairs
+  CHECK(pairs_of(params) == std::vector<std::pair<int, int>>{{2, 2}});
+  params.slack = -1;
+  CHECK_THROWS_AS(pairs_of(params), pfc::Error);
+}
