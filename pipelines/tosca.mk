@@ -26,14 +26,49 @@ table: $(foreach p,$(SIX),$(TOSCA_OUT)/$(p)/.done)
 all-table: $(foreach p,$(ALL),$(TOSCA_OUT)/$(p)/.done)
 	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/,$(ALL))
 
+# Independently meshed surfaces (../shared/data/tosca_5k: every pose remeshed on
+# its own to about 5,000 vertices), the same 22 pairs three ways:
+#   make -f pipelines/tosca.mk remeshed-table   # both remeshed
+#   make -f pipelines/tosca.mk mixed-table      # full-resolution A, remeshed B
+#   make -f pipelines/tosca.mk mixed-rev-table  # remeshed A, full-resolution B
+# The last one's truth (full-resolution vertex -> remeshed null-pose vertex) is
+# derived here by nearest vertices (nearest_truth.py), once per class.
+DATA5K ?= $(abspath $(DATA)/../tosca_5k)
+.PHONY: remeshed-table mixed-table mixed-rev-table
+remeshed-table: $(foreach p,$(ALL),$(TOSCA_OUT)/5k/$(p)/.done)
+	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/5k/,$(ALL))
+mixed-table: $(foreach p,$(ALL),$(TOSCA_OUT)/full-5k/$(p)/.done)
+	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/full-5k/,$(ALL))
+mixed-rev-table: $(foreach p,$(ALL),$(TOSCA_OUT)/5k-full/$(p)/.done)
+	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/5k-full/,$(ALL))
+
+TRUTH_5K_FULL := $(foreach c,cat centaur horse,$(TOSCA_OUT)/truth/$(c)0-5k.txt)
+$(TRUTH_5K_FULL): $(TOSCA_OUT)/truth/%0-5k.txt: $(DATA)/%0.off $(DATA5K)/%0.off $(PIPELINES)nearest_truth.py
+	@mkdir -p $(@D)
+	python3 $(PIPELINES)nearest_truth.py $(DATA)/$*0.off $(DATA5K)/$*0.off > $@.tmp && mv $@.tmp $@
+
 # Each pair runs the match pipeline (which does nothing when up to date) and
-# records its wall time when it did work.
+# records its wall time when it did work: $(1) = OUT, then match.mk's arguments.
+define run_pair
+@mkdir -p $(1)
+@start=$$(date +%s.%N); \
+if ! $(MAKE) -s -q -f $(PIPELINES)match.mk $(2) OUT=$(1) 2>/dev/null; then \
+  $(MAKE) -s -f $(PIPELINES)match.mk $(2) OUT=$(1) -j2; \
+  end=$$(date +%s.%N); awk -v a=$$start -v b=$$end 'BEGIN { printf "%.1f\n", b - a }' > $(1)/wall_seconds; \
+fi; touch $(1)/.done
+endef
+
+$(TOSCA_OUT)/5k/%/.done: FORCE
+	$(call run_pair,$(TOSCA_OUT)/5k/$*,A=$(DATA5K)/$(call a_of,$*).off B=$(DATA5K)/$(call b_of,$*).off \
+	  TRUTH=$(DATA5K)/$(call b_of,$*).truth.txt SYM=$(DATA5K)/$(call class_of,$*)0.sym.txt)
+$(TOSCA_OUT)/full-5k/%/.done: FORCE
+	$(call run_pair,$(TOSCA_OUT)/full-5k/$*,A=$(DATA)/$(call a_of,$*).off B=$(DATA5K)/$(call b_of,$*).off \
+	  TRUTH=$(DATA5K)/$(call b_of,$*).truth-full.txt SYM=$(DATA)/$(call class_of,$*).sym.txt)
+$(TOSCA_OUT)/5k-full/%/.done: FORCE | $(TRUTH_5K_FULL)
+	$(call run_pair,$(TOSCA_OUT)/5k-full/$*,A=$(DATA5K)/$(call a_of,$*).off B=$(DATA)/$(call b_of,$*).off \
+	  TRUTH=$(TOSCA_OUT)/truth/$(call class_of,$*)0-5k.txt SYM=$(DATA5K)/$(call class_of,$*)0.sym.txt)
+
+# The full-resolution pairs (one triangulation).
 $(TOSCA_OUT)/%/.done: FORCE
-	@mkdir -p $(TOSCA_OUT)/$*
-	@start=$$(date +%s.%N); \
-	if ! $(MAKE) -s -q -f $(PIPELINES)match.mk A=$(DATA)/$(call a_of,$*).off B=$(DATA)/$(call b_of,$*).off \
-	     SYM=$(DATA)/$(call class_of,$*).sym.txt OUT=$(TOSCA_OUT)/$* 2>/dev/null; then \
-	  $(MAKE) -s -f $(PIPELINES)match.mk A=$(DATA)/$(call a_of,$*).off B=$(DATA)/$(call b_of,$*).off \
-	     SYM=$(DATA)/$(call class_of,$*).sym.txt OUT=$(TOSCA_OUT)/$* -j2; \
-	  end=$$(date +%s.%N); awk -v a=$$start -v b=$$end 'BEGIN { printf "%.1f\n", b - a }' > $(TOSCA_OUT)/$*/wall_seconds; \
-	fi; touch $@
+	$(call run_pair,$(TOSCA_OUT)/$*,A=$(DATA)/$(call a_of,$*).off B=$(DATA)/$(call b_of,$*).off \
+	  SYM=$(DATA)/$(call class_of,$*).sym.txt)
