@@ -2,7 +2,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # tests/<area>/<name>_test.cpp mirrors common/<area>/<name>.h; tests/stages/
-# holds the command-line and pipeline tests (tests/fuzz/ is built by fuzz.sh).
+# holds the command-line and pipeline tests, tests/support/ those of
+# test_support.h (tests/fuzz/ is built by fuzz.sh).
 file(GLOB PFC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 add_executable(pfc_tests ${PFC_TEST_SOURCES})

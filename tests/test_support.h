@@ -1,15 +1,19 @@
 #pragma once
 // What the command-line tests share: running a stage as a user does (fork,
-// exec, timeout, captured stderr), temporary directories, file helpers.
+// exec, timeout, captured stderr), temporary directories, file helpers, and
+// the one rule for missing test data (data_available).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <initializer_list>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -110,15 +114,115 @@ struct TempDir {
   }
 };
 
-// Whether the test data file `path` (e.g. under ../shared/data) is there:
-// without it a test is skipped with a warning, except under CI=true, where
-// it fails.
-inline bool data_available(const std::string& path) {
-  if (std::ifstream(path).good()) return true;
+// ---- stdin and stdout of the test process -----------------------------------
+// For library calls that read "-" or write "-": file descriptors 0 and 1 are
+// pointed at a temporary file for the guard's lifetime (so both std::cin /
+// std::cout and C stdio see it), and restored after.
+
+// stdin reads `bytes` while the guard lives.
+class StdinFrom {
+ public:
+  explicit StdinFrom(const std::string& bytes) {
+    std::string tmpl = "/tmp/pfc-stdin-XXXXXX";
+    const int fd = ::mkstemp(&tmpl[0]);
+    ::unlink(tmpl.c_str());
+    for (size_t done = 0; done < bytes.size();) {
+      const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+      if (n <= 0) break;
+      done += static_cast<size_t>(n);
+    }
+    ::lseek(fd, 0, SEEK_SET);
+    saved_ = ::dup(0);
+    ::dup2(fd, 0);
+    ::close(fd);
+    std::clearerr(stdin);
+    std::cin.clear();
+  }
+  ~StdinFrom() {
+    ::dup2(saved_, 0);
+    ::close(saved_);
+    std::clearerr(stdin);
+    std::cin.clear();
+  }
+  StdinFrom(const StdinFrom&) = delete;
+  StdinFrom& operator=(const StdinFrom&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+// What is written to stdout while the guard lives; text() reads it so far.
+class StdoutTo {
+ public:
+  StdoutTo() {
+    flush();
+    std::string tmpl = "/tmp/pfc-stdout-XXXXXX";
+    fd_ = ::mkstemp(&tmpl[0]);
+    ::unlink(tmpl.c_str());
+    saved_ = ::dup(1);
+    ::dup2(fd_, 1);
+  }
+  ~StdoutTo() {
+    flush();
+    ::dup2(saved_, 1);
+    ::close(saved_);
+    ::close(fd_);
+    std::cout.clear();
+  }
+  std::string text() const {
+    flush();
+    std::string out;
+    char buf[4096];
+    for (off_t at = 0;;) {
+      const ssize_t n = ::pread(fd_, buf, sizeof buf, at);
+      if (n <= 0) break;
+      out.append(buf, static_cast<size_t>(n));
+      at += n;
+    }
+    return out;
+  }
+  StdoutTo(const StdoutTo&) = delete;
+  StdoutTo& operator=(const StdoutTo&) = delete;
+
+ private:
+  static void flush() {
+    std::cout.flush();
+    std::fflush(stdout);
+  }
+  int fd_ = -1, saved_ = -1;
+};
+
+// ---- test data -------------------------------------------------------------
+// The meshes of ../shared/data (beside the source tree) are not part of the
+// project. A test that needs them asks data_available() and returns when it
+// says no: locally the test is skipped with a warning, but under CI=true the
+// data must be there and its absence fails the test.
+
+// `relative` under the shared data directory, e.g. data_path("tosca/cat0.off").
+inline std::string data_path(const std::string& relative) { return std::string(PFC_DATA_DIR) + "/" + relative; }
+
+// Whether missing data fails the test (CI=true) instead of skipping it.
+inline bool data_required() {
   const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true") FAIL("missing test data " << path);
-  WARN("skipped: missing test data " << path);
-  return false;
+  return ci && std::string(ci) == "true";
 }
+
+// Reports that the test data `what` is missing: FAIL under CI=true, else WARN.
+inline void report_missing_data(const std::string& what) {
+  if (data_required()) FAIL("missing test data (CI=true): " << what);
+  WARN("skipped: missing test data " << what);
+}
+
+// Whether every file of `paths` is there; if not, reports the first missing
+// one (report_missing_data) and returns false.
+inline bool data_available(std::initializer_list<std::string> paths) {
+  for (const std::string& path : paths)
+    if (!std::ifstream(path).good()) {
+      report_missing_data(path);
+      return false;
+    }
+  return true;
+}
+inline bool data_available(const std::string& path) { return data_available({path}); }
 
 }  // namespace pfc_test

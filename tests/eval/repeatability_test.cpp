@@ -8,20 +8,12 @@
 #include "io/mesh_io.h"
 #include "eval/repeatability.h"
 
-namespace {
+#include "test_support.h"
 
-bool have_data(const std::string& path) {
-  if (std::ifstream(path).good()) return true;
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true") FAIL("TOSCA data missing in CI: " << path);
-  WARN("TOSCA data missing, skipped: " << path);
-  return false;
-}
-
-}  // namespace
+using pfc_test::data_available;
 
 TEST_CASE("repeatability: >= 80% of pose-0 features reappear within 5% of d_g in every pose", "[features][slow]") {
-  const std::string dir = std::string(PFC_DATA_DIR) + "/tosca/";
+  const std::string dir = pfc_test::data_path("tosca/");
   struct Class {
     const char* name;
     std::vector<int> poses;
@@ -32,7 +24,7 @@ TEST_CASE("repeatability: >= 80% of pose-0 features reappear within 5% of d_g in
   const pfc::CurvatureParams cp;
   const pfc::PersistenceParams pp;
   for (const auto& c : classes) {
-    if (!have_data(dir + c.name + "0.off")) return;
+    if (!data_available(dir + c.name + "0.off")) return;
     const pfc::Mesh m0 = pfc::read_mesh(dir + c.name + "0.off");
     const auto f0 = pfc::detect_features(m0, cp, pp);
     const pfc::GeodesicSolver solver(m0);

@@ -125,10 +125,9 @@ std::vector<std::vector<double>> read_reference(const std::string& path) {
 }
 
 void check_against_exact(const std::string& name) {
-  const std::string mesh_path = std::string(PFC_DATA_DIR) + "/tosca/" + name + ".off";
-  const std::string ref_path =
-      std::string(PFC_DATA_DIR) + "/reference/" + name + ".exact_geodesic.txt";
-  if (!data_available(mesh_path) || !data_available(ref_path)) return;
+  const std::string mesh_path = pfc_test::data_path("tosca/" + name + ".off");
+  const std::string ref_path = pfc_test::data_path("reference/" + name + ".exact_geodesic.txt");
+  if (!data_available({mesh_path, ref_path})) return;
   const Mesh mesh = pfc::read_mesh(mesh_path);
   const auto ref = read_reference(ref_path);
   REQUIRE(ref[0].size() == mesh.n_vertices());

@@ -20,6 +20,7 @@
 #include "core/mesh.h"
 #include "io/mesh_io.h"
 #include "geometry/sample.h"
+#include "test_support.h"
 
 namespace {
 
@@ -149,13 +150,8 @@ TEST_CASE("sampling: every component is sampled, larger components first") {
 }
 
 TEST_CASE("sampling: cat0 farthest points cover the surface", "[slow]") {
-  const std::string path = std::string(PFC_DATA_DIR) + "/tosca/cat0.off";
-  if (!std::ifstream(path).good()) {
-    const char* ci = std::getenv("CI");
-    if (ci && std::string(ci) == "true") FAIL("missing test data " << path);
-    WARN("skipped: missing test data " << path);
-    return;
-  }
+  const std::string path = pfc_test::data_path("tosca/cat0.off");
+  if (!pfc_test::data_available(path)) return;
   const Mesh mesh = pfc::read_mesh(path);
   const pfc::GeodesicSolver solver(mesh);
   const auto s = pfc::farthest_point_samples(solver, mesh, {120});

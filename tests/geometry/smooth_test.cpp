@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "geometry/geodesic.h"
 #include "core/mesh.h"
+#include "core/parallel.h"
 #include "io/mesh_io.h"
 #include "synthetic/shape.h"
 #include "geometry/smooth.h"
@@ -155,15 +156,27 @@ TEST_CASE("smoothing: boundary vertices stay put", "[smoothing]") {
 }
 
 TEST_CASE("smoothing: the result is the same for any thread count", "[smoothing]") {
-  const Mesh m = noisy(pfc::make_creature(0, 4), 2);
+  // taubin_smooth gives a thread at least kVerticesPerThread vertices (as in
+  // geometry/smooth.cpp): the mesh must be large enough that each count t
+  // below really runs t threads, else every t is the one-thread case.
+  constexpr std::size_t kVerticesPerThread = 4096;
+  const Mesh m = noisy(pfc::make_creature(0, 6), 2);
   pfc::SmoothParams p;
   p.threads = 1;
   const Mesh one = pfc::taubin_smooth(m, p);
   for (int t : {2, 3, 8}) {
+    INFO(t << " threads on " << m.n_vertices() << " vertices");
+    REQUIRE(pfc::worker_threads(t, m.n_vertices() / kVerticesPerThread + 1) == t);
     p.threads = t;
     const Mesh many = pfc::taubin_smooth(m, p);
-    for (auto v : m.vertices()) REQUIRE(many.point(v) == one.point(v));
+    int differ = 0;
+    for (auto v : m.vertices()) differ += many.point(v) != one.point(v);
+    CHECK(differ == 0);
   }
+  // And the smoothing did something, so the comparison compares results.
+  int moved = 0;
+  for (auto v : m.vertices()) moved += one.point(v) != m.point(v);
+  CHECK(moved > static_cast<int>(m.n_vertices()) / 2);
 }
 
 TEST_CASE("smoothing: the noise estimate separates clean shapes from noisy ones at every resolution", "[smoothing]") {
@@ -356,7 +369,7 @@ TEST_CASE("smoothing: pfc-smooth copies a clean mesh byte for byte and smooths a
 
 TEST_CASE("smoothing: TOSCA cat1 measures clean, its noisy copies noisy, and smoothing restores its geodesics",
           "[smoothing][tosca]") {
-  const std::string path = std::string(PFC_DATA_DIR) + "/tosca/cat1.off";
+  const std::string path = pfc_test::data_path("tosca/cat1.off");
   if (!data_available(path)) return;
   const Mesh cat = pfc::read_mesh(path);
   const pfc::SmoothParams defaults;

@@ -143,9 +143,50 @@ TEST_CASE("kernel: every accepted pair respects tau with every other", "[kernel]
     params.tau = 0.5 + 0.01 * trial;
     const pfc::KernelResult res = pfc::extract_kernel(pairs, ga, gb, params);
     INFO("trial " << trial);
-    CHECK(!res.accepted.empty());
+    // Consistency and greedy maximality (an empty kernel fails the latter).
     check_invariant(pairs, ga, gb, res, params.tau);
   }
+}
+
+TEST_CASE("kernel: accepts exactly the near-isometric pairs of a constructed case", "[kernel]") {
+  // Feature points on a line (geodesic distance = |x - x'|), S and S~ alike
+  // for the six inliers 0..5 at x = 0..5 (pairs 0..5: (i, i)), and:
+  //   pair 6: a at 6 -> b at 9, pair 7: a at 9 -> b at 6 (the two swapped):
+  //     consistent with each other (3 vs 3), with no inlier (ratio <= 6/9);
+  //   pair 8: a at 10 -> b at 11: ratio (10 - i)/(11 - i) in [0.83, 0.91]
+  //     with inlier i, so consistent with all of them at tau = 0.75, only
+  //     with i = 0, 1, 2 at tau = 0.88;
+  //   pair 9: a at -3 -> b at -4.5: ratio (3 + i)/(4.5 + i) in [0.67, 0.84],
+  //     below 0.75 with inliers 0 and 1.
+  // The largest consistent set is {0..5, 8} at tau = 0.75 and {0..5} at 0.88.
+  const std::vector<double> xa = {0, 1, 2, 3, 4, 5, 6, 9, 10, -3};
+  const std::vector<double> xb = {0, 1, 2, 3, 4, 5, 6, 9, 11, -4.5};
+  const int n = static_cast<int>(xa.size());
+  Eigen::MatrixXd ga(n, n), gb(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      ga(i, j) = std::abs(xa[i] - xa[j]);
+      gb(i, j) = std::abs(xb[i] - xb[j]);
+    }
+  std::vector<pfc::FeaturePair> pairs;
+  for (int i = 0; i < 6; ++i) pairs.push_back({i, i});
+  pairs.push_back({6, 7});
+  pairs.push_back({7, 6});
+  pairs.push_back({8, 8});
+  pairs.push_back({9, 9});
+  auto sorted = [](std::vector<int> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  pfc::KernelParams params;
+  params.tau = 0.75;
+  const pfc::KernelResult loose = pfc::extract_kernel(pairs, ga, gb, params);
+  CHECK(sorted(loose.accepted) == std::vector<int>{0, 1, 2, 3, 4, 5, 8});
+  CHECK(loose.rejected == std::vector<int>{6, 7, 9});
+  params.tau = 0.88;
+  const pfc::KernelResult tight = pfc::extract_kernel(pairs, ga, gb, params);
+  CHECK(sorted(tight.accepted) == std::vector<int>{0, 1, 2, 3, 4, 5});
+  CHECK(tight.rejected == std::vector<int>{6, 7, 8, 9});
 }
 
 TEST_CASE("kernel: proposals are distinct consistent kernels, the winner first", "[kernel]") {

@@ -1,9 +1,9 @@
 // Bad input, stage by stage: every file of the corpus is refused with exit 1,
 // ONE line "pfc-<stage>: error: ..." on stderr naming the file, no output file
-// and no *.tmp left behind, no signal, no hang -- or, for the edge-* files
-// that are legitimately usable, read cleanly.
+// and no *.tmp left behind, no signal, no hang -- and the edge-* files, which
+// are legitimately usable, are read: exit 0 and the counts each one must give.
 //
-// Mesh corpus: tests/corpus/mesh/ (committed; bad-* refused, edge-* either;
+// Mesh corpus: tests/corpus/mesh/ (committed; bad-* refused, edge-* read;
 // see tests/corpus/make_corpus.py). JSON corpus: made here at run time by
 // mutating the real outputs of a small pfc-shape pair (it needs fingerprints).
 #include <catch2/catch.hpp>
@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,6 +30,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "io/mesh_io.h"
 
 namespace fs = std::filesystem;
 
@@ -92,6 +95,7 @@ std::vector<std::string> mesh_command(const std::string& stage, const std::strin
   return {};
 }
 
+// Every bad-* mesh through `stage`: refused (check_refused).
 void mesh_corpus_case(const std::string& stage, const std::string& prefix) {
   const auto files = corpus(prefix);
   REQUIRE(files.size() >= 10);
@@ -103,10 +107,89 @@ void mesh_corpus_case(const std::string& stage, const std::string& prefix) {
     const std::string out = stage == "info" ? "" : (stage == "degrade" || stage == "remesh" || stage == "smooth" ? "out.off" : stage == "render" ? "out.png" : "out.file");
     INFO("pfc-" << stage << " on " << name);
     const RunResult r = run(mesh_command(stage, name, out), dir.path, 60);
-    if (prefix == "bad-")
-      check_refused(r, stage, out.empty() ? "no-output" : out, dir.path, name);
-    else
-      check_clean(r, stage, out.empty() ? "no-output" : out, dir.path);
+    check_refused(r, stage, out.empty() ? "no-output" : out, dir.path, name);
+  }
+}
+
+// What reading each edge-* mesh must give. Every one is a usable surface, so
+// every mesh-reading stage reads it (exit 0); counts after the reader's repairs.
+struct EdgeCase {
+  const char* file;
+  int n_vertices, n_edges, n_faces;
+  int n_flipped;     // faces re-oriented
+  int n_dropped;     // degenerate or duplicate faces dropped
+  int n_unused;      // vertices no face uses (kept)
+  int n_components;  // of the face graph
+};
+const EdgeCase kEdgeCases[] = {
+    {"edge-comments-and-quads.off", 8, 18, 12, 0, 0, 0, 1},    // a cube of 6 quads, each cut in 2
+    {"edge-duplicate-faces.off", 4, 6, 4, 0, 2, 0, 1},         // a tetrahedron + 2 repeated faces
+    {"edge-inconsistent-winding.off", 4, 6, 4, 1, 0, 0, 1},    // one face reversed
+    {"edge-isolated-vertex.off", 5, 6, 4, 0, 0, 1, 1},         // a tetrahedron + a lone vertex
+    {"edge-obj-relative-indices.obj", 4, 6, 4, 0, 0, 0, 1},    // negative OBJ indices
+    {"edge-obj-texcoords-normals.obj", 4, 6, 4, 0, 0, 0, 1},   // f v/vt/vn
+    {"edge-ply-ascii.ply", 4, 6, 4, 0, 0, 0, 1},
+    {"edge-ply-binary.ply", 4, 6, 4, 0, 0, 0, 1},
+    {"edge-ply-field.ply", 4, 6, 4, 0, 0, 0, 1},               // + a gauss_curv property
+    {"edge-single-triangle.off", 3, 3, 1, 0, 0, 0, 1},
+    {"edge-stl-ascii.stl", 4, 6, 4, 0, 0, 0, 1},               // triangle soup, vertices merged
+    {"edge-stl-binary.stl", 4, 6, 4, 0, 0, 0, 1},
+    {"edge-tetra-too-small-for-r.off", 4, 6, 4, 0, 0, 0, 1},
+    {"edge-two-components.off", 8, 12, 8, 0, 0, 0, 2},         // two tetrahedra apart
+    {"edge-zero-area-face.off", 4, 6, 3, 0, 0, 0, 1},          // a face on 3 collinear points, kept
+};
+
+// The entry of `name` (a file name), nullptr if it has none.
+const EdgeCase* edge_case(const std::string& name) {
+  for (const EdgeCase& c : kEdgeCases)
+    if (name == c.file) return &c;
+  return nullptr;
+}
+
+// The vertex and face counts of the mesh a stage wrote to `out`.
+std::pair<int, int> output_counts(const std::string& stage, const std::string& out, const std::string& stdout_text) {
+  if (stage == "info") {
+    // "mesh: V vertices, E edges, F faces"
+    int v = -1, e = -1, f = -1;
+    std::sscanf(stdout_text.c_str(), "mesh: %d vertices, %d edges, %d faces", &v, &e, &f);
+    return {v, f};
+  }
+  if (stage == "sample") {
+    const json doc = json::parse(slurp(out));
+    return {doc["mesh"]["n_vertices"].get<int>(), doc["mesh"]["n_faces"].get<int>()};
+  }
+  const pfc::Mesh m = pfc::read_mesh(out);
+  return {static_cast<int>(m.n_vertices()), static_cast<int>(m.n_faces())};
+}
+
+// Every edge-* mesh through `stage`: exit 0, nothing on stderr, the output
+// there (no *.tmp), and the counts the mesh must have (pfc-remesh loop:
+// V + E vertices, 4F faces; the other stages keep the mesh's counts).
+void edge_corpus_case(const std::string& stage) {
+  const auto files = corpus("edge-");
+  REQUIRE(files.size() == sizeof(kEdgeCases) / sizeof(kEdgeCases[0]));
+  for (const auto& f : files) {
+    TempDir dir;
+    const std::string name = fs::path(f).filename().string();
+    fs::copy_file(f, dir.path + "/" + name);
+    const EdgeCase* expected = edge_case(name);
+    REQUIRE(expected);  // a new edge-* file needs its line in kEdgeCases
+    const EdgeCase& c = *expected;
+    const std::string out = stage == "info" ? "" : stage == "curvature" ? "out.ply" : stage == "sample" ? "out.json" : "out.off";
+    INFO("pfc-" << stage << " on " << name);
+    const std::string stdout_path = dir.path + "/stdout";
+    const RunResult r = run(mesh_command(stage, name, out), dir.path, 60, stdout_path);
+    INFO("stderr: " << r.err);
+    REQUIRE_FALSE(r.timed_out);
+    REQUIRE(r.signal == 0);
+    CHECK(r.code == 0);
+    CHECK(r.err.empty());
+    CHECK_FALSE(tmp_left(dir.path));
+    if (!out.empty()) REQUIRE(fs::exists(dir.path + "/" + out));
+    const auto counts = output_counts(stage, dir.path + "/" + out, slurp(stdout_path));
+    const bool loop = stage == "remesh";
+    CHECK(counts.first == (loop ? c.n_vertices + c.n_edges : c.n_vertices));
+    CHECK(counts.second == (loop ? 4 * c.n_faces : c.n_faces));
   }
 }
 
@@ -135,24 +218,42 @@ TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes a
 TEST_CASE("bad input: truncated, malformed, non-finite and non-manifold meshes are refused by pfc-smooth", "[bad_input]") {
   mesh_corpus_case("smooth", "bad-");
 }
-TEST_CASE("bad input: edge-case meshes (single triangle, duplicates, components, ...) are read cleanly by pfc-curvature", "[bad_input]") {
-  mesh_corpus_case("curvature", "edge-");
+TEST_CASE("bad input: edge-case meshes (single triangle, duplicates, components, ...) are read by pfc-curvature", "[bad_input]") {
+  edge_corpus_case("curvature");
 }
-TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-sample", "[bad_input]") {
-  mesh_corpus_case("sample", "edge-");
+TEST_CASE("bad input: edge-case meshes are read by pfc-sample", "[bad_input]") {
+  edge_corpus_case("sample");
 }
-TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-degrade", "[bad_input]") {
-  mesh_corpus_case("degrade", "edge-");
+TEST_CASE("bad input: edge-case meshes are read by pfc-degrade", "[bad_input]") {
+  edge_corpus_case("degrade");
 }
-TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-info", "[bad_input]") {
-  mesh_corpus_case("info", "edge-");
+TEST_CASE("bad input: edge-case meshes are read by pfc-info", "[bad_input]") {
+  edge_corpus_case("info");
 }
-TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-remesh", "[bad_input]") {
-  mesh_corpus_case("remesh", "edge-");
+TEST_CASE("bad input: edge-case meshes are read by pfc-remesh", "[bad_input]") {
+  edge_corpus_case("remesh");
 }
-
-TEST_CASE("bad input: edge-case meshes are read cleanly by pfc-smooth", "[bad_input]") {
-  mesh_corpus_case("smooth", "edge-");
+TEST_CASE("bad input: edge-case meshes are read by pfc-smooth", "[bad_input]") {
+  edge_corpus_case("smooth");
+}
+TEST_CASE("bad input: edge-case meshes are read with the expected repairs", "[bad_input]") {
+  const auto files = corpus("edge-");
+  REQUIRE(files.size() == sizeof(kEdgeCases) / sizeof(kEdgeCases[0]));
+  for (const auto& f : files) {
+    const std::string name = fs::path(f).filename().string();
+    INFO(name);
+    const EdgeCase* expected = edge_case(name);
+    REQUIRE(expected);  // a new edge-* file needs its line in kEdgeCases
+    const EdgeCase& c = *expected;
+    const pfc::MeshFile m = pfc::read_mesh_file(f);
+    CHECK(static_cast<int>(m.mesh.n_vertices()) == c.n_vertices);
+    CHECK(static_cast<int>(m.mesh.n_edges()) == c.n_edges);
+    CHECK(static_cast<int>(m.mesh.n_faces()) == c.n_faces);
+    CHECK(m.report.n_flipped_faces == c.n_flipped);
+    CHECK(m.report.n_dropped_faces == c.n_dropped);
+    CHECK(m.report.n_unused_vertices == c.n_unused);
+    CHECK(m.report.n_components == c.n_components);
+  }
 }
 
 TEST_CASE("bad input: a mesh too small for R samples gives fewer samples from pfc-sample", "[bad_input]") {

@@ -55,7 +55,7 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& cwd) {
 }
 
 std::string data_mesh(const std::string& name) {
-  return std::string(PFC_DATA_DIR) + "/tosca/" + name;
+  return data_path("tosca/" + name);
 }
 
 void one_error_line(const RunResult& r, const std::string& stage, const std::string& what) {

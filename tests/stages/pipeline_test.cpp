@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "test_support.h"
+
 namespace {
 
 std::string temp_dir(const std::string& tag) {
@@ -29,21 +31,13 @@ nlohmann::json load(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-// Whether the TOSCA mesh `path` is there: a failure under CI=true, else a
-// warning and the test is skipped.
-bool tosca_available(const std::string& path) {
-  if (std::ifstream(path).good()) return true;
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true") FAIL("TOSCA data missing in CI: " << path);
-  WARN("TOSCA data missing, skipped");
-  return false;
-}
+using pfc_test::data_available;
 
 }  // namespace
 
 TEST_CASE("pipeline: horse0 against horse14 end to end, C and correspondences", "[pipeline][slow]") {
-  const std::string data = std::string(PFC_DATA_DIR) + "/tosca/";
-  if (!tosca_available(data + "horse0.off")) return;
+  const std::string data = pfc_test::data_path("tosca/");
+  if (!data_available(data + "horse0.off")) return;
   const std::string out = temp_dir("horse");
   REQUIRE(run_match(data + "horse0.off", data + "horse14.off", out, "SYM=" + data + "horse.sym.txt") == 0);
   const auto e = load(out + "/evaluation.json");
@@ -85,8 +79,8 @@ TEST_CASE("pipeline: cat0 against cat6 decimated to 5,000 vertices comes out unm
   // pairs (left and right swapped), accepted before the orientation and
   // observer checks could judge them; pfc-kernel --rejudge judges a run's
   // first pairs against its whole kernel (without it: 2 of 28 symmetric).
-  const std::string data = std::string(PFC_DATA_DIR) + "/tosca/";
-  if (!tosca_available(data + "cat0.off")) return;
+  const std::string data = pfc_test::data_path("tosca/");
+  if (!data_available(data + "cat0.off")) return;
   const std::string out = temp_dir("dec5000");
   const std::string remesh = std::string(PFC_BIN_DIR) + "/pfc-remesh ";
   REQUIRE(std::system((remesh + "decimate --vertices 5000 " + data + "cat0.off -o " + out + "/a.off --map " + out +

@@ -308,8 +308,8 @@ TEST_CASE("degrade: topological noise lowers the Euler characteristic by 2 per h
 }
 
 TEST_CASE("degrade: every type and level on TOSCA cat0 gives a mesh the reader accepts", "[tosca]") {
-  const std::string dir = std::string(PFC_DATA_DIR) + "/tosca/";
-  if (!data_available(dir + "cat0.off") || !data_available(dir + "cat6.off")) return;
+  const std::string dir = pfc_test::data_path("tosca/");
+  if (!data_available({dir + "cat0.off", dir + "cat6.off"})) return;
   const Mesh cat0 = pfc::read_mesh(dir + "cat0.off");
   const Mesh cat6 = pfc::read_mesh(dir + "cat6.off");
   const int chi = pfc::euler_characteristic(cat0);

@@ -524,8 +524,8 @@ TEST_CASE("remesh: pfc-remesh command line", "[remesh]") {
 }
 
 TEST_CASE("remesh: TOSCA cat0 / cat6 series keeps the identity ground truth", "[remesh][tosca]") {
-  const std::string dir = std::string(PFC_DATA_DIR) + "/tosca/";
-  if (!data_available(dir + "cat0.off") || !data_available(dir + "cat6.off")) return;
+  const std::string dir = pfc_test::data_path("tosca/");
+  if (!data_available({dir + "cat0.off", dir + "cat6.off"})) return;
   const Mesh cat0 = pfc::read_mesh(dir + "cat0.off");
   const Mesh cat6 = pfc::read_mesh(dir + "cat6.off");
   REQUIRE(face_list(cat0) == face_list(cat6));

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "topology/critical.h"
+#include "test_support.h"
 
 namespace pfc::morse_test {
 
@@ -185,17 +186,13 @@ std::vector<double> angle_defect(const Mesh& mesh) {
 // The TOSCA OFF files, sorted; empty (with a WARN, or a FAIL when CI=true) if missing.
 std::vector<std::string> tosca_files() {
   std::vector<std::string> files;
-  const std::filesystem::path dir = std::filesystem::path(PFC_DATA_DIR) / "tosca";
+  const std::filesystem::path dir = std::filesystem::path(pfc_test::data_path("tosca"));
   std::error_code ec;
   if (std::filesystem::is_directory(dir, ec))
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
       if (entry.path().extension() == ".off") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
-  if (files.empty()) {
-    const char* ci = std::getenv("CI");
-    if (ci && std::string(ci) == "true") FAIL("no TOSCA meshes in " << dir.string());
-    WARN("no TOSCA meshes in " << dir.string() << ": skipped");
-  }
+  if (files.empty()) pfc_test::report_missing_data("TOSCA meshes (*.off) in " + dir.string());
   return files;
 }
 
