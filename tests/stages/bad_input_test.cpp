@@ -31,6 +31,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "io/mesh_io.h"
 
 namespace fs = std::filesystem;
@@ -185,7 +186,8 @@ void edge_corpus_case(const std::string& stage) {
     CHECK(r.code == 0);
     CHECK(r.err.empty());
     CHECK_FALSE(tmp_left(dir.path));
-    if (!out.empty()) REQUIRE(fs::exists(dir.path + "/" + out));
+    if (r.code != 0) continue;  // the next file: each one is reported
+    REQUIRE((out.empty() || fs::exists(dir.path + "/" + out)));
     const auto counts = output_counts(stage, dir.path + "/" + out, slurp(stdout_path));
     const bool loop = stage == "remesh";
     CHECK(counts.first == (loop ? c.n_vertices + c.n_edges : c.n_vertices));
@@ -245,7 +247,13 @@ TEST_CASE("bad input: edge-case meshes are read with the expected repairs", "[ba
     const EdgeCase* expected = edge_case(name);
     REQUIRE(expected);  // a new edge-* file needs its line in kEdgeCases
     const EdgeCase& c = *expected;
-    const pfc::MeshFile m = pfc::read_mesh_file(f);
+    pfc::MeshFile m;
+    try {
+      m = pfc::read_mesh_file(f);
+    } catch (const pfc::Error& e) {
+      FAIL_CHECK("refused: " << e.what());
+      continue;
+    }
     CHECK(static_cast<int>(m.mesh.n_vertices()) == c.n_vertices);
     CHECK(static_cast<int>(m.mesh.n_edges()) == c.n_edges);
     CHECK(static_cast<int>(m.mesh.n_faces()) == c.n_faces);
