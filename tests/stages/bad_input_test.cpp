@@ -269,14 +269,12 @@ TEST_CASE("bad input: a mesh too small for R samples gives fewer samples from pf
   fs::copy_file(std::string(PFC_SOURCE_DIR) + "/tests/corpus/mesh/edge-tetra-too-small-for-r.off",
                 dir.path + "/t.off");
   const RunResult r = run({bin("sample"), "--count", "800", "t.off", "-o", "s.json"}, dir.path);
+  INFO("stderr: " << r.err);
   REQUIRE(r.signal == 0);
-  if (r.code == 0) {
-    const json doc = json::parse(slurp(dir.path + "/s.json"));
-    CHECK(doc["samples"].size() <= 4);
-    CHECK(doc["samples"].size() >= 1);
-  } else {
-    check_refused(r, "sample", "s.json", dir.path, "");
-  }
+  REQUIRE(r.code == 0);
+  // More samples asked for than there are vertices: each of the 4 once.
+  const json doc = json::parse(slurp(dir.path + "/s.json"));
+  CHECK(doc["samples"].size() == 4);
 }
 
 TEST_CASE("bad input: a mesh on stdin that is truncated is refused by pfc-curvature", "[bad_input]") {
