@@ -1,7 +1,5 @@
 #include "matching/assign.h"
 
-#include <set>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -9,110 +7,6 @@
 #include "core/error.h"
 
 namespace pfc {
-
-namespace {
-
-// Kuhn–Munkres with row/column potentials on a finite n x m matrix, n <= m.
-// Returns, for each row, its 0-based column.
-std::vector<int> hungarian_rows(const Eigen::MatrixXd& a) {
-  const int n = static_cast<int>(a.rows());
-  const int m = static_cast<int>(a.cols());
-  const double inf = std::numeric_limits<double>::infinity();
-  // 1-based arrays; index 0 is the virtual column / row of the augmenting search.
-  std::vector<double> u(n + 1, 0.0), v(m + 1, 0.0);
-  std::vector<int> p(m + 1, 0);    // p[j]: row (1-based) assigned to column j, 0 = none
-  std::vector<int> way(m + 1, 0);  // previous column on the alternating path
-  for (int i = 1; i <= n; ++i) {
-    p[0] = i;
-    int j0 = 0;
-    std::vector<double> minv(m + 1, inf);
-    std::vector<char> used(m + 1, 0);
-    do {
-      used[j0] = 1;
-      const int i0 = p[j0];
-      double delta = inf;
-      int j1 = 0;
-      for (int j = 1; j <= m; ++j) {
-        if (used[j]) continue;
-        const double cur = a(i0 - 1, j - 1) - u[i0] - v[j];
-        if (cur < minv[j]) {
-          minv[j] = cur;
-          way[j] = j0;
-        }
-        if (minv[j] < delta) {
-          delta = minv[j];
-          j1 = j;
-        }
-      }
-      for (int j = 0; j <= m; ++j) {
-        if (used[j]) {
-          u[p[j]] += delta;
-          v[j] -= delta;
-        } else {
-          minv[j] -= delta;
-        }
-      }
-      j0 = j1;
-    } while (p[j0] != 0);
-    do {
-      const int j1 = way[j0];
-      p[j0] = p[j1];
-      j0 = j1;
-    } while (j0 != 0);
-  }
-  std::vector<int> row_to_col(n, -1);
-  for (int j = 1; j <= m; ++j)
-    if (p[j] != 0) row_to_col[p[j] - 1] = j - 1;
-  return row_to_col;
-}
-
-}  // namespace
-
-Assignment solve_assignment(const Eigen::MatrixXd& cost) {
-  const int n_rows = static_cast<int>(cost.rows());
-  const int n_cols = static_cast<int>(cost.cols());
-  Assignment result;
-  result.row_to_col.assign(n_rows, -1);
-  result.col_to_row.assign(n_cols, -1);
-  if (n_rows == 0 || n_cols == 0) return result;
-
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n_rows; ++i)
-    for (int j = 0; j < n_cols; ++j) {
-      const double c = cost(i, j);
-      if (std::isnan(c)) throw Error("assignment: cost matrix has a NaN entry");
-      if (c == -std::numeric_limits<double>::infinity())
-        throw Error("assignment: cost matrix has a -inf entry");
-      if (c == kForbidden) continue;
-      lo = std::min(lo, c);
-      hi = std::max(hi, c);
-    }
-  if (lo > hi) return result;  // everything forbidden
-
-  // Shift finite costs to [0, hi - lo] (every complete assignment uses the
-  // same number of entries, so the argmin is unchanged); a forbidden entry
-  // costs more than any k finite entries together.
-  const int k = std::min(n_rows, n_cols);
-  const double big = (hi - lo) * (k + 1) + 1.0;
-  const bool transpose = n_rows > n_cols;
-  Eigen::MatrixXd a = transpose ? Eigen::MatrixXd(cost.transpose()) : cost;
-  for (Eigen::Index i = 0; i < a.rows(); ++i)
-    for (Eigen::Index j = 0; j < a.cols(); ++j)
-      a(i, j) = (a(i, j) == kForbidden) ? big : a(i, j) - lo;
-
-  const std::vector<int> small_to_large = hungarian_rows(a);
-  for (int s = 0; s < static_cast<int>(small_to_large.size()); ++s) {
-    const int l = small_to_large[s];
-    const int row = transpose ? l : s;
-    const int col = transpose ? s : l;
-    if (cost(row, col) == kForbidden) continue;
-    result.row_to_col[row] = col;
-    result.col_to_row[col] = row;
-    result.cost += cost(row, col);
-  }
-  return result;
-}
 
 double dissimilarity(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size())
@@ -173,21 +67,40 @@ Eigen::MatrixXd psi_matrix(const Descriptors& a, const Descriptors& b, const Ass
   return psi / (3.14159265358979323846 * r0 * r0);
 }
 
-std::vector<MatchPair> assign_features(const Descriptors& a, const Descriptors& b,
-                                       const AssignParams& params) {
-  const auto& fa = a.side.features;
-  const auto& fb = b.side.features;
-  if (a.vectors.size() != fa.size() || b.vectors.size() != fb.size())
+std::vector<FeatureType> feature_types(const FeatureSide& side) {
+  std::vector<FeatureType> types;
+  types.reserve(side.features.size());
+  for (const Feature& x : side.features) types.push_back(x.type);
+  return types;
+}
+
+Eigen::MatrixXd forbid_mixed_types(Eigen::MatrixXd cost, const std::vector<FeatureType>& row_types,
+                                   const std::vector<FeatureType>& col_types) {
+  for (size_t i = 0; i < row_types.size(); ++i)
+    for (size_t j = 0; j < col_types.size(); ++j)
+      if (row_types[i] != col_types[j]) cost(i, j) = kForbidden;
+  return cost;
+}
+
+namespace {
+
+void check_vectors(const Descriptors& a, const Descriptors& b) {
+  if (a.vectors.size() != a.side.features.size() || b.vectors.size() != b.side.features.size())
     throw Error("assign: number of feature vectors differs from number of features");
-  const Eigen::MatrixXd psi = psi_matrix(a, b, params);
-  Eigen::MatrixXd cost = psi;
-  if (!params.allow_mixed_types)
-    for (size_t i = 0; i < fa.size(); ++i)
-      for (size_t j = 0; j < fb.size(); ++j)
-        if (fa[i].type != fb[j].type) cost(i, j) = kForbidden;
-  const Assignment assignment = solve_assignment(cost);
+}
+
+// Ψ with the pairs of different types forbidden unless mixed types are allowed.
+Eigen::MatrixXd allowed_cost(const Eigen::MatrixXd& psi, const Descriptors& a, const Descriptors& b,
+                             const AssignParams& params) {
+  if (params.allow_mixed_types) return psi;
+  return forbid_mixed_types(psi, feature_types(a.side), feature_types(b.side));
+}
+
+std::vector<MatchPair> assign_from(const Eigen::MatrixXd& psi, const Descriptors& a,
+                                   const Descriptors& b, const AssignParams& params) {
+  const Assignment assignment = solve_assignment(allowed_cost(psi, a, b, params));
   std::vector<MatchPair> pairs;
-  for (size_t i = 0; i < fa.size(); ++i) {
+  for (size_t i = 0; i < a.side.features.size(); ++i) {
     const int j = assignment.row_to_col[i];
     if (j < 0) continue;
     MatchPair m;
@@ -199,35 +112,16 @@ std::vector<MatchPair> assign_features(const Descriptors& a, const Descriptors& 
   return pairs;
 }
 
-std::vector<MatchPair> alternative_pairs(const Descriptors& a, const Descriptors& b,
-                                         const std::vector<MatchPair>& assigned,
+std::vector<MatchPair> alternatives_from(const Eigen::MatrixXd& psi, const Descriptors& a,
+                                         const Descriptors& b, const std::vector<MatchPair>& assigned,
                                          const AssignParams& params) {
   std::vector<MatchPair> out;
-  const int na = static_cast<int>(a.vectors.size()), nb = static_cast<int>(b.vectors.size());
-  if (params.alternatives <= 0 || na == 0 || nb == 0) return out;
-  const Eigen::MatrixXd psi = psi_matrix(a, b, params);
-  auto allowed = [&](int i, int j) {
-    return params.allow_mixed_types || a.side.features[i].type == b.side.features[j].type;
-  };
-  std::set<std::pair<int, int>> chosen;
-  for (const MatchPair& p : assigned) chosen.insert({p.pair.a, p.pair.b});
-  std::set<std::pair<int, int>> extra;
-  auto best_k = [&](int n_other, auto cost_of, auto add) {
-    std::vector<std::pair<double, int>> row;
-    for (int j = 0; j < n_other; ++j) {
-      double c = cost_of(j);
-      if (std::isfinite(c)) row.push_back({c, j});
-    }
-    std::sort(row.begin(), row.end());
-    for (int k = 0; k < std::min<int>(params.alternatives, static_cast<int>(row.size())); ++k) add(row[k].second);
-  };
-  for (int i = 0; i < na; ++i)
-    best_k(nb, [&](int j) { return allowed(i, j) ? psi(i, j) : kForbidden; },
-           [&](int j) { if (!chosen.count({i, j})) extra.insert({i, j}); });
-  for (int j = 0; j < nb; ++j)
-    best_k(na, [&](int i) { return allowed(i, j) ? psi(i, j) : kForbidden; },
-           [&](int i) { if (!chosen.count({i, j})) extra.insert({i, j}); });
-  for (const auto& ij : extra) {
+  if (params.alternatives <= 0 || a.vectors.empty() || b.vectors.empty()) return out;
+  std::vector<std::pair<int, int>> chosen;
+  for (const MatchPair& p : assigned) chosen.push_back({p.pair.a, p.pair.b});
+  std::sort(chosen.begin(), chosen.end());
+  for (const auto& ij : best_partners(allowed_cost(psi, a, b, params), params.alternatives)) {
+    if (std::binary_search(chosen.begin(), chosen.end(), ij)) continue;
     MatchPair p;
     p.pair = {ij.first, ij.second};
     p.cost = psi(ij.first, ij.second);
@@ -236,6 +130,49 @@ std::vector<MatchPair> alternative_pairs(const Descriptors& a, const Descriptors
   }
   std::stable_sort(out.begin(), out.end(), [](const MatchPair& l, const MatchPair& r) { return l.cost < r.cost; });
   return out;
+}
+
+}  // namespace
+
+std::vector<MatchPair> assign_features(const Descriptors& a, const Descriptors& b,
+                                       const AssignParams& params) {
+  check_vectors(a, b);
+  return assign_from(psi_matrix(a, b, params), a, b, params);
+}
+
+std::vector<MatchPair> alternative_pairs(const Descriptors& a, const Descriptors& b,
+                                         const std::vector<MatchPair>& assigned,
+                                         const AssignParams& params) {
+  check_vectors(a, b);
+  if (params.alternatives <= 0 || a.vectors.empty() || b.vectors.empty()) return {};
+  return alternatives_from(psi_matrix(a, b, params), a, b, assigned, params);
+}
+
+json to_json(const AssignParams& params) {
+  return json{{"allow_mixed_types", params.allow_mixed_types},
+              {"dissimilarity", to_string(params.dissimilarity)},
+              {"area_radius", params.area_radius},
+              {"area_steps", params.area_steps},
+              {"alternatives", params.alternatives}};
+}
+
+Matches assign_sigma1(const Descriptors& a, const Descriptors& b, const AssignParams& params) {
+  check_vectors(a, b);
+  const Eigen::MatrixXd psi = psi_matrix(a, b, params);
+  Matches m;
+  m.stage = "sigma1";
+  m.a = a.side;
+  m.b = b.side;
+  m.pairs = assign_from(psi, a, b, params);
+  m.alternatives = alternatives_from(psi, a, b, m.pairs, params);
+  m.history = json{{"assign", to_json(params)}};
+  double total = 0;
+  for (const MatchPair& p : m.pairs) total += p.cost;
+  m.summary = json{{"n_features_a", a.side.features.size()},
+                   {"n_features_b", b.side.features.size()},
+                   {"n_pairs", m.pairs.size()},
+                   {"total_cost", total}};
+  return m;
 }
 
 }  // namespace pfc

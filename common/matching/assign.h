@@ -1,36 +1,19 @@
 #pragma once
-// The minimum-cost assignment (Hungarian algorithm, Kuhn–Munkres with
-// potentials, O(n^2 m) for n <= m) and, built on it, the initial
-// correspondences Σ1 of the paper (section 3.2): the dissimilarity Ψ of every
-// feature vector of S against every one of S̃, then the assignment.
-#include <limits>
+// The initial correspondences Σ1 of the paper (section 3.2), pfc-assign:
+// the dissimilarity Ψ of every feature vector of S against every one of S̃,
+// then the minimum-cost assignment (matching/hungarian.h), plus the
+// alternatives the kernel may choose instead.
+//
+// The stage's entry point is assign_sigma1; the pieces are below it.
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "io/matches.h"
+#include "matching/hungarian.h"
 
 namespace pfc {
-
-// A cost that forbids an entry of an assignment problem.
-constexpr double kForbidden = std::numeric_limits<double>::infinity();
-
-// The result of an assignment problem on an n_rows x n_cols cost matrix.
-struct Assignment {
-  std::vector<int> row_to_col;  // n_rows entries: 0-based column of each row, -1 if unassigned
-  std::vector<int> col_to_row;  // n_cols entries: 0-based row of each column, -1 if unassigned
-  double cost = 0;              // sum of the costs of the assigned entries
-};
-
-// Minimum-cost assignment of the rectangular `cost` (n_rows x n_cols, finite
-// entries or kForbidden): every row of the smaller side is assigned to a
-// distinct row/column of the other. Forbidden entries are replaced internally by
-// a cost larger than any sum of finite ones, so the result first minimizes the
-// number of forbidden entries used, then the total finite cost; rows/columns
-// that could only take a forbidden entry are reported unassigned (-1).
-// Deterministic. Throws pfc::Error on NaN or -inf entries.
-Assignment solve_assignment(const Eigen::MatrixXd& cost);
 
 // Ψ of two feature vectors of equal length R: the normalized L1 distance
 // sum_j |a_j - b_j| / R (the mean absolute difference; for entries in (0, 1]
@@ -59,6 +42,24 @@ struct AssignParams {
   int area_steps = 64;             // Area: radii r0 k / steps, k = 1..steps
 };
 
+// pfc-assign: Σ1 between the features of `a` and `b` (assign_features) and
+// its alternatives (alternative_pairs), as a pfc.matches document of stage
+// "sigma1" with both sides, history {"assign": to_json(params)} and a
+// summary (n_features_a, n_features_b, n_pairs, total_cost = sum of Ψ).
+Matches assign_sigma1(const Descriptors& a, const Descriptors& b, const AssignParams& params = {});
+
+// The parameters as echoed in the output: allow_mixed_types, dissimilarity
+// (its name), area_radius, area_steps, alternatives.
+json to_json(const AssignParams& params);
+
+// The types of a side's features, |X| entries.
+std::vector<FeatureType> feature_types(const FeatureSide& side);
+
+// `cost` with kForbidden wherever the type of the row's feature
+// (`row_types`, one per row) differs from the column's (`col_types`).
+Eigen::MatrixXd forbid_mixed_types(Eigen::MatrixXd cost, const std::vector<FeatureType>& row_types,
+                                   const std::vector<FeatureType>& col_types);
+
 // The geodesic area function of a feature point, from its sorted feature
 // vector f (R entries, f = 1/(1 + g/s)): A(r) = s^2 |{samples y: g(x, y) <= r}| / R,
 // the surface area within geodesic distance r when the R samples cover the
@@ -73,7 +74,8 @@ Eigen::MatrixXd psi_matrix(const Descriptors& a, const Descriptors& b, const Ass
 
 // Alternatives to the assignment for the kernel to choose from: for every
 // feature of either side its `params.alternatives` lowest-Ψ partners of an
-// allowed type, minus the pairs of `assigned`; by increasing Ψ, then a, b.
+// allowed type (best_partners of matching/hungarian.h: fewer only when fewer
+// are allowed), minus the pairs of `assigned`; by increasing Ψ, then a, b.
 // Geodesic feature vectors cannot tell a left paw from a right one, so the
 // assignment picks one of the two by chance; the kernel, given both, keeps
 // the one consistent with the rest (distances and orientation).

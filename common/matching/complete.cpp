@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "core/error.h"
 #include "matching/assign.h"
 #include "matching/kernel.h"
+#include "matching/orientation_options.h"
 
 namespace pfc {
 
@@ -35,6 +37,176 @@ std::vector<int> nearest_in_rows(const Eigen::MatrixXd& cost) {
   return best;
 }
 
+
+// The feature points of one side, as the completion sees them.
+struct SideView {
+  const Eigen::MatrixXd& geo;             // |X| x |X| geodesics, mesh units
+  const std::vector<FeatureType>& types;  // |X| entries
+  double scale;                           // s, mesh units
+};
+
+// The still unmatched points of both sides (increasing indices), their
+// vectors w.r.t. the anchors (in the anchors' order), Ψ, and the cost of
+// an assignment (Ψ with mixed types forbidden unless allowed).
+struct AnchorCosts {
+  std::vector<int> rest_a, rest_b;  // indices into X and X̃
+  Eigen::MatrixXd psi, cost;        // |rest_a| x |rest_b|
+};
+
+std::vector<int> unmatched(const std::vector<char>& matched) {
+  std::vector<int> rest;
+  for (int i = 0; i < static_cast<int>(matched.size()); ++i)
+    if (!matched[i]) rest.push_back(i);
+  return rest;
+}
+
+AnchorCosts anchor_costs(const std::vector<FeaturePair>& anchors, const std::vector<char>& matched_a,
+                         const std::vector<char>& matched_b, const SideView& a, const SideView& b,
+                         bool allow_mixed_types) {
+  AnchorCosts c;
+  c.rest_a = unmatched(matched_a);
+  c.rest_b = unmatched(matched_b);
+  if (c.rest_a.empty() || c.rest_b.empty()) return c;
+  std::vector<int> anchors_a, anchors_b;
+  for (const FeaturePair& p : anchors) {
+    anchors_a.push_back(p.a);
+    anchors_b.push_back(p.b);
+  }
+  std::vector<std::vector<double>> vec_a, vec_b;
+  std::vector<FeatureType> types_a, types_b;  // of rest_a and rest_b
+  for (int x : c.rest_a) {
+    vec_a.push_back(anchor_vector(x, anchors_a, a.geo, a.scale));
+    types_a.push_back(a.types[x]);
+  }
+  for (int x : c.rest_b) {
+    vec_b.push_back(anchor_vector(x, anchors_b, b.geo, b.scale));
+    types_b.push_back(b.types[x]);
+  }
+  c.psi = dissimilarity_matrix(vec_a, vec_b);
+  c.cost = allow_mixed_types ? c.psi : forbid_mixed_types(c.psi, types_a, types_b);
+  return c;
+}
+
+CompletionPair candidate(const AnchorCosts& c, int r, int q) {
+  return {{c.rest_a[r], c.rest_b[q]}, c.psi(r, q)};
+}
+
+// The paper's candidates: symmetric nearest neighbours under the cost.
+std::vector<CompletionPair> mutual_nearest(const AnchorCosts& c) {
+  const std::vector<int> nn_a = nearest_in_rows(c.cost);
+  const std::vector<int> nn_b = nearest_in_rows(c.cost.transpose());
+  std::vector<CompletionPair> out;
+  for (size_t r = 0; r < c.rest_a.size(); ++r) {
+    const int q = nn_a[r];
+    if (q < 0 || nn_b[q] != static_cast<int>(r)) continue;
+    out.push_back(candidate(c, static_cast<int>(r), q));
+  }
+  return out;
+}
+
+// A further round's candidates: each point's k least-cost partners, both
+// ways (matching/hungarian.h), or for k = 0 the assignment's pairs.
+std::vector<CompletionPair> round_candidates(const AnchorCosts& c, int k) {
+  std::vector<CompletionPair> out;
+  if (k > 0) {
+    for (const auto& rq : best_partners(c.cost, k)) out.push_back(candidate(c, rq.first, rq.second));
+    return out;
+  }
+  const Assignment asg = solve_assignment(c.cost);
+  for (size_t r = 0; r < c.rest_a.size(); ++r) {
+    const int q = asg.row_to_col[r];
+    if (q < 0 || !std::isfinite(c.cost(r, q))) continue;
+    out.push_back(candidate(c, static_cast<int>(r), q));
+  }
+  return out;
+}
+
+// The growing set Σ2 + added pairs and its acceptance tests.
+class Completion {
+ public:
+  Completion(const std::vector<FeaturePair>& sigma2, const SideView& a, const SideView& b,
+             const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b, const CompletionParams& params,
+             const OrientationParams& orientation, ObserverCheck& check)
+      : a_(a), b_(b), bear_a_(bear_a), bear_b_(bear_b), params_(params), orientation_(orientation),
+        check_(check), slack_(params.slack * 0.5 * (a.scale + b.scale)),
+        matched_a_(a.geo.rows(), 0), matched_b_(b.geo.rows(), 0), kept_(sigma2) {
+    for (const FeaturePair& p : sigma2) {
+      if (p.a < 0 || p.a >= a.geo.rows() || p.b < 0 || p.b >= b.geo.rows())
+        throw Error("complete: pair index out of range");
+      matched_a_[p.a] = matched_b_[p.b] = 1;
+      check_.add(p);
+    }
+  }
+
+  // Costs of the unmatched points w.r.t. every pair kept so far.
+  AnchorCosts costs() const {
+    return anchor_costs(kept_, matched_a_, matched_b_, a_, b_, params_.allow_mixed_types);
+  }
+
+  // Examines `candidates` by increasing Ψ (ties: in the given order); returns how many were kept.
+  size_t examine(std::vector<CompletionPair> candidates) {
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });
+    const size_t before = added_.size();
+    for (const CompletionPair& cand : candidates) accept(cand);
+    return added_.size() - before;
+  }
+
+  const std::vector<CompletionPair>& added() const { return added_; }
+
+ private:
+  void accept(const CompletionPair& cand) {
+    if (matched_a_[cand.pair.a] || matched_b_[cand.pair.b]) return;
+    for (const FeaturePair& p : kept_)
+      if (pair_consistency(a_.geo(cand.pair.a, p.a), b_.geo(cand.pair.b, p.b), slack_) < params_.tau) return;
+    if (orientation_rejects(orientation_votes(cand.pair, kept_, bear_a_, bear_b_, orientation_), orientation_))
+      return;
+    if (check_.available() && check_.rejects(cand.pair)) return;
+    kept_.push_back(cand.pair);
+    check_.add(cand.pair);
+    added_.push_back(cand);
+    matched_a_[cand.pair.a] = matched_b_[cand.pair.b] = 1;
+  }
+
+  const SideView a_, b_;
+  const Eigen::MatrixXd& bear_a_;
+  const Eigen::MatrixXd& bear_b_;
+  const CompletionParams& params_;
+  const OrientationParams& orientation_;
+  ObserverCheck& check_;
+  const double slack_;  // mesh units
+  std::vector<char> matched_a_, matched_b_;
+  std::vector<FeaturePair> kept_;  // Σ2, then the added pairs
+  std::vector<CompletionPair> added_;
+};
+
+std::vector<CompletionPair> complete_impl(
+    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
+    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
+    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
+    double scale_a, double scale_b, const CompletionParams& params,
+    const OrientationParams& orientation, ObserverCheck& check) {
+  if (!(params.tau > 0 && params.tau < 1))
+    throw Error("complete: tau must lie in (0, 1), got " + std::to_string(params.tau));
+  if (!(scale_a > 0) || !(scale_b > 0)) throw Error("complete: scales must be > 0");
+  if (!(params.slack >= 0)) throw Error("complete: slack must be >= 0");
+  if (static_cast<int>(types_a.size()) != geo_a.rows() || static_cast<int>(types_b.size()) != geo_b.rows())
+    throw Error("complete: feature types and geodesic matrices differ in size");
+  if (sigma2.empty()) return {};
+  Completion completion(sigma2, {geo_a, types_a, scale_a}, {geo_b, types_b, scale_b}, bear_a, bear_b, params,
+                        orientation, check);
+  // Round -1 is the paper's step (anchors Σ2, symmetric nearest neighbours);
+  // each further round takes every pair kept so far as an anchor, until one adds nothing.
+  for (int round = -1; round < params.rounds; ++round) {
+    const AnchorCosts c = completion.costs();
+    if (c.rest_a.empty() || c.rest_b.empty()) break;
+    const size_t n_added =
+        completion.examine(round < 0 ? mutual_nearest(c) : round_candidates(c, params.candidates));
+    if (round >= 0 && n_added == 0) break;
+  }
+  return completion.added();
+}
+
 }  // namespace
 
 std::vector<CompletionPair> complete_correspondences(
@@ -47,17 +219,6 @@ std::vector<CompletionPair> complete_correspondences(
   return complete_correspondences(sigma2, geo_a, geo_b, Eigen::MatrixXd(), Eigen::MatrixXd(), types_a,
                                   types_b, scale_a, scale_b, params, off);
 }
-
-namespace {
-
-std::vector<CompletionPair> complete_impl(
-    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
-    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
-    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
-    double scale_a, double scale_b, const CompletionParams& params,
-    const OrientationParams& orientation, ObserverCheck& check);
-
-}  // namespace
 
 std::vector<CompletionPair> complete_correspondences(
     const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
@@ -77,9 +238,7 @@ std::vector<CompletionPair> complete_correspondences(
     const std::vector<FeaturePair>& sigma2, const FeatureSide& a, const FeatureSide& b,
     const CompletionParams& params, const OrientationParams& orientation,
     const ObserverParams& observers) {
-  std::vector<FeatureType> types_a, types_b;
-  for (const Feature& x : a.features) types_a.push_back(x.type);
-  for (const Feature& x : b.features) types_b.push_back(x.type);
+  const std::vector<FeatureType> types_a = feature_types(a), types_b = feature_types(b);
   ObserverParams obs = observers;
   obs.enabled = observers.enabled && orientation.enabled;
   ObserverCheck check(a, b, obs);
@@ -87,145 +246,73 @@ std::vector<CompletionPair> complete_correspondences(
                        a.scale, b.scale, params, orientation, check);
 }
 
+
 namespace {
 
-std::vector<CompletionPair> complete_impl(
-    const std::vector<FeaturePair>& sigma2, const Eigen::MatrixXd& geo_a,
-    const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
-    const std::vector<FeatureType>& types_a, const std::vector<FeatureType>& types_b,
-    double scale_a, double scale_b, const CompletionParams& params,
-    const OrientationParams& orientation, ObserverCheck& check) {
-  if (!(params.tau > 0 && params.tau < 1))
-    throw Error("complete: tau must lie in (0, 1), got " + std::to_string(params.tau));
-  if (!(scale_a > 0) || !(scale_b > 0)) throw Error("complete: scales must be > 0");
-  if (!(params.slack >= 0)) throw Error("complete: slack must be >= 0");
-  const int n_a = static_cast<int>(geo_a.rows());
-  const int n_b = static_cast<int>(geo_b.rows());
-  if (static_cast<int>(types_a.size()) != n_a || static_cast<int>(types_b.size()) != n_b)
-    throw Error("complete: feature types and geodesic matrices differ in size");
-  std::vector<CompletionPair> added;
-  if (sigma2.empty()) return added;
-
-  std::vector<char> matched_a(n_a, 0), matched_b(n_b, 0);
-  std::vector<int> anchors_a, anchors_b;
-  for (const FeaturePair& p : sigma2) {
-    if (p.a < 0 || p.a >= n_a || p.b < 0 || p.b >= n_b)
-      throw Error("complete: pair index out of range");
-    matched_a[p.a] = matched_b[p.b] = 1;
-    check.add(p);
-    anchors_a.push_back(p.a);
-    anchors_b.push_back(p.b);
+// `override_value` if set, else the number or boolean at history[stage][key], else `fallback`.
+template <class T>
+T recorded(const std::optional<T>& override_value, const json& history, const char* stage, const char* key,
+           T fallback) {
+  if (override_value) return *override_value;
+  if (history.contains(stage) && history[stage].contains(key)) {
+    const json& v = history[stage][key];
+    if (std::is_same<T, bool>::value ? v.is_boolean() : v.is_number()) return v.get<T>();
   }
-  std::vector<int> rest_a, rest_b;  // X_R and X̃_R, increasing indices
-  for (int i = 0; i < n_a; ++i)
-    if (!matched_a[i]) rest_a.push_back(i);
-  for (int j = 0; j < n_b; ++j)
-    if (!matched_b[j]) rest_b.push_back(j);
-  if (rest_a.empty() || rest_b.empty()) return added;
+  return fallback;
+}
 
-  std::vector<std::vector<double>> vec_a, vec_b;
-  for (int x : rest_a) vec_a.push_back(anchor_vector(x, anchors_a, geo_a, scale_a));
-  for (int x : rest_b) vec_b.push_back(anchor_vector(x, anchors_b, geo_b, scale_b));
-  const Eigen::MatrixXd psi = dissimilarity_matrix(vec_a, vec_b);
-  Eigen::MatrixXd cost = psi;
-  if (!params.allow_mixed_types)
-    for (size_t r = 0; r < rest_a.size(); ++r)
-      for (size_t q = 0; q < rest_b.size(); ++q)
-        if (types_a[rest_a[r]] != types_b[rest_b[q]]) cost(r, q) = kForbidden;
-
-  const std::vector<int> nn_a = nearest_in_rows(cost);
-  const std::vector<int> nn_b = nearest_in_rows(cost.transpose());
-  std::vector<CompletionPair> candidates;
-  for (size_t r = 0; r < rest_a.size(); ++r) {
-    const int q = nn_a[r];
-    if (q < 0 || nn_b[q] != static_cast<int>(r)) continue;
-    candidates.push_back({{rest_a[r], rest_b[q]}, psi(r, q)});
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });
-
-  std::vector<FeaturePair> kept = sigma2;
-  const double slack = params.slack * 0.5 * (scale_a + scale_b);
-  auto accept = [&](const CompletionPair& cand) {
-    if (matched_a[cand.pair.a] || matched_b[cand.pair.b]) return;
-    for (const FeaturePair& p : kept)
-      if (pair_consistency(geo_a(cand.pair.a, p.a), geo_b(cand.pair.b, p.b), slack) < params.tau) return;
-    if (orientation_rejects(orientation_votes(cand.pair, kept, bear_a, bear_b, orientation), orientation))
-      return;
-    if (check.available() && check.rejects(cand.pair)) return;
-    kept.push_back(cand.pair);
-    check.add(cand.pair);
-    added.push_back(cand);
-    matched_a[cand.pair.a] = matched_b[cand.pair.b] = 1;
-  };
-  for (const CompletionPair& cand : candidates) accept(cand);
-
-  // Further rounds: every pair kept so far is an anchor, and the points still
-  // unmatched are assigned by the Hungarian method on their anchor vectors.
-  for (int round = 0; round < params.rounds; ++round) {
-    std::vector<int> ra, rb, anc_a, anc_b;
-    for (int i = 0; i < n_a; ++i)
-      if (!matched_a[i]) ra.push_back(i);
-    for (int j = 0; j < n_b; ++j)
-      if (!matched_b[j]) rb.push_back(j);
-    if (ra.empty() || rb.empty()) break;
-    for (const FeaturePair& p : kept) {
-      anc_a.push_back(p.a);
-      anc_b.push_back(p.b);
-    }
-    std::vector<std::vector<double>> va, vb;
-    for (int x : ra) va.push_back(anchor_vector(x, anc_a, geo_a, scale_a));
-    for (int x : rb) vb.push_back(anchor_vector(x, anc_b, geo_b, scale_b));
-    const Eigen::MatrixXd psi_r = dissimilarity_matrix(va, vb);
-    Eigen::MatrixXd cost_r = psi_r;
-    if (!params.allow_mixed_types)
-      for (size_t r = 0; r < ra.size(); ++r)
-        for (size_t q = 0; q < rb.size(); ++q)
-          if (types_a[ra[r]] != types_b[rb[q]]) cost_r(r, q) = kForbidden;
-    std::vector<CompletionPair> round_candidates;
-    if (params.candidates > 0) {
-      // Each point's k least-Ψ partners, both ways (the tests then choose).
-      std::vector<std::pair<int, int>> seen;
-      auto add_best = [&](int r, int q) {
-        if (!std::isfinite(cost_r(r, q))) return;
-        seen.push_back({r, q});
-      };
-      std::vector<std::pair<double, int>> row;
-      for (int r = 0; r < static_cast<int>(ra.size()); ++r) {
-        row.clear();
-        for (int q = 0; q < static_cast<int>(rb.size()); ++q) row.push_back({cost_r(r, q), q});
-        const int k = std::min<int>(params.candidates, static_cast<int>(row.size()));
-        std::partial_sort(row.begin(), row.begin() + k, row.end());
-        for (int e = 0; e < k; ++e) add_best(r, row[e].second);
-      }
-      for (int q = 0; q < static_cast<int>(rb.size()); ++q) {
-        row.clear();
-        for (int r = 0; r < static_cast<int>(ra.size()); ++r) row.push_back({cost_r(r, q), r});
-        const int k = std::min<int>(params.candidates, static_cast<int>(row.size()));
-        std::partial_sort(row.begin(), row.begin() + k, row.end());
-        for (int e = 0; e < k; ++e) add_best(row[e].second, q);
-      }
-      std::sort(seen.begin(), seen.end());
-      seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
-      for (const auto& rq : seen)
-        round_candidates.push_back({{ra[rq.first], rb[rq.second]}, psi_r(rq.first, rq.second)});
-    } else {
-      const Assignment asg = solve_assignment(cost_r);
-      for (size_t r = 0; r < ra.size(); ++r) {
-        const int q = asg.row_to_col[r];
-        if (q < 0 || !std::isfinite(cost_r(r, q))) continue;
-        round_candidates.push_back({{ra[r], rb[q]}, psi_r(r, q)});
-      }
-    }
-    std::stable_sort(round_candidates.begin(), round_candidates.end(),
-                     [](const CompletionPair& l, const CompletionPair& r) { return l.cost < r.cost; });
-    const size_t before = added.size();
-    for (const CompletionPair& cand : round_candidates) accept(cand);
-    if (added.size() == before) break;
-  }
-  return added;
+json params_json(const CompletionParams& c, const CompleteStageParams& params) {
+  const VerificationParams& v = params.verification;
+  json pj{{"tau", c.tau},
+          {"allow_mixed_types", c.allow_mixed_types},
+          {"vector", "f_k = 1/(1 + g(x, c_k)/s), k over sigma2 in order"},
+          {"dissimilarity", "mean_absolute_difference"},
+          {"rounds", c.rounds},
+          {"candidates", c.candidates},
+          {"slack", c.slack},
+          {"select", params.selection.select},
+          {"select_margin", params.selection.margin},
+          {"verify", v.enabled},
+          {"verify_exclusion", v.exclusion},
+          {"verify_ratio", v.ratio},
+          {"verify_min_pairs", v.min_pairs},
+          {"scale", to_string(params.selection.scale)}};
+  add_orientation_params(pj, params.orientation);
+  add_observer_params(pj, params.observers);
+  return pj;
 }
 
 }  // namespace
+
+Matches complete_sigma3(Matches m, const CompleteStageParams& params) {
+  CompletionParams c = params.completion;
+  c.tau = recorded(params.tau, m.history, "kernel", "tau", c.tau);
+  c.slack = recorded(params.slack, m.history, "kernel", "slack", c.slack);
+  c.allow_mixed_types = recorded(params.allow_mixed_types, m.history, "assign", "allow_mixed_types",
+                                 c.allow_mixed_types);
+  if (!(c.tau > 0 && c.tau < 1)) throw Error("tau must lie in (0, 1)");
+  VerificationParams verify = params.verification;
+  verify.allow_mixed_types = c.allow_mixed_types;
+  SelectionResult sel = complete_and_select(m, c, params.orientation, params.observers, verify, params.selection);
+  const KernelOutcome& best = sel.best;
+  const size_t n_sigma2 = m.pairs.size();
+  m.stage = "sigma3";
+  m.pairs = best.pairs;
+  m.rejected = best.dropped;
+  m.proposals.clear();
+  m.history["complete"] = params_json(c, params);
+  m.summary = json{{"n_sigma2", n_sigma2},
+                   {"kernel_chosen", sel.chosen},
+                   {"n_kernel", best.n_kernel},
+                   {"n_added", best.n_added},
+                   {"n_completed", best.n_completed},
+                   {"n_removed_by_verification", best.dropped.size()},
+                   {"n_pairs", m.pairs.size()},
+                   {"kernels_tried", sel.sizes.size()},
+                   {"verification_floor", best.unverified},
+                   {"scale", to_string(sel.scale_used)},
+                   {"verified_sizes", sel.sizes}};
+  return m;
+}
 
 }  // namespace pfc

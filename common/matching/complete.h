@@ -21,6 +21,10 @@
 // the Hungarian assignment) are examined by increasing Ψ with the same tests;
 // until a round adds nothing. A small Σ2 clustered on a few limbs places the
 // far points poorly; the anchors added by each round spread over the shape.
+//
+// The stage's entry point is complete_sigma3 (at the end of the file): the
+// completion and verification of every kernel to try (matching/selection.h).
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,6 +32,8 @@
 #include "io/matches.h"
 #include "matching/orientation.h"
 #include "matching/orientation_observers.h"
+#include "matching/selection.h"
+#include "matching/verification.h"
 
 namespace pfc {
 
@@ -74,5 +80,40 @@ std::vector<CompletionPair> complete_correspondences(
     const std::vector<FeaturePair>& sigma2, const FeatureSide& a, const FeatureSide& b,
     const CompletionParams& params, const OrientationParams& orientation,
     const ObserverParams& observers);
+
+// What pfc-complete runs. Unset overrides take what the input's history
+// records (its "kernel" tau and slack, its "assign" allow_mixed_types), else
+// the value in `completion`.
+struct CompleteStageParams {
+  CompletionParams completion;
+  std::optional<double> tau;               // --tau
+  std::optional<double> slack;             // --slack
+  std::optional<bool> allow_mixed_types;   // --allow-mixed-types (also the verification's)
+  VerificationParams verification;
+  SelectionParams selection;
+  OrientationParams orientation;
+  // The completion's lenient observer level is looser than the kernel's (1.0 rad): the
+  // verification after it catches the near misses and wrong clusters a loose
+  // check lets through, and a strict check refuses right pairs while the
+  // observers are located by a few kernel pairs only (cat0-cat9: 8 -> 17 pairs).
+  ObserverParams observers = lenient_observers();
+
+  static ObserverParams lenient_observers() {
+    ObserverParams o;
+    o.max_residual = 1.5;
+    return o;
+  }
+};
+
+// pfc-complete: Σ3 from Σ2 (`sigma2`, with its sides, proposals and
+// history): every kernel to try completed and verified, one chosen
+// (complete_and_select of matching/selection.h). Its pairs become the
+// pairs, the pairs its verification removed "rejected"; no proposals.
+// Stage "sigma3", history "complete" = the parameters used (the overrides
+// resolved), and a summary (n_sigma2, kernel_chosen, n_kernel, n_added,
+// n_completed, n_removed_by_verification, n_pairs, kernels_tried,
+// verification_floor, scale, verified_sizes).
+// Throws pfc::Error if the resolved tau is not in (0, 1).
+Matches complete_sigma3(Matches sigma2, const CompleteStageParams& params);
 
 }  // namespace pfc

@@ -4,8 +4,12 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 
 #include "core/error.h"
+#include "core/parallel.h"
+#include "matching/distinct.h"
+#include "matching/orientation_options.h"
 
 namespace pfc {
 
@@ -69,6 +73,253 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Feature
                         orientation, observers);
 }
 
+namespace {
+
+// M as sparse rows (CSR, columns ascending, the unit diagonal in its place)
+// and `ok`, whether two pairs may share a kernel (consistent at tau, not too
+// near), one byte a cell. M is mostly zeros: a pair agrees with few others at tau.
+struct Consistency {
+  int n = 0;                     // pairs
+  std::vector<std::uint8_t> ok;  // n x n, row-major, 0 on the diagonal
+  std::vector<int> row_first;    // n + 1 entries: row i is [row_first[i], row_first[i+1])
+  std::vector<int> cols;         // column of each stored entry
+  std::vector<double> vals;      // M of each stored entry
+
+  bool consistent(int i, int j) const { return ok[static_cast<size_t>(i) * n + j] != 0; }
+
+  Eigen::VectorXd times(const Eigen::VectorXd& x) const {  // M x
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) {
+      double acc = 0;
+      for (int k = row_first[i]; k < row_first[i + 1]; ++k) acc += vals[k] * x[cols[k]];
+      y[i] = acc;
+    }
+    return y;
+  }
+};
+
+// M and `ok` of `pairs`; `slack` and `sep` in mesh units (sep 0: no separation).
+Consistency build_consistency(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                              const Eigen::MatrixXd& geo_b, const KernelParams& params, double slack,
+                              double sep) {
+  const int n = static_cast<int>(pairs.size());
+  auto near = [&](int i, int j) {
+    return sep > 0 && (geo_a(pairs[i].a, pairs[j].a) < sep || geo_b(pairs[i].b, pairs[j].b) < sep);
+  };
+  auto cons = [&](int i, int j) {  // i < j, as consistency_matrix computes it
+    return pair_consistency(geo_a(pairs[i].a, pairs[j].a), geo_b(pairs[i].b, pairs[j].b), slack);
+  };
+  Consistency m;
+  m.n = n;
+  m.ok.assign(static_cast<size_t>(n) * n, 0);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if (cons(i, j) < params.tau || near(i, j)) continue;
+      m.ok[static_cast<size_t>(i) * n + j] = m.ok[static_cast<size_t>(j) * n + i] = 1;
+    }
+  m.row_first.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const std::uint8_t* oki = m.ok.data() + static_cast<size_t>(i) * n;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) {
+        m.cols.push_back(i);
+        m.vals.push_back(1.0);
+        continue;
+      }
+      if (!oki[j]) continue;
+      const double cij = cons(std::min(i, j), std::max(i, j));
+      m.cols.push_back(j);
+      m.vals.push_back(params.weight == KernelWeight::Ratio ? cij : (cij - params.tau) / (1 - params.tau));
+    }
+    m.row_first[i + 1] = static_cast<int>(m.cols.size());
+  }
+  return m;
+}
+
+// Power iteration from the all-ones vector: M is non-negative with a
+// positive diagonal, so the iterates stay non-negative and converge to the
+// Perron vector (deterministic, no sign ambiguity). Fills the eigenvector,
+// eigenvalue and iterations of `result`.
+void principal_eigenvector(const Consistency& m, const KernelParams& params, KernelResult& result) {
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(m.n) / std::sqrt(static_cast<double>(m.n));
+  int it = 0;
+  for (; it < params.max_iterations; ++it) {
+    Eigen::VectorXd y = m.times(x);
+    y /= y.norm();
+    const double change = (y - x).norm();
+    x = y;
+    if (change < params.tolerance) {
+      ++it;
+      break;
+    }
+  }
+  result.eigenvector = x;
+  result.eigenvalue = x.dot(m.times(x));
+  result.iterations = it;
+}
+
+// Greedy acceptance by decreasing eigenvector entry; run k forces the k-th
+// best pair first (the first pairs fix the map's orientation, so a bad
+// start cannot decide it), and the run that keeps the most pairs wins.
+//
+// Every test of a pair is a function of the pair and the kept set, which
+// only grows during a run. So a pair refused for a used point or a failed
+// consistency stays refused (`dead`), and one the orientation or observers
+// refused is refused again until the kept set grows (`refused_at`, the
+// kept size then): skipping those repeats leaves every run's result as it was.
+class GreedyKernel {
+ public:
+  GreedyKernel(const std::vector<FeaturePair>& pairs, const Consistency& m, std::vector<int> order,
+               const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b, int n_a, int n_b,
+               const FeatureSide& side_a, const FeatureSide& side_b, const KernelParams& params,
+               const OrientationParams& orientation, const ObserverParams& observers)
+      : pairs_(pairs), m_(m), order_(std::move(order)), bear_a_(bear_a), bear_b_(bear_b), n_a_(n_a),
+        n_b_(n_b), params_(params), orientation_(orientation), observers_(observers),
+        orient_on_(orientation.enabled && bear_a.size() > 0 && bear_b.size() > 0),
+        blank_(side_a, side_b, observers) {}
+
+  // The kernel of the run that first accepts order[first], in acceptance order.
+  std::vector<int> run(int first) const {
+    Run run = new_run();
+    try_add(run, order_[first]);
+    passes(run);
+    if (!params_.rejudge) return run.accepted;
+    const std::vector<int> drop = early_refused(run);
+    if (drop.empty()) return run.accepted;
+    Run again = new_run();
+    for (int i : drop) again.dead[i] = 1;
+    for (int i : run.accepted) try_add(again, i);
+    passes(again);
+    return again.accepted;
+  }
+
+ private:
+  struct Run {
+    std::vector<int> accepted;
+    std::vector<char> used_a, used_b;
+    ObserverCheck check;
+    std::vector<char> dead;
+    std::vector<int> refused_at;
+  };
+
+  Run new_run() const {
+    Run run{{}, std::vector<char>(n_a_, 0), std::vector<char>(n_b_, 0), blank_,
+            std::vector<char>(m_.n, 0), std::vector<int>(m_.n, -1)};
+    return run;
+  }
+
+  void try_add(Run& run, int i) const {
+    if (run.dead[i]) return;
+    if (run.used_a[pairs_[i].a] || run.used_b[pairs_[i].b]) {
+      run.dead[i] = 1;
+      return;
+    }
+    for (int k : run.accepted)
+      if (!m_.consistent(i, k)) {
+        run.dead[i] = 1;
+        return;
+      }
+    const int kept = static_cast<int>(run.accepted.size());
+    if (run.refused_at[i] == kept) return;
+    if (orient_on_ && run.accepted.size() >= 2) {
+      std::vector<FeaturePair> kept_pairs;
+      for (int k : run.accepted) kept_pairs.push_back(pairs_[k]);
+      if (orientation_rejects(orientation_votes(pairs_[i], kept_pairs, bear_a_, bear_b_, orientation_),
+                              orientation_)) {
+        run.refused_at[i] = kept;
+        return;
+      }
+    }
+    if (orientation_.enabled && run.check.available() && run.check.rejects(pairs_[i])) {
+      run.refused_at[i] = kept;
+      return;
+    }
+    run.accepted.push_back(i);
+    run.check.add(pairs_[i]);
+    run.used_a[pairs_[i].a] = run.used_b[pairs_[i].b] = 1;
+  }
+
+  // Passes over the order until one adds nothing: a pair refused while the
+  // kernel was small (its orientation votes and observers few) is judged
+  // again against the larger kernel.
+  void passes(Run& run) const {
+    for (int pass = 0; pass < params_.passes; ++pass) {
+      const size_t before = run.accepted.size();
+      for (int i : order_) try_add(run, i);
+      if (run.accepted.size() == before) break;
+    }
+  }
+
+  // The first pairs of a run are accepted before the checks can judge them
+  // (the orientation votes need two kept pairs, the observers min_kept): a
+  // mirrored pair of symmetric points accepted first stays, and the run that
+  // keeps it is the largest, since distances cannot tell it from the true
+  // pair. So once the run is over, each of those pairs is judged against
+  // the whole kernel (the others for the votes; the observers located from
+  // the kernel itself), and the run is redone without the refused ones.
+  std::vector<int> early_refused(Run& run) const {
+    std::vector<int> out;
+    const int k = static_cast<int>(run.accepted.size());
+    const bool observers_on = orientation_.enabled && run.check.available();
+    const int early = std::max(orient_on_ ? 2 : 0, observers_on ? observers_.min_kept : 0);
+    for (int t = 0; t < std::min(early, k); ++t) {
+      const int i = run.accepted[t];
+      bool refuse = false;
+      if (orient_on_ && t < 2 && k >= 3) {
+        std::vector<FeaturePair> others;
+        for (int j : run.accepted)
+          if (j != i) others.push_back(pairs_[j]);
+        refuse = orientation_rejects(orientation_votes(pairs_[i], others, bear_a_, bear_b_, orientation_),
+                                     orientation_);
+      }
+      if (!refuse && observers_on && t < observers_.min_kept && k > observers_.min_kept)
+        refuse = run.check.rejects(pairs_[i]);
+      if (refuse) out.push_back(i);
+    }
+    return out;
+  }
+
+  const std::vector<FeaturePair>& pairs_;
+  const Consistency& m_;
+  const std::vector<int> order_;  // pair indices by decreasing eigenvector entry (ties: lower first)
+  const Eigen::MatrixXd& bear_a_;
+  const Eigen::MatrixXd& bear_b_;
+  const int n_a_, n_b_;  // feature points on S and S~
+  const KernelParams& params_;
+  const OrientationParams& orientation_;
+  const ObserverParams& observers_;
+  const bool orient_on_;
+  const ObserverCheck blank_;  // copies share its read-only part
+};
+
+// The pair indices by decreasing x (ties: lower index first).
+std::vector<int> by_decreasing(const Eigen::VectorXd& x) {
+  std::vector<int> order(x.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return x[i] > x[j]; });
+  return order;
+}
+
+// Runs 0 .. restarts-1 (at most n): the largest kernel into result.accepted
+// (ties: first run), the distinct ones into result.proposals (by decreasing
+// size, ties: earlier run; at most params.proposals).
+void greedy_runs(const GreedyKernel& greedy, int n, const KernelParams& params, KernelResult& result) {
+  const int runs = std::max(1, std::min(params.restarts, n));
+  std::vector<std::vector<int>> found;  // distinct kernels, in run order
+  DistinctSets<int> seen;
+  for (int r = 0; r < runs; ++r) {
+    std::vector<int> acc = greedy.run(r);
+    if (acc.size() > result.accepted.size()) result.accepted = acc;
+    if (params.proposals > 0 && !acc.empty() && seen.insert(acc)) found.push_back(std::move(acc));
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const std::vector<int>& l, const std::vector<int>& r) { return l.size() > r.size(); });
+  if (static_cast<int>(found.size()) > params.proposals) found.resize(params.proposals);
+  result.proposals = std::move(found);
+}
+
+}  // namespace
+
 KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
                             const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
                             const Eigen::MatrixXd& bear_b, const FeatureSide& side_a,
@@ -83,203 +334,109 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
 
   if (!(params.slack >= 0)) throw Error("kernel: slack must be >= 0");
   if (!(params.separation >= 0)) throw Error("kernel: separation must be >= 0");
-  const double unit = 0.5 * (side_a.scale + side_b.scale);
-  const double slack = params.slack * unit;
-  const double sep = params.separation * unit;
-  auto near = [&](int i, int j) {
-    return sep > 0 && (geo_a(pairs[i].a, pairs[j].a) < sep || geo_b(pairs[i].b, pairs[j].b) < sep);
-  };
   for (const FeaturePair& p : pairs)
     if (p.a < 0 || p.a >= geo_a.rows() || p.b < 0 || p.b >= geo_b.rows())
       throw Error("kernel: pair index out of range of the geodesic matrices");
-  // M is mostly zeros (a pair agrees with few others at tau): kept as sparse
-  // rows (CSR, columns ascending, the unit diagonal in its place), and
-  // `ok(i, j)` = whether i and j may share a kernel (consistent at tau, not
-  // too near), one byte a cell instead of a dense double matrix.
-  auto cons = [&](int i, int j) {  // i < j, as consistency_matrix computes it
-    return pair_consistency(geo_a(pairs[i].a, pairs[j].a), geo_b(pairs[i].b, pairs[j].b), slack);
-  };
-  std::vector<std::uint8_t> ok(static_cast<size_t>(n) * n, 0);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      if (cons(i, j) < params.tau || near(i, j)) continue;
-      ok[static_cast<size_t>(i) * n + j] = ok[static_cast<size_t>(j) * n + i] = 1;
-    }
-  std::vector<int> row_first(n + 1, 0), cols;
-  std::vector<double> vals;
-  for (int i = 0; i < n; ++i) {
-    const std::uint8_t* oki = ok.data() + static_cast<size_t>(i) * n;
-    for (int j = 0; j < n; ++j) {
-      if (j == i) {
-        cols.push_back(i);
-        vals.push_back(1.0);
-        continue;
-      }
-      if (!oki[j]) continue;
-      const double cij = cons(std::min(i, j), std::max(i, j));
-      cols.push_back(j);
-      vals.push_back(params.weight == KernelWeight::Ratio ? cij : (cij - params.tau) / (1 - params.tau));
-    }
-    row_first[i + 1] = static_cast<int>(cols.size());
-  }
-  auto times_m = [&](const Eigen::VectorXd& x) {
-    Eigen::VectorXd y(n);
-    for (int i = 0; i < n; ++i) {
-      double acc = 0;
-      for (int k = row_first[i]; k < row_first[i + 1]; ++k) acc += vals[k] * x[cols[k]];
-      y[i] = acc;
-    }
-    return y;
-  };
-  auto consistent = [&](int i, int j) { return ok[static_cast<size_t>(i) * n + j] != 0; };
-
-  // Power iteration from the all-ones vector: M is non-negative with a
-  // positive diagonal, so the iterates stay non-negative and converge to the
-  // Perron vector (deterministic, no sign ambiguity).
-  Eigen::VectorXd x = Eigen::VectorXd::Ones(n) / std::sqrt(static_cast<double>(n));
-  int it = 0;
-  for (; it < params.max_iterations; ++it) {
-    Eigen::VectorXd y = times_m(x);
-    y /= y.norm();
-    const double change = (y - x).norm();
-    x = y;
-    if (change < params.tolerance) {
-      ++it;
-      break;
-    }
-  }
-  result.eigenvector = x;
-  result.eigenvalue = x.dot(times_m(x));
-  result.iterations = it;
-
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return x[i] > x[j]; });
-  // Greedy acceptance by decreasing eigenvector entry; run k forces the k-th
-  // best pair first (the first pairs fix the map's orientation, so a bad
-  // start cannot decide it), and the run that keeps the most pairs wins.
-  const bool orient_on = orientation.enabled && bear_a.size() > 0 && bear_b.size() > 0;
-  // Every test of a pair is a function of the pair and the kept set, which
-  // only grows during a run. So a pair refused for a used point or a failed
-  // consistency stays refused (`dead`), and one the orientation or observers
-  // refused is refused again until the kept set grows (`refused_at`, the
-  // kept size then): skipping those repeats leaves every run's result as it was.
-  struct Run {
-    std::vector<int> accepted;
-    std::vector<char> used_a, used_b;
-    ObserverCheck check;
-    std::vector<char> dead;
-    std::vector<int> refused_at;
-  };
-  const ObserverCheck blank(side_a, side_b, observers);  // copies share its read-only part
-  auto new_run = [&]() {
-    Run run{{}, std::vector<char>(geo_a.rows(), 0), std::vector<char>(geo_b.rows(), 0), blank,
-            std::vector<char>(n, 0), std::vector<int>(n, -1)};
-    return run;
-  };
-  auto try_add = [&](Run& run, int i) {
-    if (run.dead[i]) return;
-    if (run.used_a[pairs[i].a] || run.used_b[pairs[i].b]) {
-      run.dead[i] = 1;
-      return;
-    }
-    for (int k : run.accepted)
-      if (!consistent(i, k)) {
-        run.dead[i] = 1;
-        return;
-      }
-    const int kept = static_cast<int>(run.accepted.size());
-    if (run.refused_at[i] == kept) return;
-    if (orient_on && run.accepted.size() >= 2) {
-      std::vector<FeaturePair> kept_pairs;
-      for (int k : run.accepted) kept_pairs.push_back(pairs[k]);
-      if (orientation_rejects(orientation_votes(pairs[i], kept_pairs, bear_a, bear_b, orientation),
-                              orientation)) {
-        run.refused_at[i] = kept;
-        return;
-      }
-    }
-    if (orientation.enabled && run.check.available() && run.check.rejects(pairs[i])) {
-      run.refused_at[i] = kept;
-      return;
-    }
-    run.accepted.push_back(i);
-    run.check.add(pairs[i]);
-    run.used_a[pairs[i].a] = run.used_b[pairs[i].b] = 1;
-  };
-  // Passes over the order until one adds nothing: a pair refused while the
-  // kernel was small (its orientation votes and observers few) is judged
-  // again against the larger kernel.
-  auto passes = [&](Run& run) {
-    for (int pass = 0; pass < params.passes; ++pass) {
-      const size_t before = run.accepted.size();
-      for (int i : order) try_add(run, i);
-      if (run.accepted.size() == before) break;
-    }
-  };
-  // The first pairs of a run are accepted before the checks can judge them
-  // (the orientation votes need two kept pairs, the observers min_kept): a
-  // mirrored pair of symmetric points accepted first stays, and the run that
-  // keeps it is the largest, since distances cannot tell it from the true
-  // pair. So once the run is over, each of those pairs is judged against
-  // the whole kernel (the others for the votes; the observers located from
-  // the kernel itself), and the run is redone without the refused ones.
-  auto early_refused = [&](Run& run) {
-    std::vector<int> out;
-    const int k = static_cast<int>(run.accepted.size());
-    const bool observers_on = orientation.enabled && run.check.available();
-    const int early = std::max(orient_on ? 2 : 0, observers_on ? observers.min_kept : 0);
-    for (int t = 0; t < std::min(early, k); ++t) {
-      const int i = run.accepted[t];
-      bool refuse = false;
-      if (orient_on && t < 2 && k >= 3) {
-        std::vector<FeaturePair> others;
-        for (int j : run.accepted)
-          if (j != i) others.push_back(pairs[j]);
-        refuse = orientation_rejects(orientation_votes(pairs[i], others, bear_a, bear_b, orientation), orientation);
-      }
-      if (!refuse && observers_on && t < observers.min_kept && k > observers.min_kept)
-        refuse = run.check.rejects(pairs[i]);
-      if (refuse) out.push_back(i);
-    }
-    return out;
-  };
-  auto greedy = [&](int first) {
-    Run run = new_run();
-    try_add(run, order[first]);
-    passes(run);
-    if (!params.rejudge) return run.accepted;
-    const std::vector<int> drop = early_refused(run);
-    if (drop.empty()) return run.accepted;
-    Run again = new_run();
-    for (int i : drop) again.dead[i] = 1;
-    for (int i : run.accepted) try_add(again, i);
-    passes(again);
-    return again.accepted;
-  };
-  const int runs = std::max(1, std::min(params.restarts, n));
-  std::vector<std::vector<int>> found, found_sorted;  // distinct kernels, in run order
-  for (int r = 0; r < runs; ++r) {
-    std::vector<int> acc = greedy(r);
-    if (acc.size() > result.accepted.size()) result.accepted = acc;
-    if (params.proposals > 0 && !acc.empty()) {
-      std::vector<int> key = acc;
-      std::sort(key.begin(), key.end());
-      if (std::find(found_sorted.begin(), found_sorted.end(), key) == found_sorted.end()) {
-        found_sorted.push_back(key);
-        found.push_back(acc);
-      }
-    }
-  }
-  std::stable_sort(found.begin(), found.end(),
-                   [](const std::vector<int>& l, const std::vector<int>& r) { return l.size() > r.size(); });
-  if (static_cast<int>(found.size()) > params.proposals) found.resize(params.proposals);
-  result.proposals = found;
+  const double unit = 0.5 * (side_a.scale + side_b.scale);
+  const Consistency m = build_consistency(pairs, geo_a, geo_b, params, params.slack * unit,
+                                          params.separation * unit);
+  principal_eigenvector(m, params, result);
+  const GreedyKernel greedy(pairs, m, by_decreasing(result.eigenvector), bear_a, bear_b,
+                            static_cast<int>(geo_a.rows()), static_cast<int>(geo_b.rows()), side_a, side_b,
+                            params, orientation, observers);
+  greedy_runs(greedy, n, params, result);
   std::vector<char> kept(n, 0);
   for (int i : result.accepted) kept[i] = 1;
   for (int i = 0; i < n; ++i)
     if (!kept[i]) result.rejected.push_back(i);
   return result;
+}
+
+json to_json(const KernelStageParams& params) {
+  const KernelParams& k = params.kernel;
+  std::vector<std::string> weights;
+  for (KernelWeight w : params.proposal_weights) weights.push_back(to_string(w));
+  json pj{{"tau", k.tau},
+          {"weight", to_string(k.weight)},
+          {"diagonal", 1.0},
+          {"max_iterations", k.max_iterations},
+          {"tolerance", k.tolerance},
+          {"alternatives", params.use_alternatives},
+          {"restarts", k.restarts},
+          {"rejudge", k.rejudge},
+          {"passes", k.passes},
+          {"separation", k.separation},
+          {"slack", k.slack},
+          {"proposals", k.proposals},
+          {"proposal_weights", weights}};
+  add_orientation_params(pj, params.orientation);
+  add_observer_params(pj, params.observers);
+  return pj;
+}
+
+namespace {
+
+// The main run (params.kernel) and, when proposals are asked for, one run for
+// each other weight of params.proposal_weights (in their order, no repeats).
+std::vector<KernelParams> kernel_runs(const KernelStageParams& params) {
+  std::vector<KernelParams> runs{params.kernel};
+  if (params.kernel.proposals <= 0) return runs;
+  for (KernelWeight w : params.proposal_weights) {
+    bool seen = false;
+    for (const KernelParams& r : runs) seen = seen || r.weight == w;
+    if (seen) continue;
+    runs.push_back(params.kernel);
+    runs.back().weight = w;
+  }
+  return runs;
+}
+
+// The pool's pairs `indices`, each scored by its entry of `eigenvector`.
+std::vector<MatchPair> scored(const std::vector<MatchPair>& pool, const std::vector<int>& indices,
+                              const Eigen::VectorXd& eigenvector) {
+  std::vector<MatchPair> out;
+  out.reserve(indices.size());
+  for (int i : indices) {
+    out.push_back(pool[i]);
+    out.back().score = eigenvector[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+Matches kernel_sigma2(Matches m, const KernelStageParams& params) {
+  // The kernel chooses among the assignment and its alternatives.
+  std::vector<MatchPair> pool = m.pairs;
+  if (params.use_alternatives) pool.insert(pool.end(), m.alternatives.begin(), m.alternatives.end());
+  std::vector<FeaturePair> pairs;
+  for (const MatchPair& p : pool) pairs.push_back(p.pair);
+  // The runs are independent: on threads, same result on any thread count.
+  const std::vector<KernelParams> runs = kernel_runs(params);
+  std::vector<KernelResult> results(runs.size());
+  parallel_strided(runs.size(), worker_threads(params.threads, runs.size()), [&](std::size_t i) {
+    results[i] = extract_kernel(pairs, m.a, m.b, runs[i], params.orientation, params.observers);
+  });
+  const KernelResult& main_run = results.front();
+  // Proposals: the main run's distinct kernels, then those of the other
+  // weights that are new.
+  m.proposals.clear();
+  DistinctSets<int> seen;
+  if (params.kernel.proposals > 0)
+    for (const KernelResult& r : results)
+      for (const std::vector<int>& k : r.proposals)
+        if (seen.insert(k)) m.proposals.push_back(scored(pool, k, r.eigenvector));
+  m.stage = "sigma2";
+  m.pairs = scored(pool, main_run.accepted, main_run.eigenvector);
+  m.rejected = scored(pool, main_run.rejected, main_run.eigenvector);
+  m.history["kernel"] = to_json(params);
+  m.summary = json{{"n_input_pairs", pairs.size()},
+                   {"n_pairs", m.pairs.size()},
+                   {"n_rejected", m.rejected.size()},
+                   {"n_proposals", m.proposals.size()},
+                   {"eigenvalue", main_run.eigenvalue},
+                   {"power_iterations", main_run.iterations}};
+  return m;
 }
 
 }  // namespace pfc

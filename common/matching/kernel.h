@@ -24,6 +24,8 @@
 // of the eigenvector. Two pairs closer than `separation`·s on S or on S̃ give
 // each other no support in M and the kernel keeps at most one of them; the
 // completion (matching/complete.h) then adds the points of the clusters.
+//
+// The stage's entry point is kernel_sigma2 (at the end of the file).
 #include <string>
 #include <vector>
 
@@ -122,5 +124,30 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
                             const Eigen::MatrixXd& bear_b, const FeatureSide& side_a,
                             const FeatureSide& side_b, const KernelParams& params,
                             const OrientationParams& orientation, const ObserverParams& observers);
+
+// What pfc-kernel runs.
+struct KernelStageParams {
+  KernelParams kernel;            // the main run (its weight: --weight)
+  OrientationParams orientation;  // the orientation check of the greedy acceptance
+  ObserverParams observers;       // the observer check of the greedy acceptance
+  bool use_alternatives = true;   // choose among the assignment and the alternatives of Σ1
+  // The weights of M whose kernels are proposed (kernel.weight's run first,
+  // then one run for each other weight listed; only when kernel.proposals > 0).
+  std::vector<KernelWeight> proposal_weights{KernelWeight::Ratio, KernelWeight::Linear};
+  int threads = 0;                // runs at once, 0 = all cores (the result does not depend on it)
+};
+
+// The parameters as echoed in the output (tau, weight, ..., proposal_weights,
+// then those of the orientation and observer checks).
+json to_json(const KernelStageParams& params);
+
+// pfc-kernel: Σ2 from Σ1 (`sigma1`, read with its sides and alternatives).
+// The main run's kernel becomes the pairs (in acceptance order), its other
+// pairs "rejected" (each scored by its eigenvector entry); the proposals are
+// the distinct kernels of all runs (the main run's first; a kernel already
+// proposed by an earlier run is not repeated). Stage "sigma2", history
+// "kernel" = to_json(params), and a summary (n_input_pairs, n_pairs,
+// n_rejected, n_proposals, eigenvalue, power_iterations).
+Matches kernel_sigma2(Matches sigma1, const KernelStageParams& params);
 
 }  // namespace pfc

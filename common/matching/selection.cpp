@@ -5,6 +5,9 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "matching/assign.h"
+#include "matching/complete.h"
+#include "matching/distinct.h"
 
 namespace pfc {
 
@@ -29,18 +32,14 @@ std::vector<std::vector<MatchPair>> kernels_to_try(const std::vector<MatchPair>&
   auto key_of = [](const std::vector<MatchPair>& k) {
     std::vector<std::pair<int, int>> key;
     for (const MatchPair& p : k) key.push_back({p.pair.a, p.pair.b});
-    std::sort(key.begin(), key.end());
     return key;
   };
   std::vector<std::vector<MatchPair>> kernels{sigma2};
   if (!with_proposals) return kernels;
-  std::vector<std::vector<std::pair<int, int>>> keys{key_of(sigma2)};
-  for (const std::vector<MatchPair>& k : proposals) {
-    auto key = key_of(k);
-    if (k.empty() || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-    keys.push_back(std::move(key));
-    kernels.push_back(k);
-  }
+  DistinctSets<std::pair<int, int>> seen;
+  seen.insert(key_of(sigma2));
+  for (const std::vector<MatchPair>& k : proposals)
+    if (!k.empty() && seen.insert(key_of(k))) kernels.push_back(k);
   return kernels;
 }
 
@@ -68,9 +67,7 @@ std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair
                                          const OrientationParams& orientation,
                                          const ObserverParams& observers,
                                          const VerificationParams& verification, int threads) {
-  std::vector<FeatureType> types_a, types_b;
-  for (const Feature& x : a.features) types_a.push_back(x.type);
-  for (const Feature& x : b.features) types_b.push_back(x.type);
+  const std::vector<FeatureType> types_a = feature_types(a), types_b = feature_types(b);
   std::vector<KernelOutcome> outcomes(kernels.size());
   parallel_strided(kernels.size(), worker_threads(threads, kernels.size()), [&](std::size_t k) {
     const std::vector<MatchPair>& kernel = kernels[k];

@@ -16,13 +16,14 @@
 #include <string>
 #include <vector>
 
-#include "matching/complete.h"
 #include "io/matches.h"
 #include "matching/orientation.h"
 #include "matching/orientation_observers.h"
 #include "matching/verification.h"
 
 namespace pfc {
+
+struct CompletionParams;  // matching/complete.h
 
 enum class ScaleMode { Own, Common, Auto };
 ScaleMode parse_scale_mode(const std::string& name);  // "own" | "common" | "auto"; throws pfc::Error

@@ -47,28 +47,10 @@ int main(int argc, char** argv) {
     if (input_a == "-" && input_b == "-") throw pfc::Error("only one input can be stdin");
     const pfc::Descriptors a = pfc::read_descriptors(input_a);
     const pfc::Descriptors b = pfc::read_descriptors(input_b);
-    const pfc::json pj{{"allow_mixed_types", params.allow_mixed_types},
-                       {"dissimilarity", dissimilarity},
-                       {"area_radius", params.area_radius},
-                       {"area_steps", params.area_steps},
-                       {"alternatives", params.alternatives}};
-    pfc::Matches m;
-    m.stage = "sigma1";
-    m.a = a.side;
-    m.b = b.side;
-    m.pairs = pfc::assign_features(a, b, params);
-    m.alternatives = pfc::alternative_pairs(a, b, m.pairs, params);
-    m.history = pfc::json{{"assign", pj}};
-    double total = 0;
-    for (const pfc::MatchPair& p : m.pairs) total += p.cost;
-    m.summary = pfc::json{{"n_features_a", a.side.features.size()},
-                          {"n_features_b", b.side.features.size()},
-                          {"n_pairs", m.pairs.size()},
-                          {"total_cost", total}};
-    pfc::write_matches(output, m, stage.producer(pj));
-    stage.log(std::to_string(m.pairs.size()) + " pairs from " +
-              std::to_string(a.side.features.size()) + " x " +
-              std::to_string(b.side.features.size()) + " features, total Ψ " +
-              std::to_string(total));
+    const pfc::Matches m = pfc::assign_sigma1(a, b, params);
+    pfc::write_matches(output, m, stage.producer(pfc::to_json(params)));
+    stage.log(std::to_string(m.pairs.size()) + " pairs from " + std::to_string(m.a.features.size()) + " x " +
+              std::to_string(m.b.features.size()) + " features, total Ψ " +
+              std::to_string(m.summary["total_cost"].get<double>()));
   });
 }
