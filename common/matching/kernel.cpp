@@ -13,6 +13,17 @@
 
 namespace pfc {
 
+namespace {
+
+void check_pair_indices(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                        const Eigen::MatrixXd& geo_b) {
+  for (const FeaturePair& p : pairs)
+    if (p.a < 0 || p.a >= geo_a.rows() || p.b < 0 || p.b >= geo_b.rows())
+      throw Error("kernel: pair index out of range of the geodesic matrices");
+}
+
+}  // namespace
+
 double pair_consistency(double d_a, double d_b, double slack) {
   const bool inf_a = std::isinf(d_a), inf_b = std::isinf(d_b);
   if (inf_a || inf_b) return (inf_a && inf_b) ? 1.0 : 0.0;
@@ -36,9 +47,7 @@ Eigen::MatrixXd consistency_matrix(const std::vector<FeaturePair>& pairs,
                                    const Eigen::MatrixXd& geo_a, const Eigen::MatrixXd& geo_b,
                                    double slack) {
   const int n = static_cast<int>(pairs.size());
-  for (const FeaturePair& p : pairs)
-    if (p.a < 0 || p.a >= geo_a.rows() || p.b < 0 || p.b >= geo_b.rows())
-      throw Error("kernel: pair index out of range of the geodesic matrices");
+  check_pair_indices(pairs, geo_a, geo_b);
   Eigen::MatrixXd c = Eigen::MatrixXd::Identity(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
@@ -334,9 +343,7 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
 
   if (!(params.slack >= 0)) throw Error("kernel: slack must be >= 0");
   if (!(params.separation >= 0)) throw Error("kernel: separation must be >= 0");
-  for (const FeaturePair& p : pairs)
-    if (p.a < 0 || p.a >= geo_a.rows() || p.b < 0 || p.b >= geo_b.rows())
-      throw Error("kernel: pair index out of range of the geodesic matrices");
+  check_pair_indices(pairs, geo_a, geo_b);
   const double unit = 0.5 * (side_a.scale + side_b.scale);
   const Consistency m = build_consistency(pairs, geo_a, geo_b, params, params.slack * unit,
                                           params.separation * unit);
