@@ -1,31 +1,57 @@
 #!/usr/bin/env bash
 # One job of pipelines/Snakefile: one match.mk target, timed.
 #
-#   stage.sh WHAT LOG TIMES -- make ARGS...
+#   stage.sh WHAT LOG TIMES DONE TARGET -- INPUT... -- make ARGS...
 #
-# WHAT names the job in messages ("pair cat0--cat1 stage kernel"); LOG gets
-# make's stdout and stderr (appended: a retry keeps the failed attempt's
-# lines); TIMES gets "wall_seconds max_rss_kib" of the run (GNU time; the RSS is
-# that of the largest process, i.e. the stage). On failure prints one line
-# naming WHAT, records it in failed/<job>.txt (read by the Snakefile's onerror)
-# and exits with make's status.
+# WHAT names the job in messages ("pair cat0--cat1 stage kernel"). INPUTs are
+# the files other jobs made: make must find them up to date (a job never
+# remakes another job's file; if one is stale the job fails instead). When
+# TARGET is up to date already (a resumed or retried study: make's own
+# timestamps and command stamps decide) nothing runs; else `make ARGS TARGET`
+# runs with its output appended to LOG and "wall_seconds max_rss_kib" (GNU
+# time: of the largest process, the stage) written to TIMES. DONE is touched
+# on success: it is the job's declared output, so Snakemake's clean-up of a
+# failed group job removes markers, never a finished stage's file. On failure
+# prints one line naming WHAT (also kept in failed/<job>.txt for the study's
+# final report) and exits with make's status.
 set -uo pipefail
-what=$1 log=$2 times=$3
-shift 3
-[ "${1:-}" = -- ] && shift
-mkdir -p "$(dirname "$log")" "$(dirname "$times")" failed
-job=$(printf '%s' "$what" | tr ' /' '__')
-{ printf '== %s: %s\n' "$(date -u +%FT%TZ)" "$what"; } >> "$log"
-/usr/bin/time -f '%e %M' -o "$times.tmp" "$@" >> "$log" 2>&1
-rc=$?
-if [ $rc -ne 0 ]; then
-  last=$(grep -v '^== ' "$log" | grep -v 'Command exited with non-zero status' | tail -n 1)
-  msg="pfc-study: error: $what failed (exit $rc): ${last:-no output}; log $log"
+what=$1 log=$2 times=$3 done=$4 target=$5
+shift 5
+[ "${1:-}" = -- ] || { echo "stage.sh: error: usage: stage.sh WHAT LOG TIMES DONE TARGET -- INPUT... -- make ARGS..." >&2; exit 2; }
+shift
+inputs=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do inputs+=("$1"); shift; done
+shift
+mkdir -p "$(dirname "$log")" "$(dirname "$times")" "$(dirname "$done")" failed
+job=$(printf '%s' "$what" | tr ' /(),' '_____')
+
+fail() {
+  local msg="pfc-study: error: $what failed: $1; log $log"
   echo "$msg" >&2
   echo "$msg" > "failed/$job.txt"
-  rm -f "$times.tmp"
-  exit $rc
+  exit "$2"
+}
+
+if [ ${#inputs[@]} -gt 0 ]; then
+  "$@" -q "${inputs[@]}" > /dev/null 2>&1
+  rc=$?
+  [ $rc -eq 0 ] || fail "an input is out of date or missing for make (-q exit $rc): ${inputs[*]}" 1
 fi
-# GNU time prints "Command exited ..." lines only on failure: the last line is ours.
+if "$@" -q "$target" > /dev/null 2>&1; then
+  [ -s "$times" ] || echo "0 0" > "$times"
+  rm -f "failed/$job.txt"
+  touch "$done"
+  exit 0
+fi
+printf '== %s: %s\n' "$(date -u +%FT%TZ)" "$what" >> "$log"
+/usr/bin/time -f '%e %M' -o "$times.tmp" "$@" "$target" >> "$log" 2>&1
+rc=$?
+if [ $rc -ne 0 ]; then
+  rm -f "$times.tmp"
+  # The stage's own error line, else make's.
+  last=$(grep -v -e '^== ' -e '^Command exited with non-zero status' -e '^make: \*\*\*' "$log" | tail -n 1)
+  fail "exit $rc: ${last:-no output}" $rc
+fi
 tail -n 1 "$times.tmp" > "$times" && rm -f "$times.tmp"
 rm -f "failed/$job.txt"
+touch "$done"

@@ -12,7 +12,8 @@ cluster: >-
   --cpus-per-task={threads} --mem={resources.mem_mb}M --time={resources.runtime}
   --output=logs/slurm/%j.log --open-mode=append
   --partition={resources.partition}
-cluster-status: pipelines/profiles/slurm/status.sh
+# (the Snakefile sets PFC_PIPELINES: Snakemake runs these in the study folder)
+cluster-status: '"$PFC_PIPELINES/profiles/slurm/status.sh"'
 cluster-cancel: scancel
 jobs: 50
 # Cores of one node: a group job runs up to this many of its jobs at a time
