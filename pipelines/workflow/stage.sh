@@ -32,6 +32,15 @@ fail() {
   exit "$2"
 }
 
+# match.mk rewrites a stamp (meshes/.cmd/<stage>, pairs/<name>/.cmd/<stage>)
+# while it reads the Makefile, when its command changed. Jobs that start
+# together would all find the old stamp and rewrite it, one of them after
+# another's stage finished (its output then older than the stamp): one job at
+# a time brings the stamps up to date here, under a lock, and every later make
+# run of this job finds them equal and leaves them.
+mkdir -p meshes
+flock meshes/.stamps.lock "$@" -q meshes > /dev/null 2>&1 || fail "match.mk does not run (make -q meshes)" 2
+
 if [ ${#inputs[@]} -gt 0 ]; then
   "$@" -q "${inputs[@]}" > /dev/null 2>&1
   rc=$?
