@@ -13,3 +13,8 @@ if(PFC_STAGES)
   add_dependencies(pfc_tests ${PFC_STAGES})
 endif()
 catch_discover_tests(pfc_tests PROPERTIES TIMEOUT 900)
+
+# The Snakemake/SLURM study test (tests/slurm/slurm_test.sh): ctest -L slurm.
+add_test(NAME slurm_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh)
+set_tests_properties(slurm_study PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77
+  ENVIRONMENT "PFC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;PFC_DATA_DIR=${CMAKE_SOURCE_DIR}/../shared/data")

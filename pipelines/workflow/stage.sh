@@ -8,7 +8,7 @@
 # remakes another job's file; if one is stale the job fails instead). When
 # TARGET is up to date already (a resumed or retried study: make's own
 # timestamps and command stamps decide) nothing runs; else `make ARGS TARGET`
-# runs with its output appended to LOG and "wall_seconds max_rss_kib" (GNU
+# runs with its output appended to LOG and "wall_seconds max_rss_kib user_seconds sys_seconds" (GNU
 # time: of the largest process, the stage) written to TIMES. DONE is touched
 # on success: it is the job's declared output, so Snakemake's clean-up of a
 # failed group job removes markers, never a finished stage's file. On failure
@@ -53,7 +53,7 @@ if "$@" -q "$target" > /dev/null 2>&1; then
   exit 0
 fi
 printf '== %s: %s\n' "$(date -u +%FT%TZ)" "$what" >> "$log"
-/usr/bin/time -f '%e %M' -o "$times.tmp" "$@" "$target" >> "$log" 2>&1
+/usr/bin/time -f '%e %M %U %S' -o "$times.tmp" "$@" "$target" >> "$log" 2>&1
 rc=$?
 if [ $rc -ne 0 ]; then
   rm -f "$times.tmp"

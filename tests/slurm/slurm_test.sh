@@ -136,7 +136,8 @@ n=$(grep -c '^== ' "$F/logs/pair/horse0--horse5/kernel.log")
 for p in cat0--cat1 cat0--cat2; do for f in $JSONS; do
   cmp -s "$L/pairs/$p/$f" "$F/pairs/$p/$f" || fail "fault run: $p/$f differs from the local run"
 done; done
-[ ! -e "$F/pairs/horse0--horse5/sigma2.json" ] || fail "fault run: horse0--horse5 has a sigma2.json"
+[ ! -e "$F/done/pair/horse0--horse5/kernel" ] || fail "fault run: horse0--horse5's kernel is marked done"
+[ "$(ls "$F/failed" | wc -l)" -eq 1 ] || fail "fault run: not exactly one failed job in $F/failed"
 "$REPO/tests/slurm/cluster.sh" stop "$T/cluster"
 unset SLURM_CONF
 

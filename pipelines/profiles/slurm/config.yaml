@@ -15,6 +15,7 @@ cluster: >-
 # (the Snakefile sets PFC_PIPELINES: Snakemake runs these in the study folder)
 cluster-status: '"$PFC_PIPELINES/profiles/slurm/status.sh"'
 cluster-cancel: scancel
+jobscript: jobscript.sh
 jobs: 50
 # Cores of one node: a group job runs up to this many of its jobs at a time
 # (and asks SLURM for this many CPUs).
