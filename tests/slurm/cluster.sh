@@ -3,6 +3,7 @@
 #
 #   tests/slurm/cluster.sh start DIR   # munged, slurmctld, slurmd; prints SLURM_CONF=DIR/slurm.conf
 #   tests/slurm/cluster.sh stop DIR    # stops the daemons started in DIR (by their pid files)
+#   tests/slurm/cluster.sh restart-controller DIR   # stops slurmctld, waits 3 s, starts it again
 #
 # Everything lives in DIR (config, munge key and socket, state, logs, pid
 # files), so it touches no system configuration and a second cluster in another
@@ -96,8 +97,19 @@ EOF
   die "the node did not come up (state '${state:-none}'; see $dir/log/)"
 }
 
+restart_controller() {
+  local pid
+  export PATH=$PATH:/usr/sbin SLURM_CONF=$dir/slurm.conf
+  pid=$(cat "$dir/slurmctld.pid") || die "no slurmctld in $dir"
+  kill "$pid"
+  for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  sleep 3
+  slurmctld -f "$dir/slurm.conf" || die "slurmctld did not start again (see $dir/log/slurmctld.log)"
+}
+
 case $cmd in
   start) start ;;
+  restart-controller) restart_controller ;;
   stop) stop ;;
   *) die "unknown command '$cmd' (start|stop)" ;;
 esac

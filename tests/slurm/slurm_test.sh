@@ -4,7 +4,8 @@
 #   1. a manifest with a missing file, and one with a malformed row, are
 #      refused before anything runs, naming the line;
 #   2. a local run (--cores 2) equals match.mk's for the same pairs, byte for byte;
-#   3. the SLURM profile's run equals the local run, byte for byte;
+#   3. the SLURM profile's run equals the local run, byte for byte, although
+#      slurmctld is stopped and restarted while it runs;
 #   4. faults on SLURM: a job failing once is retried and its pair completes;
 #      a job failing always is reported with its pair name, the others finish;
 #   5. a local run killed (SIGKILL) midway resumes and loses no finished pair.
@@ -32,6 +33,7 @@ T=$(mktemp -d /tmp/pfc-slurm-test.XXXXXX)
 cleanup() {
   local rc=$?
   [ -n "${SM_PID:-}" ] && kill -KILL -- "-$SM_PID" 2>/dev/null || true
+  [ -n "${SLURM_RUN:-}" ] && kill -TERM "$SLURM_RUN" 2>/dev/null || true
   "$REPO/tests/slurm/cluster.sh" stop "$T/cluster" || true
   if [ $rc -eq 0 ]; then rm -rf "$T"; else echo "slurm_test: files kept in $T" >&2; fi
 }
@@ -96,8 +98,19 @@ done
 "$REPO/tests/slurm/cluster.sh" start "$T/cluster" > "$T/cluster.out" || fail "cannot start SLURM"
 export SLURM_CONF=$T/cluster/slurm.conf
 S=$T/slurm
+# slurmctld is stopped for a while once the first job is submitted: the study
+# waits for it and completes.
 CI=true "${SM[@]}" "manifest=$M" "out=$S" --profile pipelines/profiles/slurm \
-  > "$T/slurm.out" 2> "$T/slurm.err" || fail "SLURM run failed: see $T/slurm.err"
+  > "$T/slurm.out" 2> "$T/slurm.err" &
+SLURM_RUN=$!
+for _ in $(seq 600); do
+  grep -q "Submitted group job" "$T/slurm.err" 2>/dev/null && break
+  kill -0 "$SLURM_RUN" 2>/dev/null || break
+  sleep 0.1
+done
+"$REPO/tests/slurm/cluster.sh" restart-controller "$T/cluster" || fail "cannot restart slurmctld"
+wait "$SLURM_RUN" || { SLURM_RUN=; fail "SLURM run (slurmctld restarted midway) failed: see $T/slurm.err"; }
+SLURM_RUN=
 [ ! -s "$T/slurm.out" ] || fail "SLURM run: stdout not empty"
 n=$(grep -c "Submitted group job" "$T/slurm.err" || true)
 [ "$n" -ge 2 ] || fail "SLURM run: $n group jobs submitted, expected >= 2 (mesh, pair)"
