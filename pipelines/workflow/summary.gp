@@ -4,6 +4,7 @@ set style fill solid 0.7
 set boxwidth 0.7
 set xtics rotate by -60 noenhanced
 set grid ytics
+set rmargin 8
 unset key
 set yrange [0:*]
 set output dir."/C.png"
