@@ -129,25 +129,6 @@ Evaluation classify(std::vector<PairEvaluation> pes, bool has_symmetric, double 
   return ev;
 }
 
-// Runs task(k) for k = 0 .. n - 1 on `threads` threads, each taking the next
-// task not yet taken; the first exception by task order is rethrown.
-template <class Task>
-void run_tasks(size_t n, int threads, Task task) {
-  std::vector<std::exception_ptr> errors(n);
-  std::atomic<size_t> next{0};
-  run_threads(threads, [&](int) {
-    for (size_t k; (k = next++) < n;) {
-      try {
-        task(k);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    }
-  });
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
 }  // namespace
 
 Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pairs,
@@ -159,8 +140,8 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
   std::vector<size_t> todo;
   std::vector<PairEvaluation> pes = prepare_pairs(pairs, truth, sym, todo);
   const bool has_symmetric = !sym.empty();
-  run_tasks(todo.size(), worker_threads(params.threads, todo.size()),
-            [&](size_t k) { measure_pair(pes[todo[k]], has_symmetric, distances); });
+  parallel_strided(todo.size(), worker_threads(params.threads, todo.size()),
+                   [&](size_t k) { measure_pair(pes[todo[k]], has_symmetric, distances); });
   return classify(std::move(pes), has_symmetric, diameter, params);
 }
 
@@ -193,7 +174,7 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
   std::vector<PairEvaluation> pes = prepare_pairs(pairs, truth, sym, todo);
   const bool has_symmetric = !sym.empty();
   // Task 0, the sweeps (the longest), first; then the pairs.
-  run_tasks(todo.size() + 1, worker_threads(params.threads, todo.size() + 1), [&](size_t k) {
+  parallel_strided(todo.size() + 1, worker_threads(params.threads, todo.size() + 1), [&](size_t k) {
     if (k == 0) {
       estimate = estimate_geodesic_diameter(field, diameter_params);
     } else {
