@@ -13,6 +13,9 @@
 // the proxy vertex nearest to it (about a third of a proxy edge away on
 // average), so a distance on the proxy is off by that offset at each end
 // plus the proxy's own error: ~1 % at a quarter of the surface's diameter.
+// Beside OpenMesh's Decimater (quadric or edge-length priority) it is 14-20x
+// as fast, as accurate for distances at the stages' sizes and leaves no
+// slivers (docs/MEASURED.md).
 #include <array>
 #include <vector>
 

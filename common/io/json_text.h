@@ -25,6 +25,9 @@ inline nlohmann::json parse_json_text(const std::string& text) {
 // shortest form that reads back to the same double (a float with an integral
 // value keeps a ".0"), strings escaped as nlohmann does. Throws pfc::Error on
 // a non-finite number (JSON has none) or a string that is not valid UTF-8.
+// (nlohmann's dump() writes some doubles, 1 in 120 to 1 in 2,700 in pfc's
+// files, with a 17th digit that is needless or not the nearest, so its bytes
+// differ: docs/MEASURED.md.)
 void append_json_compact(const nlohmann::json& value, std::string& out);
 
 }  // namespace pfc

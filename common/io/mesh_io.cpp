@@ -842,7 +842,9 @@ void write_mesh_ply(const std::string& path, const Mesh& mesh,
 
 void write_mesh(const std::string& path, const Mesh& mesh) {
   const std::string ext = written_mesh_format(path);
-  if (ext == "off") {  // written here: OpenMesh's stream writer is slow on millions of vertices
+  // OFF is written here: OpenMesh's OFF writer goes through float32 at a fixed
+  // precision (positions would not read back) and is 2-3x slower (docs/MEASURED.md).
+  if (ext == "off") {
     std::string text = "OFF\n" + std::to_string(mesh.n_vertices()) + " " + std::to_string(mesh.n_faces()) + " 0\n";
     text.reserve(text.size() + mesh.n_vertices() * 40 + mesh.n_faces() * 24);
     char buf[32];
