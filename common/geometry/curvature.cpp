@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "geometry/normals.h"
 #include "topology/union_find.h"
 
 namespace pfc {
@@ -338,17 +339,7 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
   // distance) as the uniform ball of radius r.
   const double gather_radius = graph.clustered ? std::sqrt(2.0) * out.radius_mesh_units : out.radius_mesh_units;
   out.clustered = graph.clustered;
-  std::vector<Eigen::Vector3d> up(nv, Eigen::Vector3d::Zero());  // area-weighted face normal sums
-  for (auto fh : mesh.faces()) {
-    auto it = mesh.cfv_iter(fh);
-    const int i0 = it->idx(), i1 = (++it)->idx(), i2 = (++it)->idx();
-    const Eigen::Vector3d p0 = to_eigen(mesh.point(Mesh::VertexHandle(i0)));
-    const Eigen::Vector3d n = (to_eigen(mesh.point(Mesh::VertexHandle(i1))) - p0)
-                                  .cross(to_eigen(mesh.point(Mesh::VertexHandle(i2))) - p0);
-    up[static_cast<size_t>(i0)] += n;
-    up[static_cast<size_t>(i1)] += n;
-    up[static_cast<size_t>(i2)] += n;
-  }
+  const std::vector<OpenMesh::Vec3d> up = face_normal_sums(mesh);  // #V area-weighted, not normalised
   const int n_threads = worker_threads(params.threads, nv);
   run_threads(n_threads, [&](int t) {
     std::vector<int> stamp(graph.pos.size(), -1), nodes, outside, ring;
@@ -379,7 +370,7 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
           wts.push_back(graph.weight[static_cast<size_t>(k)] * std::max(1e-3, taper * taper));
         }
       }
-      FitValues fv = fit_quadric(c, up[i], pts, wts, params.degree, params.isotropic_quartic);
+      FitValues fv = fit_quadric(c, to_eigen(up[i]), pts, wts, params.degree, params.isotropic_quartic);
       out.gauss[i] = fv.gauss;
       out.mean[i] = fv.mean;
     }

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "geometry/normals.h"
 
 namespace pfc {
 
@@ -51,19 +52,7 @@ Umbrella umbrella(const Mesh& mesh) {
   const OpenMesh::Vec3d* p = mesh.points();
 
   // Area-weighted vertex normals (sum of the incident faces' cross products).
-  std::vector<OpenMesh::Vec3d> normal(n, OpenMesh::Vec3d(0, 0, 0));
-  for (auto f : mesh.faces()) {
-    auto h = mesh.halfedge_handle(f);
-    const int i0 = mesh.to_vertex_handle(h).idx();
-    h = mesh.next_halfedge_handle(h);
-    const int i1 = mesh.to_vertex_handle(h).idx();
-    h = mesh.next_halfedge_handle(h);
-    const int i2 = mesh.to_vertex_handle(h).idx();
-    const OpenMesh::Vec3d c = OpenMesh::cross(p[i1] - p[i0], p[i2] - p[i0]);
-    normal[static_cast<std::size_t>(i0)] += c;
-    normal[static_cast<std::size_t>(i1)] += c;
-    normal[static_cast<std::size_t>(i2)] += c;
-  }
+  const std::vector<OpenMesh::Vec3d> normal = face_normal_sums(mesh);
 
   // Neighbour sums and counts, boundary marks and the mean edge length in one pass over the edges.
   um.mean.assign(n, OpenMesh::Vec3d(0, 0, 0));

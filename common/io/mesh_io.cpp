@@ -27,7 +27,7 @@
 namespace pfc {
 namespace {
 
-using Tri = std::array<int, 3>;
+using Tri = Triangle;  // core/mesh.h
 
 // Sends a stream to `sink` for its lifetime.
 class StreamSilencer {
@@ -128,91 +128,110 @@ bool has_directed_edge(const Tri& t, int a, int b) {
   return false;
 }
 
-// Drops degenerate and duplicate triangles, then flips faces so that each
-// component is consistently oriented, and outward where it encloses volume.
-void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& report,
-                      const std::string& name) {
-  const int nv = static_cast<int>(mesh.n_vertices());
-  Buckets buckets;
-
-  // Degenerate and duplicate faces (the first of equal faces is kept):
-  // faces grouped by their smallest vertex, compared within the group.
-  {
-    std::vector<char> drop(tris.size(), 0);
-    size_t n_items = 0;
-    for (size_t f = 0; f < tris.size(); ++f) {
-      const Tri& t = tris[f];
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) drop[f] = 1;
-      else ++n_items;
-    }
-    buckets.build(nv, n_items, [&](auto&& put) {
-      for (size_t f = 0; f < tris.size(); ++f) {
-        if (drop[f]) continue;
-        Tri t = tris[f];
-        std::sort(t.begin(), t.end());
-        put(t[0], static_cast<int>(f), 0);
-      }
-    });
-    std::vector<std::pair<std::uint64_t, int>> group;  // (other two vertices, face)
-    for (int v = 0; v < nv; ++v) {
-      const int b = buckets.first[v], e = buckets.first[v + 1];
-      if (e - b < 2) continue;
-      group.clear();
-      for (int i = b; i < e; ++i) {
-        const int f = buckets.items[static_cast<size_t>(i)].first;
-        Tri t = tris[static_cast<size_t>(f)];
-        std::sort(t.begin(), t.end());
-        group.emplace_back((static_cast<std::uint64_t>(t[1]) << 32) | static_cast<std::uint32_t>(t[2]), f);
-      }
-      std::sort(group.begin(), group.end());
-      for (size_t i = 1; i < group.size(); ++i)
-        if (group[i].first == group[i - 1].first) drop[static_cast<size_t>(group[i].second)] = 1;
-    }
-    std::vector<Tri> kept;
-    kept.reserve(n_items);
-    for (size_t f = 0; f < tris.size(); ++f) {
-      if (drop[f]) ++report.n_dropped_faces;
-      else kept.push_back(tris[f]);
-    }
-    tris.swap(kept);
+// Drops degenerate faces and duplicates (the first of equal faces is kept),
+// counting them in report.n_dropped_faces: faces grouped by their smallest
+// vertex, compared within the group.
+void drop_bad_faces(int nv, std::vector<Tri>& tris, MeshReadReport& report, Buckets& buckets) {
+  std::vector<char> drop(tris.size(), 0);
+  size_t n_items = 0;
+  for (size_t f = 0; f < tris.size(); ++f) {
+    const Tri& t = tris[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) drop[f] = 1;
+    else ++n_items;
   }
+  buckets.build(nv, n_items, [&](auto&& put) {
+    for (size_t f = 0; f < tris.size(); ++f) {
+      if (drop[f]) continue;
+      Tri t = tris[f];
+      std::sort(t.begin(), t.end());
+      put(t[0], static_cast<int>(f), 0);
+    }
+  });
+  std::vector<std::pair<std::uint64_t, int>> group;  // (other two vertices, face)
+  for (int v = 0; v < nv; ++v) {
+    const int b = buckets.first[v], e = buckets.first[v + 1];
+    if (e - b < 2) continue;
+    group.clear();
+    for (int i = b; i < e; ++i) {
+      const int f = buckets.items[static_cast<size_t>(i)].first;
+      Tri t = tris[static_cast<size_t>(f)];
+      std::sort(t.begin(), t.end());
+      group.emplace_back((static_cast<std::uint64_t>(t[1]) << 32) | static_cast<std::uint32_t>(t[2]), f);
+    }
+    std::sort(group.begin(), group.end());
+    for (size_t i = 1; i < group.size(); ++i)
+      if (group[i].first == group[i - 1].first) drop[static_cast<size_t>(group[i].second)] = 1;
+  }
+  std::vector<Tri> kept;
+  kept.reserve(n_items);
+  for (size_t f = 0; f < tris.size(); ++f) {
+    if (drop[f]) ++report.n_dropped_faces;
+    else kept.push_back(tris[f]);
+  }
+  tris.swap(kept);
+}
+
+// Across each face side (f, k) = edge tris[f][k] -> tris[f][k+1]: the other
+// face on that edge, or -1 (#F x 3, at 3f + k). Sides grouped by their smaller
+// vertex, matched by the larger one within the group (groups are in
+// increasing order, so the non-manifold edge reported is the one with the
+// smallest key). Throws on an edge of more than two faces.
+std::vector<int> faces_across(int nv, const std::vector<Tri>& tris, Buckets& buckets, const std::string& name) {
   const int nf = static_cast<int>(tris.size());
-
-  // Across each face side (f, k) = edge tris[f][k] -> tris[f][k+1]: the other
-  // face on that edge, or -1. Sides grouped by their smaller vertex, matched
-  // by the larger one within the group (groups are in increasing order, so
-  // the non-manifold edge reported is the one with the smallest key).
   std::vector<int> across(static_cast<size_t>(nf) * 3, -1);
-  {
-    buckets.build(nv, across.size(), [&](auto&& put) {
-      for (int f = 0; f < nf; ++f)
-        for (int k = 0; k < 3; ++k) {
-          const int a = tris[f][k], b = tris[f][(k + 1) % 3];
-          put(std::min(a, b), std::max(a, b), 3 * f + k);
-        }
-    });
-    for (int lo = 0; lo < nv; ++lo) {
-      auto* b = buckets.items.data() + buckets.first[lo];
-      auto* e = buckets.items.data() + buckets.first[lo + 1];
-      std::sort(b, e);
-      for (auto* i = b; i < e;) {
-        auto* j = i + 1;
-        while (j < e && j->first == i->first) ++j;
-        if (j - i > 2) {
-          throw Error(name + " has a non-manifold edge (vertices " + std::to_string(lo) + " and " +
-                      std::to_string(i->first) + " are shared by more than two faces); pfc needs a manifold surface");
-        }
-        if (j - i == 2) {
-          across[static_cast<size_t>(i->second)] = (i + 1)->second / 3;
-          across[static_cast<size_t>((i + 1)->second)] = i->second / 3;
-        }
-        i = j;
+  buckets.build(nv, across.size(), [&](auto&& put) {
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = tris[f][k], b = tris[f][(k + 1) % 3];
+        put(std::min(a, b), std::max(a, b), 3 * f + k);
       }
+  });
+  for (int lo = 0; lo < nv; ++lo) {
+    auto* b = buckets.items.data() + buckets.first[lo];
+    auto* e = buckets.items.data() + buckets.first[lo + 1];
+    std::sort(b, e);
+    for (auto* i = b; i < e;) {
+      auto* j = i + 1;
+      while (j < e && j->first == i->first) ++j;
+      if (j - i > 2) {
+        throw Error(name + " has a non-manifold edge (vertices " + std::to_string(lo) + " and " +
+                    std::to_string(i->first) + " are shared by more than two faces); pfc needs a manifold surface");
+      }
+      if (j - i == 2) {
+        across[static_cast<size_t>(i->second)] = (i + 1)->second / 3;
+        across[static_cast<size_t>((i + 1)->second)] = i->second / 3;
+      }
+      i = j;
     }
   }
+  return across;
+}
 
-  // Breadth-first over faces: a neighbour must traverse the shared edge in
-  // the opposite direction; flip it when it does not.
+// Flips face f (sides 0 and 2 trade places).
+void flip_face(std::vector<Tri>& tris, std::vector<int>& across, int f) {
+  std::swap(tris[f][1], tris[f][2]);
+  std::swap(across[static_cast<size_t>(3 * f)], across[static_cast<size_t>(3 * f + 2)]);
+}
+
+// Six times the signed volume enclosed by faces `members` (mesh units^3).
+double six_times_volume(const Mesh& mesh, const std::vector<Tri>& tris, const std::vector<int>& members) {
+  double vol = 0;
+  for (int f : members) {
+    const auto& p0 = mesh.point(Mesh::VertexHandle(tris[f][0]));
+    const auto& p1 = mesh.point(Mesh::VertexHandle(tris[f][1]));
+    const auto& p2 = mesh.point(Mesh::VertexHandle(tris[f][2]));
+    vol += OpenMesh::dot(p0, OpenMesh::cross(p1, p2));
+  }
+  return vol;
+}
+
+// Breadth-first over the faces of each component from its lowest face: a
+// neighbour must traverse the shared edge in the opposite direction, and is
+// flipped when it does not; then the component is flipped whole if its signed
+// volume is negative. Counts flips and components in `report`, and clears
+// report.orientable when a component cannot be made consistent.
+void orient_components(const Mesh& mesh, std::vector<Tri>& tris, std::vector<int>& across, MeshReadReport& report) {
+  const int nf = static_cast<int>(tris.size());
   std::vector<int> component(nf, -1);
   std::vector<int> queue;
   queue.reserve(nf);
@@ -234,8 +253,7 @@ void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& 
         if (component[g] < 0) {
           component[g] = c;
           if (has_directed_edge(tris[g], a, b)) {
-            std::swap(tris[g][1], tris[g][2]);  // sides 0 and 2 trade places
-            std::swap(across[static_cast<size_t>(3 * g)], across[static_cast<size_t>(3 * g + 2)]);
+            flip_face(tris, across, g);
             ++report.n_flipped_faces;
           }
           queue.push_back(g);
@@ -245,21 +263,21 @@ void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& 
       }
     }
     // Outward orientation: positive signed volume.
-    double vol = 0;
-    for (int f : members) {
-      const auto& p0 = mesh.point(Mesh::VertexHandle(tris[f][0]));
-      const auto& p1 = mesh.point(Mesh::VertexHandle(tris[f][1]));
-      const auto& p2 = mesh.point(Mesh::VertexHandle(tris[f][2]));
-      vol += OpenMesh::dot(p0, OpenMesh::cross(p1, p2));
-    }
-    if (vol < 0) {
-      for (int f : members) {
-        std::swap(tris[f][1], tris[f][2]);
-        std::swap(across[static_cast<size_t>(3 * f)], across[static_cast<size_t>(3 * f + 2)]);
-      }
-    }
+    if (six_times_volume(mesh, tris, members) < 0)
+      for (int f : members) flip_face(tris, across, f);
   }
   report.n_components = n_comp;
+}
+
+// Drops degenerate and duplicate triangles, then flips faces so that each
+// component is consistently oriented, and outward where it encloses volume.
+void clean_and_orient(const Mesh& mesh, std::vector<Tri>& tris, MeshReadReport& report,
+                      const std::string& name) {
+  const int nv = static_cast<int>(mesh.n_vertices());
+  Buckets buckets;
+  drop_bad_faces(nv, tris, report, buckets);
+  std::vector<int> across = faces_across(nv, tris, buckets, name);
+  orient_components(mesh, tris, across, report);
   if (!report.orientable)
     throw Error(name + " is not orientable (a component is Möbius-like); pfc needs an orientable surface");
 }
@@ -776,14 +794,12 @@ MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
   {
     std::ostringstream sink;
     StreamSilencer quiet_err(std::cerr, sink);
-    for (size_t f = 0; f < tris.size(); ++f) {
-      auto fh = mesh.add_face(Mesh::VertexHandle(tris[f][0]), Mesh::VertexHandle(tris[f][1]),
-                              Mesh::VertexHandle(tris[f][2]));
-      if (!fh.is_valid()) {
-        throw Error(name + " has a non-manifold vertex (face " + std::to_string(f) + " with vertices " +
-                    std::to_string(tris[f][0]) + ", " + std::to_string(tris[f][1]) + ", " +
-                    std::to_string(tris[f][2]) + " cannot be added); pfc needs a manifold surface");
-      }
+    const int f = add_triangles(mesh, tris);
+    if (f >= 0) {
+      const Tri& t = tris[static_cast<size_t>(f)];
+      throw Error(name + " has a non-manifold vertex (face " + std::to_string(f) + " with vertices " +
+                  std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) +
+                  " cannot be added); pfc needs a manifold surface");
     }
   }
   for (auto vh : mesh.vertices())

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "geometry/normals.h"
 
 namespace pfc {
 
@@ -32,11 +33,7 @@ struct TangentFrame {
 TangentFrame tangent_frame(const Mesh& mesh, int v) {
   TangentFrame f;
   Mesh::VertexHandle vh(v);
-  for (auto fh : mesh.vf_range(vh)) {
-    auto it = mesh.cfv_iter(fh);
-    const auto p0 = mesh.point(*it), p1 = mesh.point(*++it), p2 = mesh.point(*++it);
-    f.n += OpenMesh::cross(p1 - p0, p2 - p0);
-  }
+  f.n = face_normal_sum(mesh, vh);
   if (f.n.norm() <= 0) return f;
   f.n.normalize();
   for (auto heh : mesh.voh_range(vh)) {

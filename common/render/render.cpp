@@ -17,6 +17,7 @@
 
 #include "io/atomic_file.h"
 #include "core/error.h"
+#include "geometry/normals.h"
 
 namespace pfc {
 
@@ -66,25 +67,6 @@ double diagonal(const Mesh& mesh) {
   return mesh.n_vertices() ? (hi - lo).norm() : 0.0;
 }
 
-// Area-weighted vertex normals (#V unit vectors; zero for isolated vertices).
-std::vector<Vec3> vertex_normals(const Mesh& mesh) {
-  std::vector<Vec3> n(mesh.n_vertices(), Vec3::Zero());
-  for (auto fh : mesh.faces()) {
-    std::array<int, 3> v{};
-    int k = 0;
-    for (auto vh : mesh.fv_range(fh)) v[k++] = vh.idx();
-    const Vec3 p0 = to_eigen(mesh.point(Mesh::VertexHandle(v[0])));
-    const Vec3 fn = (to_eigen(mesh.point(Mesh::VertexHandle(v[1]))) - p0)
-                        .cross(to_eigen(mesh.point(Mesh::VertexHandle(v[2]))) - p0);
-    for (int i : v) n[i] += fn;
-  }
-  for (Vec3& x : n) {
-    const double l = x.norm();
-    if (l > 0) x /= l;
-  }
-  return n;
-}
-
 // The supersampled frame: colour (8-bit RGB) and depth per sample.
 class Canvas {
  public:
@@ -101,12 +83,12 @@ class Canvas {
   void draw_mesh(const Mesh& mesh, const std::vector<Color>& colors, const Camera& cam,
                  const Vec3& light, double ambient) {
     const size_t nv = mesh.n_vertices();
-    const std::vector<Vec3> normals = vertex_normals(mesh);
+    const std::vector<OpenMesh::Vec3d> normals = vertex_normals(mesh);  // #V unit, zero at isolated vertices
     std::vector<Eigen::Vector3f> sp(nv), sn(nv), sc(nv);  // sample coords + depth, camera-frame normal, colour
     for (size_t i = 0; i < nv; ++i) {
       const Vec3 p = cam.project(to_eigen(mesh.point(Mesh::VertexHandle(int(i)))));
       sp[i] = Eigen::Vector3f(float(p.x() * ss_), float(p.y() * ss_), float(p.z()));
-      const Vec3& n = normals[i];
+      const Vec3 n = to_eigen(normals[i]);
       sn[i] = Eigen::Vector3f(float(n.dot(cam.right_)), float(n.dot(cam.up_)), float(n.dot(cam.eye_)));
       const Color c = colors.empty() ? kGrey : colors[i];
       sc[i] = Eigen::Vector3f(c.r, c.g, c.b);

@@ -16,13 +16,14 @@
 #include <utility>
 
 #include "core/error.h"
+#include "geometry/normals.h"
 #include "synthetic/shape.h"
 
 namespace pfc {
 
 namespace {
 
-using Tri = std::array<int, 3>;  // 0-based vertex ids, counter-clockwise seen from outside
+using Tri = Triangle;  // 0-based vertex ids, counter-clockwise seen from outside
 using Point = Mesh::Point;
 
 // Seeded random numbers whose sequence is fixed by the seed alone (the
@@ -58,43 +59,6 @@ class Rng {
 std::uint64_t edge_key(int a, int b) {
   if (a > b) std::swap(a, b);
   return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-}
-
-std::vector<Tri> triangles(const Mesh& mesh) {
-  std::vector<Tri> tris;
-  tris.reserve(mesh.n_faces());
-  for (auto fh : mesh.faces()) {
-    Tri t{};
-    int k = 0;
-    for (auto vh : mesh.fv_range(fh)) {
-      if (k < 3) t[k] = vh.idx();
-      ++k;
-    }
-    if (k != 3) throw Error("degrade: face " + std::to_string(fh.idx()) + " is not a triangle");
-    tris.push_back(t);
-  }
-  return tris;
-}
-
-std::vector<Point> points(const Mesh& mesh) {
-  std::vector<Point> p;
-  p.reserve(mesh.n_vertices());
-  for (auto vh : mesh.vertices()) p.push_back(mesh.point(vh));
-  return p;
-}
-
-// Builds a mesh from positions and triangles; throws if a face cannot be added.
-Mesh build_mesh(const std::vector<Point>& pts, const std::vector<Tri>& tris) {
-  Mesh mesh;
-  mesh.reserve(pts.size(), tris.size() * 3 / 2 + 3, tris.size());
-  for (const Point& p : pts) mesh.add_vertex(p);
-  for (const Tri& t : tris) {
-    auto fh = mesh.add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]), Mesh::VertexHandle(t[2]));
-    if (!fh.is_valid())
-      throw Error("degrade: internal error: face (" + std::to_string(t[0]) + ", " + std::to_string(t[1]) +
-                  ", " + std::to_string(t[2]) + ") makes the mesh non-manifold");
-  }
-  return mesh;
 }
 
 Degraded identity_result(Mesh mesh) {
@@ -153,7 +117,7 @@ Degraded compact(const std::vector<Point>& pts, const std::vector<Tri>& tris, st
   for (size_t f = 0; f < tris.size(); ++f)
     if (keep[f]) new_tris.push_back({new_id[tris[f][0]], new_id[tris[f][1]], new_id[tris[f][2]]});
   if (new_tris.empty()) throw Error("degrade: the degradation removed every face");
-  out.mesh = build_mesh(new_pts, new_tris);
+  out.mesh = mesh_from_triangles(new_pts, new_tris, "degrade");
   return out;
 }
 
@@ -267,14 +231,7 @@ Degraded add_outliers(const Mesh& mesh, const DegradeParams& params) {
     throw Error("degrade: outlier probability must be in [0, 1]");
   const double offset = params.level * params.outlier_offset * bbox_diagonal(mesh);  // mesh units
   // Area-weighted outer normals: sums of the faces' cross products (2 area x unit normal).
-  std::vector<Point> normal(mesh.n_vertices(), Point(0, 0, 0));
-  for (const Tri& t : triangles(mesh)) {
-    const Point& a = mesh.point(Mesh::VertexHandle(t[0]));
-    const Point& b = mesh.point(Mesh::VertexHandle(t[1]));
-    const Point& c = mesh.point(Mesh::VertexHandle(t[2]));
-    const Point n = OpenMesh::cross(b - a, c - a);
-    for (int v : t) normal[v] += n;
-  }
+  const std::vector<Point> normal = face_normal_sums(mesh);
   Rng rng(params.seed);
   Mesh out = mesh;
   for (auto vh : out.vertices()) {
@@ -290,8 +247,8 @@ Degraded add_outliers(const Mesh& mesh, const DegradeParams& params) {
 Degraded make_holes(const Mesh& mesh, const DegradeParams& params) {
   check_level(params);
   if (params.hole_count < 1) throw Error("degrade: hole count must be >= 1");
-  const std::vector<Point> pts = points(mesh);
-  const std::vector<Tri> tris = triangles(mesh);
+  const std::vector<Point> pts = mesh_points(mesh);
+  const std::vector<Tri> tris = mesh_triangles(mesh, "degrade");
   const int nv = static_cast<int>(pts.size());
   std::vector<char> used(nv, 0);
   for (const Tri& t : tris)
@@ -335,11 +292,11 @@ Degraded cut_partial(const Mesh& mesh, const DegradeParams& params, const Mesh* 
     const double x = ref.point(vh)[axis];
     removed[vh.idx()] = params.partial_remove_high ? x > c : x < c;
   }
-  const std::vector<Tri> tris = triangles(mesh);
+  const std::vector<Tri> tris = mesh_triangles(mesh, "degrade");
   std::vector<char> keep(tris.size(), 1);
   for (size_t f = 0; f < tris.size(); ++f)
     if (removed[tris[f][0]] || removed[tris[f][1]] || removed[tris[f][2]]) keep[f] = 0;
-  return compact(points(mesh), tris, keep);
+  return compact(mesh_points(mesh), tris, keep);
 }
 
 namespace {
@@ -405,22 +362,10 @@ class EdgeGraph {
   int current_ = 0;
 };
 
-}  // namespace
 
-Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
-  check_level(params);
-  if (params.handles_per_level < 1) throw Error("degrade: handles per level must be >= 1");
-  if (params.handle_candidates < 1) throw Error("degrade: handle candidates must be >= 1");
-  const int n_handles = params.level * params.handles_per_level;
-  const std::vector<Point> pts = points(mesh);
-  std::vector<Tri> tris = triangles(mesh);
-  const int nv = static_cast<int>(pts.size());
-  const double diag = bbox_diagonal(mesh);
-  const double min_graph = params.handle_min_graph_distance * diag;  // mesh units
-  const double separation = params.handle_separation * diag;         // mesh units
-
-  // Eligible ends: vertices with faces, off the boundary, whose neighbours are
-  // off the boundary too (so any triangle at them is interior).
+// Eligible handle ends: vertices with faces, off the boundary, whose
+// neighbours are off the boundary too (so any triangle at them is interior). #V flags.
+std::vector<char> eligible_ends(int nv, const std::vector<Tri>& tris, const EdgeGraph& graph) {
   std::vector<char> used(nv, 0), boundary(nv, 0), eligible(nv, 0);
   for (const Tri& t : tris)
     for (int v : t) used[v] = 1;
@@ -428,14 +373,21 @@ Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
     const std::vector<int> nb = boundary_edge_count(nv, tris, std::vector<char>(tris.size(), 1));
     for (int v = 0; v < nv; ++v) boundary[v] = nb[v] > 0;
   }
-  EdgeGraph graph(pts, tris);
   for (int v = 0; v < nv; ++v) {
     if (!used[v] || boundary[v]) continue;
     bool ok = true;
     for (const auto& e : graph.neighbours(v)) ok = ok && !boundary[e.first];
     eligible[v] = ok;
   }
+  return eligible;
+}
 
+// Candidate sites: from each of `n_candidates` farthest-point samples of the
+// eligible vertices, the nearest (Euclidean) eligible vertex that graph
+// distance `min_graph` (mesh units) does not reach, and back once; nearest first.
+std::vector<HandleSite> handle_sites(const std::vector<Point>& pts, const std::vector<char>& eligible,
+                                     EdgeGraph& graph, double min_graph, int n_candidates, Rng& rng) {
+  const int nv = static_cast<int>(pts.size());
   // The eligible vertex nearest (Euclidean) to `from` that graph distance
   // min_graph does not reach from it; -1 if every eligible vertex is reached.
   auto nearest_far = [&](int from) {
@@ -452,9 +404,7 @@ Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
     }
     return best;
   };
-
-  Rng rng(params.seed);
-  const std::vector<int> candidates = farthest_points(pts, eligible, params.handle_candidates, rng);
+  const std::vector<int> candidates = farthest_points(pts, eligible, n_candidates, rng);
   std::vector<HandleSite> sites;
   for (int u : candidates) {
     const int w = nearest_far(u);
@@ -472,7 +422,17 @@ Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
     if (a.u != b.u) return a.u < b.u;
     return a.w < b.w;
   });
+  return sites;
+}
 
+// Up to `n_handles` pairs of faces to remove, one at each end of a site, in
+// site order: ends at least `separation` (mesh units) from earlier ends, the
+// two faces facing each other, sharing no vertex or edge, and not touching
+// the faces already chosen or their neighbours.
+std::vector<std::array<int, 2>> choose_handle_faces(const std::vector<Point>& pts, const std::vector<Tri>& tris,
+                                                    const EdgeGraph& graph, const std::vector<HandleSite>& sites,
+                                                    int n_handles, double separation) {
+  const int nv = static_cast<int>(pts.size());
   // Faces around each vertex.
   std::vector<std::vector<int>> vertex_faces(nv);
   for (size_t f = 0; f < tris.size(); ++f)
@@ -519,6 +479,74 @@ Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
     ends.push_back(s.u);
     ends.push_back(s.w);
   }
+  return chosen_faces;
+}
+
+// Bridges the triangular holes left by faces a and b with a straight tube:
+// appends its inner rings' vertices to `out_pts` and its faces to `out_tris`.
+void add_tube(const std::vector<Point>& pts, const Tri& a, const Tri& b, std::vector<Point>& out_pts,
+              std::vector<Tri>& out_tris) {
+  // a_i pairs with b_{(s - i) mod 3}: the reversed cyclic order keeps the
+  // orientation consistent across the tube; s minimises the twist.
+  int best_s = 0;
+  double best_len = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < 3; ++s) {
+    double len = 0;
+    for (int i = 0; i < 3; ++i) len += (pts[a[i]] - pts[b[((s - i) % 3 + 3) % 3]]).norm();
+    if (len < best_len) {
+      best_len = len;
+      best_s = s;
+    }
+  }
+  Tri bm;  // b reordered to pair with a
+  for (int i = 0; i < 3; ++i) bm[i] = b[((best_s - i) % 3 + 3) % 3];
+  double edge = 0;  // mean edge length of the two end triangles, mesh units
+  for (int i = 0; i < 3; ++i)
+    edge += (pts[a[i]] - pts[a[(i + 1) % 3]]).norm() + (pts[b[i]] - pts[b[(i + 1) % 3]]).norm();
+  edge /= 6;
+  const double length = best_len / 3;  // mean distance of paired vertices
+  const int segments = std::max(1, std::min(64, static_cast<int>(std::lround(length / std::max(edge, 1e-300)))));
+  Tri ring = a;
+  for (int k = 1; k <= segments; ++k) {
+    Tri next;
+    if (k == segments) {
+      next = bm;
+    } else {
+      const double t = static_cast<double>(k) / segments;
+      for (int i = 0; i < 3; ++i) {
+        next[i] = static_cast<int>(out_pts.size());
+        out_pts.push_back(pts[a[i]] * (1 - t) + pts[bm[i]] * t);
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      out_tris.push_back({ring[i], ring[j], next[j]});
+      out_tris.push_back({ring[i], next[j], next[i]});
+    }
+    ring = next;
+  }
+}
+
+}  // namespace
+
+Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
+  check_level(params);
+  if (params.handles_per_level < 1) throw Error("degrade: handles per level must be >= 1");
+  if (params.handle_candidates < 1) throw Error("degrade: handle candidates must be >= 1");
+  const int n_handles = params.level * params.handles_per_level;
+  const std::vector<Point> pts = mesh_points(mesh);
+  std::vector<Tri> tris = mesh_triangles(mesh, "degrade");
+  const int nv = static_cast<int>(pts.size());
+  const double diag = bbox_diagonal(mesh);
+  const double min_graph = params.handle_min_graph_distance * diag;  // mesh units
+  const double separation = params.handle_separation * diag;         // mesh units
+
+  EdgeGraph graph(pts, tris);
+  const std::vector<char> eligible = eligible_ends(nv, tris, graph);
+  Rng rng(params.seed);
+  const std::vector<HandleSite> sites = handle_sites(pts, eligible, graph, min_graph, params.handle_candidates, rng);
+  const std::vector<std::array<int, 2>> chosen_faces =
+      choose_handle_faces(pts, tris, graph, sites, n_handles, separation);
   if (static_cast<int>(chosen_faces.size()) < n_handles)
     throw Error("degrade: found room for only " + std::to_string(chosen_faces.size()) + " of " +
                 std::to_string(n_handles) + " handles (lower the minimum graph distance or the separation)");
@@ -531,50 +559,9 @@ Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
   out_tris.reserve(tris.size() + 64 * n_handles);
   for (size_t f = 0; f < tris.size(); ++f)
     if (keep[f]) out_tris.push_back(tris[f]);
-  for (const auto& cf : chosen_faces) {
-    const Tri a = tris[cf[0]], b = tris[cf[1]];
-    // a_i pairs with b_{(s - i) mod 3}: the reversed cyclic order keeps the
-    // orientation consistent across the tube; s minimises the twist.
-    int best_s = 0;
-    double best_len = std::numeric_limits<double>::infinity();
-    for (int s = 0; s < 3; ++s) {
-      double len = 0;
-      for (int i = 0; i < 3; ++i) len += (pts[a[i]] - pts[b[((s - i) % 3 + 3) % 3]]).norm();
-      if (len < best_len) {
-        best_len = len;
-        best_s = s;
-      }
-    }
-    Tri bm;  // b reordered to pair with a
-    for (int i = 0; i < 3; ++i) bm[i] = b[((best_s - i) % 3 + 3) % 3];
-    double edge = 0;  // mean edge length of the two end triangles, mesh units
-    for (int i = 0; i < 3; ++i)
-      edge += (pts[a[i]] - pts[a[(i + 1) % 3]]).norm() + (pts[b[i]] - pts[b[(i + 1) % 3]]).norm();
-    edge /= 6;
-    const double length = best_len / 3;  // mean distance of paired vertices
-    const int segments = std::max(1, std::min(64, static_cast<int>(std::lround(length / std::max(edge, 1e-300)))));
-    Tri ring = a;
-    for (int k = 1; k <= segments; ++k) {
-      Tri next;
-      if (k == segments) {
-        next = bm;
-      } else {
-        const double t = static_cast<double>(k) / segments;
-        for (int i = 0; i < 3; ++i) {
-          next[i] = static_cast<int>(out_pts.size());
-          out_pts.push_back(pts[a[i]] * (1 - t) + pts[bm[i]] * t);
-        }
-      }
-      for (int i = 0; i < 3; ++i) {
-        const int j = (i + 1) % 3;
-        out_tris.push_back({ring[i], ring[j], next[j]});
-        out_tris.push_back({ring[i], next[j], next[i]});
-      }
-      ring = next;
-    }
-  }
+  for (const auto& cf : chosen_faces) add_tube(pts, tris[cf[0]], tris[cf[1]], out_pts, out_tris);
   Degraded out;
-  out.mesh = build_mesh(out_pts, out_tris);
+  out.mesh = mesh_from_triangles(out_pts, out_tris, "degrade");
   out.vertex_map.assign(out_pts.size(), -1);
   for (int v = 0; v < nv; ++v) out.vertex_map[v] = v;
   return out;

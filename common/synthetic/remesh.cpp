@@ -19,7 +19,7 @@ namespace pfc {
 
 namespace {
 
-using Tri = std::array<int, 3>;  // 0-based vertex ids in the mesh's winding
+using Tri = Triangle;  // 0-based vertex ids in the mesh's winding
 using Point = Mesh::Point;
 
 // A mesh as plain arrays, the form subdivision works on between levels.
@@ -28,36 +28,9 @@ struct Soup {
   std::vector<Tri> tris;   // #F triangles
 };
 
-Soup soup_of(const Mesh& mesh, const char* what) {
-  Soup s;
-  s.pts.reserve(mesh.n_vertices());
-  for (auto vh : mesh.all_vertices()) s.pts.push_back(mesh.point(vh));
-  s.tris.reserve(mesh.n_faces());
-  for (auto fh : mesh.faces()) {
-    Tri t{};
-    int k = 0;
-    for (auto vh : mesh.fv_range(fh)) {
-      if (k < 3) t[k] = vh.idx();
-      ++k;
-    }
-    if (k != 3) throw Error(std::string(what) + ": face " + std::to_string(fh.idx()) + " is not a triangle");
-    s.tris.push_back(t);
-  }
-  return s;
-}
+Soup soup_of(const Mesh& mesh, const char* what) { return Soup{mesh_points(mesh), mesh_triangles(mesh, what)}; }
 
-Mesh mesh_of(const Soup& s, const char* what) {
-  Mesh mesh;
-  mesh.reserve(s.pts.size(), s.pts.size() + s.tris.size() + 2, s.tris.size());
-  for (const Point& p : s.pts) mesh.add_vertex(p);
-  for (const Tri& t : s.tris) {
-    auto fh = mesh.add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]), Mesh::VertexHandle(t[2]));
-    if (!fh.is_valid())
-      throw Error(std::string(what) + ": internal error: face (" + std::to_string(t[0]) + ", " +
-                  std::to_string(t[1]) + ", " + std::to_string(t[2]) + ") makes the mesh non-manifold");
-  }
-  return mesh;
-}
+Mesh mesh_of(const Soup& s, const char* what) { return mesh_from_triangles(s.pts, s.tris, what); }
 
 // The edges of a triangle list, numbered in order of first appearance over
 // faces 0..#F-1 and their sides (v0 v1), (v1 v2), (v2 v0).
@@ -266,7 +239,7 @@ std::vector<int> loop_subdivide_map(const Mesh& mesh, const std::vector<int>& ma
     throw Error("loop: the vertex map has " + std::to_string(map.size()) + " entries for " +
                 std::to_string(mesh.n_vertices()) + " vertices");
   std::vector<int> m = map;
-  std::vector<Tri> tris = soup_of(mesh, "loop").tris;
+  std::vector<Tri> tris = mesh_triangles(mesh, "loop");
   int nv = static_cast<int>(mesh.n_vertices());
   for (int l = 0; l < levels; ++l) {
     for (int x : m)

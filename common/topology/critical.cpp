@@ -122,19 +122,7 @@ CellComplex build_complex(int n_vertices, const std::vector<std::array<int, 3>>&
 }
 
 CellComplex build_complex(const Mesh& mesh) {
-  std::vector<std::array<int, 3>> tris;
-  tris.reserve(mesh.n_faces());
-  for (auto f : mesh.faces()) {
-    std::array<int, 3> t{{-1, -1, -1}};
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) {
-      if (k == 3) throw Error("face " + std::to_string(f.idx()) + " is not a triangle");
-      t[k++] = v.idx();
-    }
-    if (k != 3) throw Error("face " + std::to_string(f.idx()) + " is not a triangle");
-    tris.push_back(t);
-  }
-  return build_complex(static_cast<int>(mesh.n_vertices()), tris);
+  return build_complex(static_cast<int>(mesh.n_vertices()), mesh_triangles(mesh));
 }
 
 std::vector<int> vertex_ranks(const std::vector<double>& field) {
@@ -193,143 +181,141 @@ int unpaired_faces(const LocalCell& t, const std::vector<LocalCell>& cells) {
   return (cells[t.faces[0]].done ? 0 : 1) + (cells[t.faces[1]].done ? 0 : 1);
 }
 
-}  // namespace
+// Appends the critical cell (dim, id) of a MorseResult, its dim + 1 vertices
+// `verts` ordered by decreasing rank.
+void add_critical(MorseResult& r, const std::vector<int>& rank, const std::vector<double>& field, int dim, int id,
+                  std::array<int, 3> verts) {
+  CriticalCell c;
+  c.dim = dim;
+  c.id = id;
+  std::sort(verts.begin(), verts.begin() + dim + 1, [&](int a, int b) { return rank[a] > rank[b]; });
+  c.cell = verts;
+  c.vertex = verts[0];
+  c.value = field[c.vertex];
+  r.critical.push_back(c);
+}
 
-MorseResult process_lower_stars(const CellComplex& complex, const std::vector<double>& field) {
-  const int nv = complex.n_vertices, ne = complex.n_edges(), nt = complex.n_triangles();
-  if (static_cast<int>(field.size()) != nv)
-    throw Error("the field has " + std::to_string(field.size()) + " values for " +
-                std::to_string(nv) + " vertices");
-  for (int v = 0; v < nv; ++v)
-    if (!std::isfinite(field[v]))
-      throw Error("the field is not finite at vertex " + std::to_string(v));
+// The lower star of one vertex v and the queues that pair its cells; the
+// buffers are reused from vertex to vertex.
+struct LowerStar {
+  std::vector<LocalCell> cells;  // the lower edges [0, n_edges), then the lower triangles
+  int n_edges = 0;
+  std::vector<int> pq_zero, pq_one;  // local cell indices: no / one unpaired face
+};
 
-  const std::vector<int> rank = vertex_ranks(field);
-  MorseResult r;
-  r.vertex_edge.assign(static_cast<size_t>(nv), -1);
-  r.edge_vertex.assign(static_cast<size_t>(ne), -1);
-  r.edge_triangle.assign(static_cast<size_t>(ne), -1);
-  r.triangle_edge.assign(static_cast<size_t>(nt), -1);
-
-  auto make_critical = [&](int dim, int id, std::array<int, 3> verts) {
-    CriticalCell c;
-    c.dim = dim;
-    c.id = id;
-    std::sort(verts.begin(), verts.begin() + dim + 1,
-              [&](int a, int b) { return rank[a] > rank[b]; });
-    c.cell = verts;
-    c.vertex = verts[0];
-    c.value = field[c.vertex];
-    r.critical.push_back(c);
-  };
-
-  std::vector<LocalCell> cells;
-  std::vector<int> pq_zero, pq_one;
-  for (int v = 0; v < nv; ++v) {
-    cells.clear();
-    // Lower edges first, then lower triangles.
-    for (int i = complex.vertex_edge_offsets[v]; i < complex.vertex_edge_offsets[v + 1]; ++i) {
-      const int e = complex.vertex_edges[i];
-      const int u = complex.edges[e][0] == v ? complex.edges[e][1] : complex.edges[e][0];
-      if (rank[u] < rank[v]) {
-        LocalCell c;
-        c.k1 = rank[u];
-        c.id = e;
-        cells.push_back(c);
-      }
-    }
-    if (cells.empty()) {
-      make_critical(0, v, {{v, -1, -1}});
-      continue;
-    }
-    const int n_local_edges = static_cast<int>(cells.size());
-    auto local_edge = [&](int e) {
-      for (int i = 0; i < n_local_edges; ++i)
-        if (cells[i].id == e) return i;
-      return -1;
-    };
-    for (int i = complex.vertex_triangle_offsets[v];
-         i < complex.vertex_triangle_offsets[v + 1]; ++i) {
-      const int t = complex.vertex_triangles[i];
-      int lower = 0, ra = -1, rb = -1;
-      for (int w : complex.triangles[t]) {
-        if (w == v) continue;
-        if (rank[w] < rank[v]) ++lower;
-        (ra < 0 ? ra : rb) = rank[w];
-      }
-      if (lower != 2) continue;
+// Collects the lower star of v: its edges to lower neighbours, then its
+// triangles whose two other vertices are lower, each with its two local edges.
+void collect_lower_star(const CellComplex& complex, const std::vector<int>& rank, int v, LowerStar& star) {
+  std::vector<LocalCell>& cells = star.cells;
+  cells.clear();
+  for (int i = complex.vertex_edge_offsets[v]; i < complex.vertex_edge_offsets[v + 1]; ++i) {
+    const int e = complex.vertex_edges[i];
+    const int u = complex.edges[e][0] == v ? complex.edges[e][1] : complex.edges[e][0];
+    if (rank[u] < rank[v]) {
       LocalCell c;
-      c.k1 = std::max(ra, rb);
-      c.k2 = std::min(ra, rb);
-      c.id = t;
-      c.triangle = true;
-      int k = 0;
-      for (int e : complex.triangle_edges[t]) {
-        const auto& ev = complex.edges[e];
-        if (ev[0] == v || ev[1] == v) c.faces[k++] = local_edge(e);
-      }
+      c.k1 = rank[u];
+      c.id = e;
       cells.push_back(c);
     }
-    const int n_local = static_cast<int>(cells.size());
-    // Triangles of the star with `edge` as a face, not done, with one unpaired face.
-    auto push_cofaces = [&](int edge) {
-      for (int i = n_local_edges; i < n_local; ++i)
-        if (!cells[i].done && (cells[i].faces[0] == edge || cells[i].faces[1] == edge) &&
-            unpaired_faces(cells[i], cells) == 1)
-          pq_one.push_back(i);
-    };
-
-    // delta: the lowest edge; pair it with v.
-    int delta = 0;
-    for (int i = 1; i < n_local_edges; ++i)
-      if (local_less(cells[i], cells[delta])) delta = i;
-    cells[delta].done = true;
-    r.vertex_edge[v] = cells[delta].id;
-    r.edge_vertex[cells[delta].id] = v;
-    pq_zero.clear();
-    pq_one.clear();
+  }
+  const int n_local_edges = star.n_edges = static_cast<int>(cells.size());
+  if (n_local_edges == 0) return;  // no lower triangle either
+  auto local_edge = [&](int e) {
     for (int i = 0; i < n_local_edges; ++i)
-      if (i != delta) pq_zero.push_back(i);
-    push_cofaces(delta);
+      if (cells[i].id == e) return i;
+    return -1;
+  };
+  for (int i = complex.vertex_triangle_offsets[v]; i < complex.vertex_triangle_offsets[v + 1]; ++i) {
+    const int t = complex.vertex_triangles[i];
+    int lower = 0, ra = -1, rb = -1;
+    for (int w : complex.triangles[t]) {
+      if (w == v) continue;
+      if (rank[w] < rank[v]) ++lower;
+      (ra < 0 ? ra : rb) = rank[w];
+    }
+    if (lower != 2) continue;
+    LocalCell c;
+    c.k1 = std::max(ra, rb);
+    c.k2 = std::min(ra, rb);
+    c.id = t;
+    c.triangle = true;
+    int k = 0;
+    for (int e : complex.triangle_edges[t]) {
+      const auto& ev = complex.edges[e];
+      if (ev[0] == v || ev[1] == v) c.faces[k++] = local_edge(e);
+    }
+    cells.push_back(c);
+  }
+}
 
-    while (true) {
-      int alpha;
-      while ((alpha = pop_min(pq_one, cells)) >= 0) {
-        LocalCell& a = cells[alpha];
-        if (unpaired_faces(a, cells) == 0) {
-          pq_zero.push_back(alpha);
-          continue;
-        }
-        const int f = cells[a.faces[0]].done ? a.faces[1] : a.faces[0];
-        a.done = true;
-        cells[f].done = true;
-        r.edge_triangle[cells[f].id] = a.id;
-        r.triangle_edge[a.id] = cells[f].id;
-        push_cofaces(f);  // a triangle has no cofaces in a 2-complex
+// Queues the triangles of the star with local edge `edge` as a face, not
+// done, with one unpaired face.
+void push_cofaces(LowerStar& star, int edge) {
+  const std::vector<LocalCell>& cells = star.cells;
+  for (int i = star.n_edges; i < static_cast<int>(cells.size()); ++i)
+    if (!cells[i].done && (cells[i].faces[0] == edge || cells[i].faces[1] == edge) &&
+        unpaired_faces(cells[i], cells) == 1)
+      star.pq_one.push_back(i);
+}
+
+// ProcessLowerStars on the (non-empty) lower star of v: v pairs with its
+// lowest edge; then, lowest first, a triangle with one unpaired face pairs
+// with it, and a cell with none is critical.
+void pair_lower_star(const CellComplex& complex, const std::vector<int>& rank, const std::vector<double>& field,
+                     int v, LowerStar& star, MorseResult& r) {
+  std::vector<LocalCell>& cells = star.cells;
+  // delta: the lowest edge; pair it with v.
+  int delta = 0;
+  for (int i = 1; i < star.n_edges; ++i)
+    if (local_less(cells[i], cells[delta])) delta = i;
+  cells[delta].done = true;
+  r.vertex_edge[v] = cells[delta].id;
+  r.edge_vertex[cells[delta].id] = v;
+  star.pq_zero.clear();
+  star.pq_one.clear();
+  for (int i = 0; i < star.n_edges; ++i)
+    if (i != delta) star.pq_zero.push_back(i);
+  push_cofaces(star, delta);
+
+  while (true) {
+    int alpha;
+    while ((alpha = pop_min(star.pq_one, cells)) >= 0) {
+      LocalCell& a = cells[alpha];
+      if (unpaired_faces(a, cells) == 0) {
+        star.pq_zero.push_back(alpha);
+        continue;
       }
-      const int gamma = pop_min(pq_zero, cells);
-      if (gamma < 0) break;
-      LocalCell& g = cells[gamma];
-      g.done = true;
-      if (g.triangle) {
-        make_critical(2, g.id, complex.triangles[g.id]);
-      } else {
-        make_critical(1, g.id, {{complex.edges[g.id][0], complex.edges[g.id][1], -1}});
-        push_cofaces(gamma);
-      }
+      const int f = cells[a.faces[0]].done ? a.faces[1] : a.faces[0];
+      a.done = true;
+      cells[f].done = true;
+      r.edge_triangle[cells[f].id] = a.id;
+      r.triangle_edge[a.id] = cells[f].id;
+      push_cofaces(star, f);  // a triangle has no cofaces in a 2-complex
+    }
+    const int gamma = pop_min(star.pq_zero, cells);
+    if (gamma < 0) break;
+    LocalCell& g = cells[gamma];
+    g.done = true;
+    if (g.triangle) {
+      add_critical(r, rank, field, 2, g.id, complex.triangles[g.id]);
+    } else {
+      add_critical(r, rank, field, 1, g.id, {{complex.edges[g.id][0], complex.edges[g.id][1], -1}});
+      push_cofaces(star, gamma);
     }
   }
+}
 
-  // Critical cells in increasing key order.
+// Sorts the critical cells in increasing key order, indexes them
+// (critical_index) and counts them by type.
+void sort_critical_cells(MorseResult& r, const std::vector<int>& rank, int nv, int ne, int nt) {
   auto rank_or = [&](int w) { return w < 0 ? -1 : rank[w]; };
-  std::sort(r.critical.begin(), r.critical.end(),
-            [&](const CriticalCell& a, const CriticalCell& b) {
-              for (int k = 0; k < 3; ++k) {
-                const int ra = rank_or(a.cell[k]), rb = rank_or(b.cell[k]);
-                if (ra != rb) return ra < rb;
-              }
-              return false;
-            });
+  std::sort(r.critical.begin(), r.critical.end(), [&](const CriticalCell& a, const CriticalCell& b) {
+    for (int k = 0; k < 3; ++k) {
+      const int ra = rank_or(a.cell[k]), rb = rank_or(b.cell[k]);
+      if (ra != rb) return ra < rb;
+    }
+    return false;
+  });
   r.critical_index.assign(static_cast<size_t>(nv + ne + nt), -1);
   const int base[3] = {0, nv, nv + ne};
   for (int i = 0; i < static_cast<int>(r.critical.size()); ++i) {
@@ -337,8 +323,14 @@ MorseResult process_lower_stars(const CellComplex& complex, const std::vector<do
     r.critical_index[base[c.dim] + c.id] = i;
     (c.dim == 0 ? r.n_minima : c.dim == 1 ? r.n_saddles : r.n_maxima)++;
   }
+}
 
-  // Gradient paths. down: vertex -> critical index of the minimum its path reaches.
+// Follows the gradient paths of every saddle: down to the minima its two
+// ends reach, up to the maxima its two sides reach (-1 = the boundary).
+void trace_gradient_paths(const CellComplex& complex, MorseResult& r) {
+  const int nv = complex.n_vertices, nt = complex.n_triangles();
+  const int triangle_base = nv + complex.n_edges();  // of triangles in critical_index
+  // down: vertex -> critical index of the minimum its path reaches.
   std::vector<int> vertex_min(static_cast<size_t>(nv), -2), stack;
   for (int v0 = 0; v0 < nv; ++v0) {
     int v = v0;
@@ -365,7 +357,7 @@ MorseResult process_lower_stars(const CellComplex& complex, const std::vector<do
         break;
       }
       if (r.triangle_edge[t] < 0) {
-        result = triangle_max[t] = r.critical_index[base[2] + t];
+        result = triangle_max[t] = r.critical_index[triangle_base + t];
         break;
       }
       stack.push_back(t);
@@ -388,8 +380,13 @@ MorseResult process_lower_stars(const CellComplex& complex, const std::vector<do
       c.up[k] = t < 0 ? -1 : triangle_max[t];
     }
   }
+}
 
-  // Components and their extents.
+// The connected components, numbered by their lowest vertex id, with their
+// lowest and highest vertices; a component with a boundary edge is not closed.
+void find_components(const CellComplex& complex, const std::vector<int>& rank, const std::vector<double>& field,
+                     MorseResult& r) {
+  const int nv = complex.n_vertices, ne = complex.n_edges();
   DisjointSets sets(nv);
   for (const auto& ev : complex.edges) {
     const int a = sets.find(ev[0]), b = sets.find(ev[1]);
@@ -416,6 +413,34 @@ MorseResult process_lower_stars(const CellComplex& complex, const std::vector<do
   }
   for (int e = 0; e < ne; ++e)
     if (complex.is_boundary_edge(e)) r.components[r.component[complex.edges[e][0]]].closed = false;
+}
+
+}  // namespace
+
+MorseResult process_lower_stars(const CellComplex& complex, const std::vector<double>& field) {
+  const int nv = complex.n_vertices, ne = complex.n_edges(), nt = complex.n_triangles();
+  if (static_cast<int>(field.size()) != nv)
+    throw Error("the field has " + std::to_string(field.size()) + " values for " +
+                std::to_string(nv) + " vertices");
+  for (int v = 0; v < nv; ++v)
+    if (!std::isfinite(field[v]))
+      throw Error("the field is not finite at vertex " + std::to_string(v));
+
+  const std::vector<int> rank = vertex_ranks(field);
+  MorseResult r;
+  r.vertex_edge.assign(static_cast<size_t>(nv), -1);
+  r.edge_vertex.assign(static_cast<size_t>(ne), -1);
+  r.edge_triangle.assign(static_cast<size_t>(ne), -1);
+  r.triangle_edge.assign(static_cast<size_t>(nt), -1);
+  LowerStar star;
+  for (int v = 0; v < nv; ++v) {
+    collect_lower_star(complex, rank, v, star);
+    if (star.n_edges == 0) add_critical(r, rank, field, 0, v, {{v, -1, -1}});  // a minimum
+    else pair_lower_star(complex, rank, field, v, star, r);
+  }
+  sort_critical_cells(r, rank, nv, ne, nt);
+  trace_gradient_paths(complex, r);
+  find_components(complex, rank, field, r);
   return r;
 }
 

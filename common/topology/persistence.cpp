@@ -22,6 +22,30 @@ void sort_pairs(std::vector<PersistencePair>& pairs) {
   });
 }
 
+// One sweep of the elder rule, minima or maxima alike: visits the cells in
+// `order` (front to back; back to front when `descending`), joins the two
+// components at the ends of each and reports the younger one's oldest node
+// as dying there; the elder component's root survives.
+//   ends(cell, a, b): sets the two nodes the cell joins; false skips the cell
+//   older(x, y): node x was born before node y (x != y)
+//   dies(dying, cell): the class born at node `dying` dies at `cell`
+template <class Ends, class Older, class Dies>
+void elder_sweep(const std::vector<int>& order, bool descending, DisjointSets& sets, const std::vector<int>& oldest,
+                 Ends ends, Older older, Dies dies) {
+  const int n = static_cast<int>(order.size());
+  for (int i = 0; i < n; ++i) {
+    const int cell = order[static_cast<size_t>(descending ? n - 1 - i : i)];
+    int a, b;
+    if (!ends(cell, a, b)) continue;
+    a = sets.find(a);
+    b = sets.find(b);
+    if (a == b) continue;
+    if (!older(oldest[a], oldest[b])) std::swap(a, b);  // a is elder
+    dies(oldest[b], cell);
+    sets.parent[b] = a;
+  }
+}
+
 }  // namespace
 
 PersistenceResult compute_persistence(const CellComplex& complex, const std::vector<double>& field,
@@ -58,89 +82,86 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
 
   PersistenceResult result;
   std::vector<char> edge_used(static_cast<size_t>(ne), 0);  // killed a 0- or dual 0-class
-
-  // Minima: sublevel sets.
-  DisjointSets vsets(nv);
-  std::vector<int> oldest(static_cast<size_t>(nv)), highest(static_cast<size_t>(nv));
-  std::iota(oldest.begin(), oldest.end(), 0);
-  std::iota(highest.begin(), highest.end(), 0);
-  for (int e : edge_order) {
-    int a = vsets.find(complex.edges[e][0]), b = vsets.find(complex.edges[e][1]);
-    if (a == b) continue;
-    if (rank[oldest[a]] > rank[oldest[b]]) std::swap(a, b);  // a is elder
+  // The highest vertex of a birth cell: a vertex (minima) or a triangle (maxima).
+  auto peak_of = [&](int type, int cell) { return type == 0 ? cell : tri_top(cell); };
+  // The class of type 0 (minimum) or 1 (maximum) born at cell `dying` dies at edge e.
+  auto dies = [&](int type, int dying, int e) {
     edge_used[e] = 1;
-    const int dying = oldest[b], saddle = edge_top(e);
-    if (include_trivial || dying != saddle) {
-      PersistencePair p;
-      p.type = 0;
-      p.birth_cell = p.birth_vertex = dying;
-      p.death_cell = e;
-      p.death_vertex = saddle;
-      p.birth_value = field[dying];
-      p.death_value = field[saddle];
-      p.persistence = p.death_value - p.birth_value;
-      result.pairs.push_back(p);
-    }
-    vsets.parent[b] = a;
-    highest[a] = top(highest[a], highest[b]);
+    const int peak = peak_of(type, dying), saddle = edge_top(e);
+    if (!include_trivial && peak == saddle) return;
+    PersistencePair p;
+    p.type = type;
+    p.birth_cell = dying;
+    p.birth_vertex = peak;
+    p.death_cell = e;
+    p.death_vertex = saddle;
+    p.birth_value = field[peak];
+    p.death_value = field[saddle];
+    p.persistence = type == 0 ? p.death_value - p.birth_value : p.birth_value - p.death_value;
+    result.pairs.push_back(p);
+  };
+
+  // Minima: sublevel sets, vertices joined by edges in increasing order.
+  DisjointSets vsets(nv);
+  std::vector<int> oldest(static_cast<size_t>(nv));
+  std::iota(oldest.begin(), oldest.end(), 0);
+  elder_sweep(
+      edge_order, false, vsets, oldest,
+      [&](int e, int& a, int& b) {
+        a = complex.edges[e][0];
+        b = complex.edges[e][1];
+        return true;
+      },
+      [&](int x, int y) { return rank[x] < rank[y]; }, [&](int dying, int e) { dies(0, dying, e); });
+  // The highest vertex of each vertex component (by its root).
+  std::vector<int> highest(static_cast<size_t>(nv));
+  std::iota(highest.begin(), highest.end(), 0);
+  for (int v = 0; v < nv; ++v) {
+    const int root = vsets.find(v);
+    highest[root] = top(highest[root], v);
   }
   auto component_range = [&](int v) {
     const int root = vsets.find(v);
     return field[highest[root]] - field[oldest[root]];
   };
-  for (int v = 0; v < nv; ++v) {
-    if (vsets.find(v) != v) continue;
-    PersistencePair p;
-    p.type = 0;
-    p.birth_cell = p.birth_vertex = oldest[v];
-    p.birth_value = field[oldest[v]];
-    p.essential = true;
-    p.persistence = component_range(v);
-    result.pairs.push_back(p);
-  }
 
-  // Maxima: superlevel sets over triangles; node nt is "outside", older than all.
+  // Maxima: superlevel sets over triangles, joined across edges in decreasing
+  // order; node nt is "outside", older than all.
   DisjointSets tsets(nt + 1);
   std::vector<int> t_oldest(static_cast<size_t>(nt) + 1);
   std::iota(t_oldest.begin(), t_oldest.end(), 0);
-  auto elder = [&](int x, int y) {  // true if triangle node x is older than y
-    if (x == nt) return true;
-    if (y == nt) return false;
-    return tri_key[x] > tri_key[y];
-  };
-  for (auto it = edge_order.rbegin(); it != edge_order.rend(); ++it) {
-    const int e = *it;
-    const auto& et = complex.edge_triangles[e];
-    if (et[0] < 0) continue;  // an edge of no triangle
-    int a = tsets.find(et[0]), b = tsets.find(et[1] < 0 ? nt : et[1]);
-    if (a == b) continue;
-    if (!elder(t_oldest[a], t_oldest[b])) std::swap(a, b);  // a is elder
-    edge_used[e] = 1;
-    const int dying = t_oldest[b], saddle = edge_top(e), peak = tri_top(dying);
-    if (include_trivial || peak != saddle) {
+  elder_sweep(
+      edge_order, true, tsets, t_oldest,
+      [&](int e, int& a, int& b) {
+        const auto& et = complex.edge_triangles[e];
+        a = et[0];
+        b = et[1] < 0 ? nt : et[1];
+        return et[0] >= 0;  // false: an edge of no triangle
+      },
+      [&](int x, int y) {
+        if (x == nt) return true;
+        if (y == nt) return false;
+        return tri_key[x] > tri_key[y];
+      },
+      [&](int dying, int e) { dies(1, dying, e); });
+
+  // Essential classes: a component's oldest minimum; the oldest maximum of a
+  // component not joined to the outside (closed).
+  for (int type = 0; type < 2; ++type) {
+    DisjointSets& sets = type == 0 ? vsets : tsets;
+    const std::vector<int>& born = type == 0 ? oldest : t_oldest;
+    const int n_nodes = type == 0 ? nv : nt;  // not the outside node
+    for (int x = 0; x < n_nodes; ++x) {
+      if (sets.find(x) != x) continue;
       PersistencePair p;
-      p.type = 1;
-      p.birth_cell = dying;
-      p.birth_vertex = peak;
-      p.death_cell = e;
-      p.death_vertex = saddle;
-      p.birth_value = field[peak];
-      p.death_value = field[saddle];
-      p.persistence = p.birth_value - p.death_value;
+      p.type = type;
+      p.birth_cell = born[x];
+      p.birth_vertex = peak_of(type, born[x]);
+      p.birth_value = field[p.birth_vertex];
+      p.essential = true;
+      p.persistence = component_range(p.birth_vertex);
       result.pairs.push_back(p);
     }
-    tsets.parent[b] = a;
-  }
-  for (int t = 0; t < nt; ++t) {
-    if (tsets.find(t) != t) continue;  // also skips components joined to the outside
-    PersistencePair p;
-    p.type = 1;
-    p.birth_cell = t_oldest[t];
-    p.birth_vertex = tri_top(t_oldest[t]);
-    p.birth_value = field[p.birth_vertex];
-    p.essential = true;
-    p.persistence = component_range(p.birth_vertex);
-    result.pairs.push_back(p);
   }
   for (int e : edge_order)
     if (!edge_used[e]) result.essential_saddles.push_back({e, edge_top(e), field[edge_top(e)]});
@@ -176,25 +197,27 @@ PersistenceResult compute_persistence(const MorseResult& morse) {
     p.persistence = type == 0 ? p.death_value - p.birth_value : p.birth_value - p.death_value;
     result.pairs.push_back(p);
   };
-  for (int s = 0; s < n; ++s) {
-    if (cc[s].dim != 1) continue;
-    int a = sets.find(cc[s].down[0]), b = sets.find(cc[s].down[1]);
-    if (a == b) continue;
-    if (oldest[a] > oldest[b]) std::swap(a, b);
-    used[s] = 1;
-    record(0, cc[oldest[b]], cc[s]);
-    sets.parent[b] = a;
-  }
-  for (int s = n - 1; s >= 0; --s) {
-    if (cc[s].dim != 1) continue;
-    auto node = [&](int k) { return sets.find(cc[s].up[k] < 0 ? outside : cc[s].up[k]); };
-    int a = node(0), b = node(1);
-    if (a == b) continue;
-    if (oldest[a] < oldest[b]) std::swap(a, b);  // outside (index n) is the oldest
-    used[s] = 1;
-    record(1, cc[oldest[b]], cc[s]);
-    sets.parent[b] = a;
-  }
+  std::vector<int> saddles;  // critical indices of the saddles, increasing
+  for (int s = 0; s < n; ++s)
+    if (cc[s].dim == 1) saddles.push_back(s);
+  for (int type = 0; type < 2; ++type)
+    elder_sweep(
+        saddles, /*descending=*/type == 1, sets, oldest,
+        [&](int s, int& a, int& b) {
+          if (type == 0) {  // the minima at the two ends
+            a = cc[s].down[0];
+            b = cc[s].down[1];
+          } else {  // the maxima on the two sides; -1 = the boundary, i.e. outside
+            a = cc[s].up[0] < 0 ? outside : cc[s].up[0];
+            b = cc[s].up[1] < 0 ? outside : cc[s].up[1];
+          }
+          return true;
+        },
+        [&](int x, int y) { return type == 0 ? x < y : x > y; },  // the outside node is the oldest maximum
+        [&](int dying, int s) {
+          used[s] = 1;
+          record(type, cc[dying], cc[s]);
+        });
   for (int i = 0; i < n; ++i) {
     const CriticalCell& c = cc[i];
     if (c.dim == 1) {
