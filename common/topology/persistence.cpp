@@ -22,6 +22,51 @@ void sort_pairs(std::vector<PersistencePair>& pairs) {
   });
 }
 
+// Throws unless `field` has n finite values.
+void check_field(const std::vector<double>& field, int n) {
+  if (static_cast<int>(field.size()) != n)
+    throw Error("the field has " + std::to_string(field.size()) + " values for " + std::to_string(n) +
+                " vertices");
+  for (double x : field)
+    if (!std::isfinite(x)) throw Error("the field has a non-finite value");
+}
+
+// Each triangle's key: its vertices' ranks, decreasing (#F).
+std::vector<std::array<int, 3>> triangle_keys(const CellComplex& complex, const std::vector<int>& rank) {
+  const int nt = complex.n_triangles();
+  std::vector<std::array<int, 3>> tri_key(static_cast<size_t>(nt));
+  for (int t = 0; t < nt; ++t) {
+    auto& k = tri_key[t];
+    for (int i = 0; i < 3; ++i) k[i] = rank[complex.triangles[t][i]];
+    std::sort(k.begin(), k.end(), std::greater<int>());
+  }
+  return tri_key;
+}
+
+// The edge ids in increasing key order, an edge's key being its (higher, lower) vertex ranks.
+std::vector<int> edges_in_order(const CellComplex& complex, const std::vector<int>& rank) {
+  std::vector<int> edge_order(static_cast<size_t>(complex.n_edges()));
+  std::iota(edge_order.begin(), edge_order.end(), 0);
+  auto edge_key = [&](int e) {
+    const int a = rank[complex.edges[e][0]], b = rank[complex.edges[e][1]];
+    return std::make_pair(std::max(a, b), std::min(a, b));
+  };
+  std::sort(edge_order.begin(), edge_order.end(), [&](int a, int b) { return edge_key(a) < edge_key(b); });
+  return edge_order;
+}
+
+// The highest-ranked vertex of each set of `sets` (over vertices), at the set's root.
+std::vector<int> highest_by_root(DisjointSets& sets, const std::vector<int>& rank) {
+  const int nv = static_cast<int>(rank.size());
+  std::vector<int> highest(static_cast<size_t>(nv));
+  std::iota(highest.begin(), highest.end(), 0);
+  for (int v = 0; v < nv; ++v) {
+    const int root = sets.find(v);
+    if (rank[v] > rank[highest[root]]) highest[root] = v;
+  }
+  return highest;
+}
+
 // One sweep of the elder rule, minima or maxima alike: visits the cells in
 // `order` (front to back; back to front when `descending`), joins the two
 // components at the ends of each and reports the younger one's oldest node
@@ -51,11 +96,7 @@ void elder_sweep(const std::vector<int>& order, bool descending, DisjointSets& s
 PersistenceResult compute_persistence(const CellComplex& complex, const std::vector<double>& field,
                                       bool include_trivial) {
   const int nv = complex.n_vertices, ne = complex.n_edges(), nt = complex.n_triangles();
-  if (static_cast<int>(field.size()) != nv)
-    throw Error("the field has " + std::to_string(field.size()) + " values for " +
-                std::to_string(nv) + " vertices");
-  for (double x : field)
-    if (!std::isfinite(x)) throw Error("the field has a non-finite value");
+  check_field(field, nv);
   const std::vector<int> rank = vertex_ranks(field);
   auto top = [&](int a, int b) { return rank[a] > rank[b] ? a : b; };  // higher of two vertices
   auto edge_top = [&](int e) { return top(complex.edges[e][0], complex.edges[e][1]); };
@@ -64,21 +105,8 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
     return top(top(tv[0], tv[1]), tv[2]);
   };
 
-  // Keys: edge (hi, lo); triangle (r0 > r1 > r2).
-  std::vector<std::array<int, 3>> tri_key(static_cast<size_t>(nt));
-  for (int t = 0; t < nt; ++t) {
-    auto& k = tri_key[t];
-    for (int i = 0; i < 3; ++i) k[i] = rank[complex.triangles[t][i]];
-    std::sort(k.begin(), k.end(), std::greater<int>());
-  }
-  std::vector<int> edge_order(static_cast<size_t>(ne));
-  std::iota(edge_order.begin(), edge_order.end(), 0);
-  auto edge_key = [&](int e) {
-    const int a = rank[complex.edges[e][0]], b = rank[complex.edges[e][1]];
-    return std::make_pair(std::max(a, b), std::min(a, b));
-  };
-  std::sort(edge_order.begin(), edge_order.end(),
-            [&](int a, int b) { return edge_key(a) < edge_key(b); });
+  const std::vector<std::array<int, 3>> tri_key = triangle_keys(complex, rank);
+  const std::vector<int> edge_order = edges_in_order(complex, rank);
 
   PersistenceResult result;
   std::vector<char> edge_used(static_cast<size_t>(ne), 0);  // killed a 0- or dual 0-class
@@ -113,13 +141,7 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
         return true;
       },
       [&](int x, int y) { return rank[x] < rank[y]; }, [&](int dying, int e) { dies(0, dying, e); });
-  // The highest vertex of each vertex component (by its root).
-  std::vector<int> highest(static_cast<size_t>(nv));
-  std::iota(highest.begin(), highest.end(), 0);
-  for (int v = 0; v < nv; ++v) {
-    const int root = vsets.find(v);
-    highest[root] = top(highest[root], v);
-  }
+  const std::vector<int> highest = highest_by_root(vsets, rank);
   auto component_range = [&](int v) {
     const int root = vsets.find(v);
     return field[highest[root]] - field[oldest[root]];
