@@ -4,11 +4,11 @@
 #include <atomic>
 #include <exception>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "geometry/target_distances.h"
 
 namespace pfc {
 
@@ -204,32 +204,47 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
   return classify(std::move(pes), has_symmetric, estimate.diameter, params);
 }
 
-std::vector<int> read_vertex_map(const std::string& path, int n_entries, int n_targets) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open '" + path + "'");
-  std::vector<int> map;
-  map.reserve(n_entries > 0 ? n_entries : 0);
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream ls(line);
-    long long v = 0;
-    std::string rest;
-    if (!(ls >> v) || (ls >> rest))
-      throw Error("'" + path + "' line " + std::to_string(line_no) +
-                  ": expected one integer vertex index");
-    if (v < -1 || v >= n_targets)
-      throw Error("'" + path + "' line " + std::to_string(line_no) + ": vertex index " +
-                  std::to_string(v) + " outside [-1, " + std::to_string(n_targets) + ")");
-    map.push_back(static_cast<int>(v));
+EvaluateResult run_evaluate(const Matches& matches, const Mesh& mesh_a, const std::vector<int>& truth,
+                            const std::vector<int>& sym, const EvaluateParams& params) {
+  GeodesicParams gparams;
+  gparams.method = params.geodesic;
+  const GeodesicSolver solver(mesh_a, gparams);
+  const DistanceField field = [&](int s) { return solver.distances({s}); };
+  const TargetDistances to_targets = [&](int s, const std::vector<int>& targets) {
+    return distances_to_targets(solver, mesh_a, s, targets);
+  };
+  std::vector<std::pair<int, int>> vpairs;
+  for (const MatchPair& p : matches.pairs)
+    vpairs.emplace_back(matches.a.features[p.pair.a].vertex, matches.b.features[p.pair.b].vertex);
+  EvaluateResult out;
+  out.threshold = params.threshold;
+  if (params.diameter > 0) {
+    out.diameter_given = true;
+    out.evaluation = evaluate_correspondences(vpairs, truth, sym, params.diameter, to_targets, params);
+  } else {
+    DiameterParams dparams;
+    dparams.max_sweeps = params.diameter_sweeps;
+    for (auto vh : mesh_a.vertices())
+      if (!mesh_a.is_isolated(vh)) {
+        dparams.start = vh.idx();
+        break;
+      }
+    out.diameter_start = dparams.start;
+    out.evaluation =
+        evaluate_correspondences(vpairs, truth, sym, field, dparams, to_targets, params, out.estimate);
   }
-  if (static_cast<int>(map.size()) != n_entries)
-    throw Error("'" + path + "' has " + std::to_string(map.size()) + " entries, expected " +
-                std::to_string(n_entries) + " (one per vertex)");
-  return map;
+  return out;
+}
+
+std::string evaluation_summary(const Evaluation& ev) {
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "%d correspondences, C = %.4g (%d correct, %d symmetric, %d mismatch), d_g = %.4g",
+                ev.n_correspondences, ev.C, ev.n_correct, ev.n_symmetric, ev.n_mismatch,
+                ev.geodesic_diameter);
+  std::string msg = line;
+  if (ev.n_no_truth > 0) msg += ", " + std::to_string(ev.n_no_truth) + " without ground truth";
+  return msg;
 }
 
 }  // namespace pfc

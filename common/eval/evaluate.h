@@ -18,6 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh.h"
+#include "geometry/geodesic.h"
+#include "io/matches.h"
+#include "io/vertex_map.h"  // read_vertex_map (the ground-truth files)
+
 namespace pfc {
 
 // Geodesic distances on S from `source` (0-based vertex id): #V(S) values,
@@ -110,10 +115,30 @@ Evaluation evaluate_correspondences(const std::vector<std::pair<int, int>>& pair
                                     const TargetDistances& distances, const EvaluationParams& params,
                                     DiameterEstimate& estimate);
 
-// Reads a vertex map: a text file with one 0-based vertex index per line
-// (line i = the image of vertex i; -1 = none); blank lines and lines starting
-// with '#' are skipped. Refuses (pfc::Error) a file with other than `n_entries`
-// entries or an index outside [-1, n_targets).
-std::vector<int> read_vertex_map(const std::string& path, int n_entries, int n_targets);
+// ---- pfc-evaluate ------------------------------------------------------------
+struct EvaluateParams : EvaluationParams {
+  GeodesicMethod geodesic = GeodesicMethod::FastMarching;  // distance method on S
+  double diameter = 0;  // d_g, mesh units; 0 = estimate it by farthest-point sweeps
+  int diameter_sweeps = DiameterParams{}.max_sweeps;  // most sweeps of that estimate
+  std::string truth;    // the ground-truth file (echoed; empty = identity)
+  std::string sym;      // the symmetric map file (echoed; empty = none)
+};
+
+struct EvaluateResult {
+  Evaluation evaluation;
+  double threshold = 0;         // the threshold used, fraction of d_g
+  bool diameter_given = false;  // d_g was params.diameter, else:
+  int diameter_start = 0;       // the first sweep's vertex (the first one with a face)
+  DiameterEstimate estimate;    // the sweeps' result
+};
+
+// pfc-evaluate: the pairs of `matches` as vertex pairs, evaluated on `mesh_a`
+// (S, the matches' mesh a) against `truth` and `sym` (vertex maps, empty =
+// identity / none), with d_g given or estimated.
+EvaluateResult run_evaluate(const Matches& matches, const Mesh& mesh_a, const std::vector<int>& truth,
+                            const std::vector<int>& sym, const EvaluateParams& params);
+
+// The one-line summary: "n correspondences, C = ... (... correct, ...), d_g = ...".
+std::string evaluation_summary(const Evaluation& evaluation);
 
 }  // namespace pfc

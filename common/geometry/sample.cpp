@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "geometry/proxy.h"
 
 namespace pfc {
 
@@ -156,6 +157,34 @@ Sampling farthest_point_samples(const GeodesicSolver& solver, const Mesh& mesh,
   }
   for (int v : usable)
     if (out.distance[v] != kUnreachable) out.covering_radius = std::max(out.covering_radius, out.distance[v]);
+  return out;
+}
+
+SampleResult run_sample(const Mesh& mesh, const SampleParams& params) {
+  GeodesicParams gp;
+  gp.method = params.geodesic;
+  SampleResult out;
+  Sampling s;
+  if (params.proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > params.proxy_vertices) {
+    const GeodesicProxy proxy = make_geodesic_proxy(mesh, std::max(4, params.proxy_vertices));
+    const GeodesicSolver solver(proxy.mesh, gp);
+    s = farthest_point_samples(solver, proxy.mesh, params);
+    for (int& v : s.samples) v = proxy.kept[v];  // proxy vertices are input vertices
+    out.has_proxy = true;
+    out.proxy_vertices = proxy.kept;
+    out.proxy_faces.reserve(proxy.mesh.n_faces());
+    for (auto f : proxy.mesh.faces()) {
+      std::array<int, 3> t{{-1, -1, -1}};
+      int k = 0;
+      for (auto v : proxy.mesh.fv_range(f)) t[k++] = v.idx();
+      out.proxy_faces.push_back(t);
+    }
+  } else {
+    const GeodesicSolver solver(mesh, gp);
+    s = farthest_point_samples(solver, mesh, params);
+  }
+  out.samples = std::move(s.samples);
+  out.covering_radius = s.covering_radius;
   return out;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Geodesic farthest-point sampling: R reference points spread evenly over a
 // surface (the set Y of the paper, section 3.2).
+#include <array>
+#include <string>
 #include <vector>
 
 #include "geometry/geodesic.h"
@@ -32,5 +34,28 @@ struct Sampling {
 // GeodesicSolver::add_source, never recomputed in full.
 Sampling farthest_point_samples(const GeodesicSolver& solver, const Mesh& mesh,
                                 const SamplingParams& params = {});
+
+// ---- pfc-sample -------------------------------------------------------------
+struct SampleParams : SamplingParams {
+  GeodesicMethod geodesic = GeodesicParams{}.method;  // distance method
+  int proxy_vertices = 50000;  // a mesh of more vertices is sampled on a geodesic proxy of about
+                               // this many (geometry/proxy.h); 0 = always on the mesh itself
+};
+
+// The samples of a mesh and, when they were taken on a proxy, that proxy
+// (the content of a pfc.samples file, io/samples.h).
+struct SampleResult {
+  std::vector<int> samples;     // R 0-based vertex ids of the mesh, in the order chosen
+  double covering_radius = 0;   // mesh units, largest distance to the nearest sample (on the proxy if any)
+  bool has_proxy = false;       // sampled on a proxy, given by the next two
+  std::vector<int> proxy_vertices;              // #V(proxy) input vertex ids, increasing
+  std::vector<std::array<int, 3>> proxy_faces;  // #F(proxy) triples of indices into proxy_vertices
+  std::string source;           // the file it was read from, for messages (empty: computed)
+};
+
+// pfc-sample: farthest_point_samples on `mesh`, or on its geodesic proxy when
+// the mesh has more than params.proxy_vertices vertices (samples mapped to
+// input ids, the proxy kept in the result).
+SampleResult run_sample(const Mesh& mesh, const SampleParams& params);
 
 }  // namespace pfc

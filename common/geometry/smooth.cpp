@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 #include <string>
@@ -213,6 +214,32 @@ Mesh taubin_smooth(const Mesh& mesh, const SmoothParams& params) {
   }
   for (std::size_t i = 0; i < n; ++i) out.set_point(out.vertex_handle(static_cast<unsigned>(i)), p[i]);
   return out;
+}
+
+SmoothResult run_smooth(Mesh mesh, const SmoothParams& params, bool measure_only) {
+  const double noise_in = estimate_noise(mesh);
+  const int spikes = remove_spikes(mesh, params, noise_in);
+  const double noise = spikes == 0 ? noise_in : estimate_noise(mesh);
+  if (!measure_only && should_smooth(params, noise)) return {taubin_smooth(mesh, params), spikes, noise, true};
+  return {std::move(mesh), spikes, noise, false};
+}
+
+std::string format_noise(double noise) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4f", noise);
+  return buf;
+}
+
+std::string smooth_summary(const SmoothResult& r, const SmoothParams& params) {
+  char limit[64];
+  std::snprintf(limit, sizeof limit, "%.4g", params.min_noise);
+  const std::string spiked = std::to_string(r.spikes) + (r.spikes == 1 ? " spike" : " spikes") + " removed; ";
+  if (r.smoothed)
+    return spiked + "noise estimate " + format_noise(r.noise) + " mean edge lengths >= " + limit + ": " +
+           std::to_string(params.iterations) + " lambda|mu iterations";
+  return spiked + "noise estimate " + format_noise(r.noise) + " mean edge lengths" +
+         (params.iterations > 0 ? std::string(" < ") + limit : std::string()) + ": not smoothed" +
+         (r.spikes == 0 ? ", unchanged" : "");
 }
 
 }  // namespace pfc

@@ -37,6 +37,8 @@
 // (pfc-degrade noise 1 / 2 / 3) gives 0.09 - 0.11 / 0.17 - 0.21 / 0.23 - 0.27
 // at every one of those resolutions. Outliers (0.4 % of the vertices), holes,
 // cuts and handles leave it at the clean value.
+#include <string>
+
 #include "core/mesh.h"
 
 namespace pfc {
@@ -96,5 +98,23 @@ int remove_spikes(Mesh& mesh, const SmoothParams& params, double noise);
 // neighbours), whatever its noise estimate. Throws pfc::Error on bad
 // parameters.
 Mesh taubin_smooth(const Mesh& mesh, const SmoothParams& params);
+
+// ---- pfc-smooth --------------------------------------------------------------
+struct SmoothResult {
+  Mesh mesh;            // spikes removed, then smoothed if `smoothed`
+  int spikes = 0;       // remove_spikes moves
+  double noise = 0;     // estimate_noise after spike removal, mean edge lengths
+  bool smoothed = false;  // should_smooth(params, noise): taubin_smooth ran
+  bool changed() const { return smoothed || spikes > 0; }
+};
+
+// pfc-smooth: remove_spikes, then taubin_smooth if should_smooth (never when
+// `measure_only`: the noise estimate is all the caller wants).
+SmoothResult run_smooth(Mesh mesh, const SmoothParams& params, bool measure_only = false);
+
+// The noise estimate as printed, "%.4f".
+std::string format_noise(double noise);
+// The log line: spikes removed, the noise estimate against params.min_noise, what was done.
+std::string smooth_summary(const SmoothResult& result, const SmoothParams& params);
 
 }  // namespace pfc

@@ -180,6 +180,10 @@ void check_mesh(const json& doc, const MeshInfo& mesh, const std::string& path) 
   }
 }
 
+void check_mesh(const MeshInfo& recorded, const MeshInfo& mesh, const std::string& path) {
+  check_mesh(json{{"mesh", to_json(recorded)}}, mesh, path);
+}
+
 void write_document(const std::string& path, const json& doc) {
   std::string bytes;
   try {

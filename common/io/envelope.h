@@ -47,6 +47,8 @@ json read_document(const std::string& path, const std::string& format, int major
 
 // Refuses (pfc::Error) a document whose mesh block is not `mesh`.
 void check_mesh(const json& doc, const MeshInfo& mesh, const std::string& path);
+// The same for a mesh block already read (`recorded`, e.g. one side of a pfc.matches file).
+void check_mesh(const MeshInfo& recorded, const MeshInfo& mesh, const std::string& path);
 
 // Writes `doc` to a path (atomically: OUT.tmp then rename) or "-" (stdout).
 void write_document(const std::string& path, const json& doc);

@@ -257,6 +257,46 @@ Descriptors read_descriptors(const std::string& path) {
   return d;
 }
 
+namespace {
+
+// The rows of a matrix with kUnreachable as null.
+json rows_to_json(const std::vector<std::vector<double>>& matrix) {
+  json arr = json::array();
+  for (const auto& row : matrix) {
+    json r = json::array();
+    for (double g : row) r.push_back(g == kUnreachable ? json(nullptr) : json(g));
+    arr.push_back(r);
+  }
+  return arr;
+}
+
+}  // namespace
+
+void write_descriptors(const std::string& path, const FeaturePoints& features,
+                       const SampleResult& samples, const FeaturesResult& result,
+                       const MeshInfo& mesh, Producer producer) {
+  const DescriptorResult& d = result.descriptors;
+  producer.params["scale"] = "sqrt_surface_area";
+  producer.params["proxy"] =
+      result.proxy_from.empty()
+          ? json(nullptr)
+          : json{{"n_vertices", result.proxy_n_vertices}, {"n_faces", result.proxy_n_faces}, {"from", result.proxy_from}};
+  json doc = make_envelope("pfc.descriptors", 1, producer, &mesh);
+  doc["features"] = features.entries;
+  doc["scale"] = d.scale;
+  doc["scale_definition"] = "sqrt_surface_area";
+  doc["vectors"] = d.vectors;
+  doc["geodesics"] = rows_to_json(d.geodesics);
+  doc["bearings"] = rows_to_json(d.bearings);
+  if (!d.observer_distances.empty() && !d.observer_distances.front().empty()) {
+    doc["observer_distances"] = rows_to_json(d.observer_distances);
+    doc["observer_bearings"] = rows_to_json(d.observer_bearings);
+  }
+  doc["geodesics_unit"] = "mesh";
+  doc["samples"] = samples.samples;
+  write_document(path, doc);
+}
+
 json matches_to_json(const Matches& m, const Producer& producer) {
   json doc = make_envelope("pfc.matches", 1, producer, nullptr);
   doc["meshes"] = json{{"a", to_json(m.a.mesh)}, {"b", to_json(m.b.mesh)}};

@@ -1,6 +1,6 @@
 #pragma once
 // The data the matching stages share, and their files:
-//  - reading `pfc.descriptors` (from pfc-features, one per mesh);
+//  - reading and writing `pfc.descriptors` (from pfc-features, one per mesh);
 //  - reading and writing `pfc.matches` (Σ1 from pfc-assign, Σ2 from
 //    pfc-kernel, Σ3 from pfc-complete: one format, a "stage" field).
 //
@@ -16,6 +16,9 @@
 #include <Eigen/Core>
 
 #include "io/envelope.h"
+#include "io/params.h"
+#include "io/persistence.h"
+#include "matching/features.h"
 
 namespace pfc {
 
@@ -59,6 +62,18 @@ struct Descriptors {
 // "geodesics_unit": "mesh" (default) or "scale" (divided by s; converted here
 // to mesh units). Throws pfc::Error on inconsistent shapes.
 Descriptors read_descriptors(const std::string& path);
+
+// Writes a pfc.descriptors file (atomically; "-" = stdout): the envelope with
+// `mesh`, "features" = `features.entries` unchanged, "scale",
+// "scale_definition": "sqrt_surface_area", "vectors", "geodesics",
+// "bearings", "observer_distances" and "observer_bearings" (when there are
+// observers; kUnreachable = null), "geodesics_unit": "mesh" and "samples"
+// (`samples.samples`); adds to producer.params "scale": "sqrt_surface_area"
+// and "proxy": {"n_vertices", "n_faces", "from"} | null.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FeaturesParams, geodesic, observers, proxy_vertices)
+void write_descriptors(const std::string& path, const FeaturePoints& features,
+                       const SampleResult& samples, const FeaturesResult& result,
+                       const MeshInfo& mesh, Producer producer);
 
 // A correspondence (x, x̃): indices into the two feature lists.
 struct FeaturePair {

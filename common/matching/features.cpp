@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "geometry/proxy.h"
 
 namespace pfc {
 
@@ -191,6 +192,41 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
       const double g = (a == kUnreachable || b == kUnreachable) ? kUnreachable : 0.5 * (a + b);
       out.geodesics[i][j] = out.geodesics[j][i] = g;
     }
+  return out;
+}
+
+FeaturesResult run_features(const Mesh& mesh, const std::vector<int>& features,
+                            const SampleResult& samples, const FeaturesParams& params) {
+  GeodesicParams gp;
+  gp.method = params.geodesic;
+  FeaturesResult out;
+  if (params.proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > params.proxy_vertices) {
+    GeodesicProxy proxy;
+    if (samples.has_proxy) {
+      try {
+        proxy = proxy_from_parts(mesh, samples.proxy_vertices, samples.proxy_faces);
+      } catch (const Error& e) {
+        throw Error(samples.source + ": " + e.what());
+      }
+      out.proxy_from = "samples";
+    } else {
+      proxy = make_geodesic_proxy(mesh, std::max(4, params.proxy_vertices));
+      out.proxy_from = "built";
+    }
+    auto represent = [&](std::vector<int> ids) {
+      for (int& v : ids) v = proxy.represent[v];
+      return ids;
+    };
+    DescriptorParams dp = params;
+    dp.scale = descriptor_scale(mesh);
+    const GeodesicSolver solver(proxy.mesh, gp);
+    out.descriptors = compute_descriptors(solver, proxy.mesh, represent(features), represent(samples.samples), dp);
+    out.proxy_n_vertices = static_cast<int>(proxy.mesh.n_vertices());
+    out.proxy_n_faces = static_cast<int>(proxy.mesh.n_faces());
+  } else {
+    const GeodesicSolver solver(mesh, gp);
+    out.descriptors = compute_descriptors(solver, mesh, features, samples.samples, params);
+  }
   return out;
 }
 

@@ -3,10 +3,12 @@
 // reference points Y, f(x, y) = 1 / (1 + g(x, y) / s) over y in Y, sorted
 // non-decreasing, with s = sqrt(surface area) making them scale-free; and the
 // geodesic distances between the feature points, which the later stages need.
+#include <string>
 #include <vector>
 
 #include "geometry/geodesic.h"
 #include "core/mesh.h"
+#include "geometry/sample.h"
 
 namespace pfc {
 
@@ -58,5 +60,27 @@ double descriptor_scale(const Mesh& mesh);
 DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& mesh,
                                 const std::vector<int>& features, const std::vector<int>& samples,
                                 const DescriptorParams& params = {});
+
+// ---- pfc-features -----------------------------------------------------------
+struct FeaturesParams : DescriptorParams {
+  GeodesicMethod geodesic = GeodesicParams{}.method;  // distance method
+  int proxy_vertices = 50000;  // on a mesh of more vertices, the distance fields run on a geodesic
+                               // proxy of about this many (geometry/proxy.h); 0 = always the mesh
+};
+
+struct FeaturesResult {
+  DescriptorResult descriptors;  // s of the mesh itself, distances on the proxy if one was used
+  int proxy_n_vertices = 0;      // the proxy's size (0 = none used)
+  int proxy_n_faces = 0;
+  std::string proxy_from;        // "samples" (the one pfc-sample recorded) | "built" | "" (none)
+};
+
+// pfc-features: compute_descriptors of `features` (0-based vertex ids) over
+// `samples.samples`, on the mesh or, on a mesh of more than
+// params.proxy_vertices vertices, on the proxy `samples` records (else one
+// built here), each point represented by its proxy vertex. Throws pfc::Error
+// (naming samples.source) on a recorded proxy that does not fit `mesh`.
+FeaturesResult run_features(const Mesh& mesh, const std::vector<int>& features,
+                            const SampleResult& samples, const FeaturesParams& params);
 
 }  // namespace pfc

@@ -13,6 +13,7 @@
 #include <png.h>
 #endif
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
 
 #include "io/atomic_file.h"
@@ -793,6 +794,111 @@ MatchMarks marks_from_matches(const Matches& matches, const json* evaluation,
     mm.links.push_back(link);
   }
   return mm;
+}
+
+// ---- pfc-render ---------------------------------------------------------------
+
+void add_render_options(CLI::App& app, RenderOptions& o, const std::string& default_size) {
+  app.add_option("-o,--output", o.output, "PNG file; '-' = stdout (written atomically)")
+      ->capture_default_str()->type_name("FILE");
+  app.add_option("--size", o.size, "WxH, pixels (default " + default_size + ")")->type_name("WxH");
+  app.add_option("--view", o.view,
+                 "side | other-side | front | back | top | bottom | x,y,z (direction towards the\n"
+                 "camera; up is +z, or +y when looking along z; TOSCA meshes are z-up)")
+      ->capture_default_str()->type_name("VIEW");
+  app.add_option("--background", o.background, "white | black | grey | #rrggbb | r,g,b")
+      ->capture_default_str()->type_name("COLOUR");
+  app.add_option("--supersample", o.params.supersample, "INT in 1..4: samples per pixel per axis")
+      ->capture_default_str()->check(CLI::Range(1, 4));
+  app.add_option("--margin", o.params.margin, "REAL in [0, 0.45]: border, fraction of the view")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.45));
+  app.add_option("--marker-size", o.params.marker_radius,
+                 "REAL >= 0, pixels: marker radius (0 = height / 110)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--line-width", o.params.line_width, "REAL >= 0, pixels (0 = height / 400)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--hidden", o.hidden, "marks behind the surface: dim | omit | show")
+      ->capture_default_str()->type_name("MODE")->check(CLI::IsMember({"dim", "omit", "show"}));
+  app.add_option("--depth-tolerance", o.params.depth_tolerance,
+                 "REAL >= 0: a mark is hidden if a surface is nearer by more than this\n"
+                 "fraction of the bounding-box diagonal")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--ply", o.ply,
+                 "also write the scene as PLY with vertex colours (marks as small spheres);\n"
+                 "matches: lines to <FILE without .ply>.lines.ply")
+      ->type_name("FILE");
+}
+
+void apply_render_options(RenderOptions& o, int default_width, int default_height) {
+  o.params.width = default_width;
+  o.params.height = default_height;
+  if (!o.size.empty()) {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(o.size.c_str(), "%dx%d%c", &w, &h, &tail) != 2)
+      throw Error("bad --size '" + o.size + "' (WxH, e.g. 1600x800)");
+    o.params.width = w;
+    o.params.height = h;
+  }
+  o.params.view = parse_view(o.view);
+  o.params.background = parse_color(o.background);
+  o.params.hidden = parse_hidden_marks(o.hidden);
+}
+
+Scene run_render_field(const Mesh& mesh, const std::vector<double>& values, double percentile,
+                       const std::string& range) {
+  Scene scene;
+  scene.bar_range = symmetric_range(values, percentile);
+  if (!range.empty()) {
+    char tail = 0;
+    if (std::sscanf(range.c_str(), "%lf,%lf%c", &scene.bar_range.lo, &scene.bar_range.hi, &tail) != 2 ||
+        !(scene.bar_range.hi > scene.bar_range.lo))
+      throw Error("bad --range '" + range + "' (LO,HI with LO < HI)");
+  }
+  scene.meshes.push_back({&mesh, field_colors(values, scene.bar_range), {}});
+  scene.color_bar = true;
+  return scene;
+}
+
+Scene run_render_points(const MeshFile& file, const std::string& path, const std::string& points_path,
+                        bool saddles, const std::string& field) {
+  const json doc = json::parse(read_file(points_path), nullptr, false);
+  if (doc.is_discarded()) throw Error("'" + points_path + "': not valid JSON");
+  read_document(points_path, doc.value("format", std::string()), 1);  // envelope and version checks
+  Scene scene;
+  SceneMesh sm{&file.mesh, {}, {}};
+  sm.marks = marks_from_document(doc, mesh_info(file.mesh), points_path, saddles);
+  if (!field.empty()) {
+    const std::vector<double>& values = require_field(file, field, path);
+    scene.bar_range = symmetric_range(values, 98);
+    sm.colors = field_colors(values, scene.bar_range);
+    scene.color_bar = true;
+  }
+  scene.meshes.push_back(std::move(sm));
+  return scene;
+}
+
+Scene run_render_matches(const Matches& matches, const std::string& matches_path, const Mesh& mesh_a,
+                         const Mesh& mesh_b, const std::string& evaluation_path) {
+  check_mesh(matches.a.mesh, mesh_info(mesh_a), matches_path);
+  check_mesh(matches.b.mesh, mesh_info(mesh_b), matches_path);
+  json ev;
+  if (!evaluation_path.empty()) ev = read_document(evaluation_path, "pfc.evaluation", 1);
+  MatchMarks mm = marks_from_matches(matches, evaluation_path.empty() ? nullptr : &ev, evaluation_path);
+  Scene scene;
+  scene.meshes.push_back({&mesh_a, {}, std::move(mm.a)});
+  scene.meshes.push_back({&mesh_b, {}, std::move(mm.b)});
+  scene.links = std::move(mm.links);
+  return scene;
+}
+
+void write_render(const Scene& scene, const RenderOptions& o, bool lines) {
+  write_png(o.output, render_scene(scene, o.params));
+  if (o.ply.empty()) return;
+  const std::string& ply = o.ply;
+  const std::string stem =
+      ply.size() > 4 && ply.compare(ply.size() - 4, 4, ".ply") == 0 ? ply.substr(0, ply.size() - 4) : ply;
+  write_scene_ply(ply, lines ? stem + ".lines.ply" : std::string(), scene, o.params);
 }
 
 }  // namespace pfc

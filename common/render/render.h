@@ -20,7 +20,12 @@
 
 #include "io/envelope.h"
 #include "io/matches.h"
+#include "io/mesh_io.h"
 #include "core/mesh.h"
+
+namespace CLI {
+class App;
+}
 
 namespace pfc {
 
@@ -181,5 +186,40 @@ struct MatchMarks {
 };
 MatchMarks marks_from_matches(const Matches& matches, const json* evaluation,
                               const std::string& evaluation_path);
+
+// ---- pfc-render: one entry point per subcommand -----------------------------
+// The options every subcommand shares, as given on the command line.
+struct RenderOptions {
+  std::string output = "-";          // PNG file, "-" = stdout
+  std::string size;                  // "WxH", pixels; empty = the subcommand's default
+  std::string view = "side";         // parse_view
+  std::string background = "white";  // parse_color
+  std::string hidden = "dim";        // parse_hidden_marks
+  std::string ply;                   // scene PLY (write_scene_ply); empty = none
+  RenderParams params;
+};
+// Declares those options on a subcommand (`default_size` "WxH" for the help).
+void add_render_options(CLI::App& app, RenderOptions& options, const std::string& default_size);
+// Sets options.params from the strings; width x height = `size` or the
+// defaults. Throws pfc::Error on a bad --size, view, colour or mode.
+void apply_render_options(RenderOptions& options, int default_width, int default_height);
+
+// field: `mesh` coloured by `values` (#V) on the symmetric_range of
+// `percentile`, or on `range` ("LO,HI", when not empty; pfc::Error if bad), with the colour bar.
+Scene run_render_field(const Mesh& mesh, const std::vector<double>& values, double percentile,
+                       const std::string& range);
+// points: `file`'s mesh with the marks of the pfc.critical or pfc.persistence
+// file `points_path` (saddles with `saddles`), coloured by the field `field`
+// of `file` (read from `path`) when not empty.
+Scene run_render_points(const MeshFile& file, const std::string& path, const std::string& points_path,
+                        bool saddles, const std::string& field);
+// matches: meshes a and b side by side with the pairs of `matches` (fingerprints
+// checked; `matches_path` names it in errors), lines coloured by the classes of
+// the pfc.evaluation file `evaluation_path` when not empty.
+Scene run_render_matches(const Matches& matches, const std::string& matches_path, const Mesh& mesh_a,
+                         const Mesh& mesh_b, const std::string& evaluation_path);
+// The picture of `scene` to options.output and, with options.ply, the scene
+// PLY; with `lines` also the links to <ply without .ply>.lines.ply.
+void write_render(const Scene& scene, const RenderOptions& options, bool lines);
 
 }  // namespace pfc

@@ -580,18 +580,15 @@ Degraded add_handles(const Mesh& mesh, const DegradeParams& params) {
   return out;
 }
 
-std::string format_vertex_map(const std::vector<int>& vertex_map) {
-  std::string s;
-  s.reserve(vertex_map.size() * 6);
-  for (int v : vertex_map) {
-    s += std::to_string(v);
-    s += '\n';
-  }
-  return s;
-}
-
 int euler_characteristic(const Mesh& mesh) {
   return static_cast<int>(mesh.n_vertices()) - static_cast<int>(mesh.n_edges()) + static_cast<int>(mesh.n_faces());
+}
+
+std::string degrade_summary(const Mesh& before, const Mesh& after) {
+  return std::to_string(before.n_vertices()) + " -> " + std::to_string(after.n_vertices()) + " vertices, " +
+         std::to_string(before.n_faces()) + " -> " + std::to_string(after.n_faces()) +
+         " faces, Euler characteristic " + std::to_string(euler_characteristic(before)) + " -> " +
+         std::to_string(euler_characteristic(after));
 }
 
 }  // namespace pfc

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/mesh.h"
+#include "io/vertex_map.h"  // format_vertex_map (the map files)
 
 namespace pfc {
 
@@ -79,11 +80,10 @@ Degraded make_holes(const Mesh& mesh, const DegradeParams& params);
 Degraded cut_partial(const Mesh& mesh, const DegradeParams& params, const Mesh* reference = nullptr);
 Degraded add_handles(const Mesh& mesh, const DegradeParams& params);
 
-// The map file: one 0-based vertex id of the original mesh per line, line i
-// for vertex i of the degraded mesh, -1 = none.
-std::string format_vertex_map(const std::vector<int>& vertex_map);
-
 // Euler characteristic V - E + F of `mesh` (isolated vertices count).
 int euler_characteristic(const Mesh& mesh);
+
+// pfc-degrade's log: "V -> V' vertices, F -> F' faces, Euler characteristic X -> X'".
+std::string degrade_summary(const Mesh& before, const Mesh& after);
 
 }  // namespace pfc

@@ -14,6 +14,7 @@
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
 #include "core/error.h"
+#include "synthetic/degrade.h"
 
 namespace pfc {
 
@@ -438,6 +439,36 @@ Mesh transfer_connectivity(const Mesh& like, const std::vector<int>& map, const 
   Mesh out = like;
   for (auto vh : out.all_vertices()) out.set_point(vh, pose.point(Mesh::VertexHandle(map[vh.idx()])));
   return out;
+}
+
+std::string mesh_counts(const Mesh& m) {
+  return std::to_string(m.n_vertices()) + " vertices, " + std::to_string(m.n_faces()) +
+         " faces, Euler characteristic " + std::to_string(euler_characteristic(m));
+}
+
+RemeshResult run_remesh_loop(const Mesh& mesh, const LoopParams& params, const std::vector<int>& sym) {
+  RemeshResult out;
+  if (!sym.empty()) out.sym = loop_subdivide_map(mesh, sym, params.levels);
+  out.mesh = loop_subdivide(mesh, params);
+  return out;
+}
+
+RemeshResult run_remesh_decimate(const Mesh& mesh, const DecimateParams& params, const std::vector<int>& sym) {
+  Decimated d = decimate(mesh, params);
+  RemeshResult out;
+  if (!sym.empty()) out.sym = restrict_map_nearest(mesh, sym, d.vertex_map);
+  out.mesh = std::move(d.mesh);
+  out.vertex_map = std::move(d.vertex_map);
+  return out;
+}
+
+Mesh run_remesh_transfer(const Mesh& like, const std::vector<int>& map, const Mesh& pose,
+                         const std::string& map_path, const std::string& like_path) {
+  for (size_t i = 0; i < map.size(); ++i)
+    if (map[i] < 0)
+      throw Error("'" + map_path + "' entry " + std::to_string(i) + " is -1: vertex " + std::to_string(i) +
+                  " of '" + like_path + "' has no original to take the position from");
+  return transfer_connectivity(like, map, pose);
 }
 
 }  // namespace pfc

@@ -5,6 +5,7 @@
 // in identity correspondence), quadric decimation (coarser; with the vertex
 // map to the input) and transfer of a decimated connectivity to another pose.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/mesh.h"
@@ -71,5 +72,25 @@ Decimated decimate(const Mesh& mesh, const DecimateParams& params);
 // 0-based ids of `pose`. Throws pfc::Error if the map does not have one entry
 // per vertex of `like` or an entry is outside [0, #V(pose)).
 Mesh transfer_connectivity(const Mesh& like, const std::vector<int>& map, const Mesh& pose);
+
+// ---- pfc-remesh: one entry point per subcommand ------------------------------
+// "V vertices, F faces, Euler characteristic X", for the logs.
+std::string mesh_counts(const Mesh& mesh);
+
+struct RemeshResult {
+  Mesh mesh;
+  std::vector<int> vertex_map;  // decimate: #V(mesh) input ids (decimate's map); else empty
+  std::vector<int> sym;         // the symmetric map carried to `mesh` (empty if none was given)
+};
+
+// pfc-remesh loop: loop_subdivide, and `sym` (a map of `mesh` to itself, or
+// empty) through loop_subdivide_map.
+RemeshResult run_remesh_loop(const Mesh& mesh, const LoopParams& params, const std::vector<int>& sym);
+// pfc-remesh decimate: decimate, and `sym` (or empty) by restrict_map_nearest.
+RemeshResult run_remesh_decimate(const Mesh& mesh, const DecimateParams& params, const std::vector<int>& sym);
+// pfc-remesh transfer: transfer_connectivity; refuses (pfc::Error naming
+// `map_path` and `like_path`) a -1 entry of `map`.
+Mesh run_remesh_transfer(const Mesh& like, const std::vector<int>& map, const Mesh& pose,
+                         const std::string& map_path, const std::string& like_path);
 
 }  // namespace pfc

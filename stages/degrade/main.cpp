@@ -1,13 +1,12 @@
 // pfc-degrade: a degraded copy of a mesh (noise, outliers, holes, partial
 // model, topological noise; paper section 4.1) and the vertex map from its
 // vertices to the input's, for scoring against the ground truth.
-#include "synthetic/degrade.h"
-
 #include <memory>
 
-#include "io/atomic_file.h"
-#include "io/mesh_io.h"
 #include "core/stage.h"
+#include "io/mesh_io.h"
+#include "io/vertex_map.h"
+#include "synthetic/degrade.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage(
@@ -85,12 +84,8 @@ int main(int argc, char** argv) {
     std::unique_ptr<pfc::Mesh> reference;
     if (!reference_path.empty()) reference = std::make_unique<pfc::Mesh>(pfc::read_mesh(reference_path));
     const pfc::Degraded out = pfc::degrade(mesh, params, reference.get());
-    stage.log(type + " level " + std::to_string(params.level) + ": " + std::to_string(mesh.n_vertices()) +
-              " -> " + std::to_string(out.mesh.n_vertices()) + " vertices, " + std::to_string(mesh.n_faces()) +
-              " -> " + std::to_string(out.mesh.n_faces()) + " faces, Euler characteristic " +
-              std::to_string(pfc::euler_characteristic(mesh)) + " -> " +
-              std::to_string(pfc::euler_characteristic(out.mesh)));
+    stage.log(type + " level " + std::to_string(params.level) + ": " + pfc::degrade_summary(mesh, out.mesh));
     pfc::write_mesh(output, out.mesh);
-    if (!map_path.empty()) pfc::write_file_atomic(map_path, pfc::format_vertex_map(out.vertex_map));
+    if (!map_path.empty()) pfc::write_vertex_map(map_path, out.vertex_map);
   });
 }

@@ -1,13 +1,10 @@
 // pfc-remesh: a resolution series of a mesh that keeps the vertex-id ground
 // truth: Loop subdivision (finer), quadric decimation with a vertex map
 // (coarser), and transfer of a decimated connectivity to another pose.
-#include "synthetic/remesh.h"
-
-#include "io/atomic_file.h"
-#include "synthetic/degrade.h"
-#include "eval/evaluate.h"
-#include "io/mesh_io.h"
 #include "core/stage.h"
+#include "io/mesh_io.h"
+#include "io/vertex_map.h"
+#include "synthetic/remesh.h"
 
 namespace {
 
@@ -16,11 +13,6 @@ void add_io(CLI::App* app, std::string& input, std::string& output, const std::s
   app->add_option("-o,--output", output,
                   "mesh, format by extension (.off .obj .ply .stl); '-' = OFF on stdout (written atomically)")
       ->capture_default_str()->type_name("FILE");
-}
-
-std::string counts(const pfc::Mesh& m) {
-  return std::to_string(m.n_vertices()) + " vertices, " + std::to_string(m.n_faces()) +
-         " faces, Euler characteristic " + std::to_string(pfc::euler_characteristic(m));
 }
 
 }  // namespace
@@ -87,42 +79,35 @@ int main(int argc, char** argv) {
   tr->add_option("--like", t_like, "FILE: decimated mesh (pfc-remesh decimate -o)")->required()->type_name("FILE");
   tr->add_option("--map", t_map, "FILE: its vertex map (pfc-remesh decimate --map)")->required()->type_name("FILE");
 
+  // A map of a mesh to itself, read when given.
+  auto self_map = [](const std::string& path, const pfc::Mesh& mesh) {
+    const int n = static_cast<int>(mesh.n_vertices());
+    return path.empty() ? std::vector<int>() : pfc::read_vertex_map(path, n, n);
+  };
   return stage.run([&] {
     if (loop->parsed()) {
       const pfc::Mesh mesh = pfc::read_mesh(l_input);
       if (l_sym.empty() != l_sym_out.empty()) throw pfc::Error("give --sym and --sym-out together");
-      std::vector<int> sym;
-      if (!l_sym.empty()) {
-        const int n = static_cast<int>(mesh.n_vertices());
-        sym = pfc::loop_subdivide_map(mesh, pfc::read_vertex_map(l_sym, n, n), loop_params.levels);
-      }
-      const pfc::Mesh out = pfc::loop_subdivide(mesh, loop_params);
-      if (!sym.empty()) pfc::write_file_atomic(l_sym_out, pfc::format_vertex_map(sym));
-      stage.log("loop x" + std::to_string(loop_params.levels) + ": " + counts(mesh) + " -> " + counts(out));
-      pfc::write_mesh(l_output, out);
+      const pfc::RemeshResult out = pfc::run_remesh_loop(mesh, loop_params, self_map(l_sym, mesh));
+      if (!l_sym.empty()) pfc::write_vertex_map(l_sym_out, out.sym);
+      stage.log("loop x" + std::to_string(loop_params.levels) + ": " + pfc::mesh_counts(mesh) + " -> " +
+                pfc::mesh_counts(out.mesh));
+      pfc::write_mesh(l_output, out.mesh);
     } else if (dec->parsed()) {
       const pfc::Mesh mesh = pfc::read_mesh(d_input);
       if (d_sym.empty() != d_sym_out.empty()) throw pfc::Error("give --sym and --sym-out together");
-      const pfc::Decimated out = pfc::decimate(mesh, dec_params);
-      stage.log("decimate: " + counts(mesh) + " -> " + counts(out.mesh));
+      const pfc::RemeshResult out = pfc::run_remesh_decimate(mesh, dec_params, self_map(d_sym, mesh));
+      stage.log("decimate: " + pfc::mesh_counts(mesh) + " -> " + pfc::mesh_counts(out.mesh));
       pfc::write_mesh(d_output, out.mesh);
-      if (!d_map.empty()) pfc::write_file_atomic(d_map, pfc::format_vertex_map(out.vertex_map));
-      if (!d_sym.empty()) {
-        const int n = static_cast<int>(mesh.n_vertices());
-        pfc::write_file_atomic(d_sym_out, pfc::format_vertex_map(pfc::restrict_map_nearest(
-                                              mesh, pfc::read_vertex_map(d_sym, n, n), out.vertex_map)));
-      }
+      if (!d_map.empty()) pfc::write_vertex_map(d_map, out.vertex_map);
+      if (!d_sym.empty()) pfc::write_vertex_map(d_sym_out, out.sym);
     } else {
       const pfc::Mesh like = pfc::read_mesh(t_like);
       const pfc::Mesh pose = pfc::read_mesh(t_input);
       const std::vector<int> map = pfc::read_vertex_map(t_map, static_cast<int>(like.n_vertices()),
                                                         static_cast<int>(pose.n_vertices()));
-      for (size_t i = 0; i < map.size(); ++i)
-        if (map[i] < 0)
-          throw pfc::Error("'" + t_map + "' entry " + std::to_string(i) + " is -1: vertex " + std::to_string(i) +
-                           " of '" + t_like + "' has no original to take the position from");
-      const pfc::Mesh out = pfc::transfer_connectivity(like, map, pose);
-      stage.log("transfer: " + counts(out));
+      const pfc::Mesh out = pfc::run_remesh_transfer(like, map, pose, t_map, t_like);
+      stage.log("transfer: " + pfc::mesh_counts(out));
       pfc::write_mesh(t_output, out);
     }
   });

@@ -3,8 +3,6 @@
 // see it.
 #include "geometry/smooth.h"
 
-#include <cstdio>
-
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
 #include "core/stage.h"
@@ -56,31 +54,12 @@ int main(int argc, char** argv) {
     pfc::check_smooth_params(params);
     const std::string out_format = print_noise ? std::string() : pfc::written_mesh_format(output);
     const std::string bytes = pfc::read_file(input);
-    pfc::Mesh mesh = pfc::parse_mesh(bytes, input).mesh;
-    const double noise_in = pfc::estimate_noise(mesh);
-    const int spikes = pfc::remove_spikes(mesh, params, noise_in);
-    const double noise = spikes == 0 ? noise_in : pfc::estimate_noise(mesh);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.4f", noise);
-    if (print_noise) {
-      pfc::write_file_atomic("-", std::string(buf) + "\n");
-      return;
-    }
-    char limit[64];
-    std::snprintf(limit, sizeof limit, "%.4g", params.min_noise);
-    const std::string spiked = std::to_string(spikes) + (spikes == 1 ? " spike" : " spikes") + " removed; ";
-    if (pfc::should_smooth(params, noise)) {
-      stage.log(spiked + "noise estimate " + buf + " mean edge lengths >= " + limit + ": " +
-                std::to_string(params.iterations) + " lambda|mu iterations");
-      pfc::write_mesh(output, pfc::taubin_smooth(mesh, params));
-    } else {
-      stage.log(spiked + "noise estimate " + buf + " mean edge lengths" +
-                (params.iterations > 0 ? std::string(" < ") + limit : std::string()) + ": not smoothed" +
-                (spikes == 0 ? ", unchanged" : ""));
-      if (spikes == 0 && out_format == pfc::mesh_format(bytes, input))
-        pfc::write_file_atomic(output, bytes);
-      else
-        pfc::write_mesh(output, mesh);
-    }
+    const pfc::SmoothResult r = pfc::run_smooth(pfc::parse_mesh(bytes, input).mesh, params, print_noise);
+    if (print_noise) return pfc::write_file_atomic("-", pfc::format_noise(r.noise) + "\n");
+    stage.log(pfc::smooth_summary(r, params));
+    if (!r.changed() && out_format == pfc::mesh_format(bytes, input))
+      pfc::write_file_atomic(output, bytes);  // a clean mesh passes on byte for byte
+    else
+      pfc::write_mesh(output, r.mesh);
   });
 }
