@@ -387,4 +387,8 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
   return out;
 }
 
+CurvatureResult run_curvature(const Mesh& mesh, const CurvatureParams& params) {
+  return compute_curvature(mesh, params);
+}
+
 }  // namespace pfc

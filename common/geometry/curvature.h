@@ -53,4 +53,7 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
 // Total surface area (mesh units²).
 double surface_area(const Mesh& mesh);
 
+// pfc-curvature's entry point: compute_curvature (the scheme of core/stage.h).
+CurvatureResult run_curvature(const Mesh& mesh, const CurvatureParams& params);
+
 }  // namespace pfc

@@ -4,6 +4,14 @@
 
 namespace pfc {
 
+void write_persistence(const std::string& path, const PersistenceRun& run, const PersistenceParams& params,
+                       const std::string& field_name, const json& mesh, const Producer& producer) {
+  json doc = make_envelope("pfc.persistence", 1, producer, nullptr);
+  doc["mesh"] = mesh;
+  add_persistence_payload(doc, run.persistence, run.features, run.scale, params, field_name);
+  write_document(path, doc);
+}
+
 FeaturePoints read_feature_points(const std::string& path, const MeshInfo& mesh) {
   json doc = read_document(path, "pfc.persistence", 1);
   check_mesh(doc, mesh, path);

@@ -1,12 +1,23 @@
 #pragma once
-// pfc.persistence files (from pfc-persistence): what the later stages read of
-// them. (The payload is written by add_persistence_payload, topology/persistence.h.)
+// pfc.persistence files (from pfc-persistence, read by pfc-features and
+// pfc-render points). The payload keys: see add_persistence_payload in
+// topology/persistence.h. producer.params: {"kappa", "min_separation",
+// "scale_high_quantile", "scale_low_quantile"}.
 #include <string>
 #include <vector>
 
 #include "io/envelope.h"
+#include "topology/persistence.h"
 
 namespace pfc {
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PersistenceParams, kappa, scale_low_quantile, scale_high_quantile,
+                                   min_separation)
+
+// Writes the persistence of a pfc.critical file's field (`field_name`) with
+// that file's mesh block `mesh`, atomically ("-" = stdout).
+void write_persistence(const std::string& path, const PersistenceRun& run, const PersistenceParams& params,
+                       const std::string& field_name, const json& mesh, const Producer& producer);
 
 // The feature points X of a pfc.persistence file, as pfc-features reads them.
 struct FeaturePoints {

@@ -201,18 +201,16 @@ FeaturesResult run_features(const Mesh& mesh, const std::vector<int>& features,
   gp.method = params.geodesic;
   FeaturesResult out;
   if (params.proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > params.proxy_vertices) {
-    GeodesicProxy proxy;
-    if (samples.has_proxy) {
+    // The proxy pfc-sample made and recorded, or one built here.
+    out.proxy_from = samples.has_proxy ? "samples" : "built";
+    const GeodesicProxy proxy = [&] {
+      if (!samples.has_proxy) return make_geodesic_proxy(mesh, std::max(4, params.proxy_vertices));
       try {
-        proxy = proxy_from_parts(mesh, samples.proxy_vertices, samples.proxy_faces);
+        return proxy_from_parts(mesh, samples.proxy_vertices, samples.proxy_faces);
       } catch (const Error& e) {
         throw Error(samples.source + ": " + e.what());
       }
-      out.proxy_from = "samples";
-    } else {
-      proxy = make_geodesic_proxy(mesh, std::max(4, params.proxy_vertices));
-      out.proxy_from = "built";
-    }
+    }();
     auto represent = [&](std::vector<int> ids) {
       for (int& v : ids) v = proxy.represent[v];
       return ids;

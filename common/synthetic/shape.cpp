@@ -169,4 +169,24 @@ std::vector<std::string> shape_names() {
   return {"icosphere", "ellipsoid", "torus", "grid", "creature"};
 }
 
+Mesh run_shape(const ShapeParams& p) {
+  Mesh mesh;
+  if (p.shape == "icosphere") {
+    mesh = make_icosphere(p.radius, p.subdivisions);
+  } else if (p.shape == "ellipsoid") {
+    if (!(p.axes.size() == 3 && p.axes[0] > 0 && p.axes[1] > 0 && p.axes[2] > 0))
+      throw Error("--axes must be positive");
+    mesh = make_ellipsoid(p.axes[0], p.axes[1], p.axes[2], p.subdivisions);
+  } else if (p.shape == "torus") {
+    if (!(p.minor < p.major)) throw Error("--minor must be smaller than --major");
+    mesh = make_torus(p.major, p.minor, p.nu, p.nv);
+  } else if (p.shape == "grid") {
+    mesh = make_grid(p.size, p.n);
+  } else {
+    mesh = make_creature(p.pose, p.subdivisions);
+  }
+  if (p.jitter > 0) jitter(mesh, p.jitter, p.seed);
+  return mesh;
+}
+
 }  // namespace pfc

@@ -39,4 +39,23 @@ double mean_edge_length(const Mesh& mesh);
 // Names accepted by make_shape.
 std::vector<std::string> shape_names();
 
+// ---- pfc-shape ---------------------------------------------------------------
+struct ShapeParams {
+  std::string shape;                     // one of shape_names()
+  double radius = 1;                     // icosphere
+  std::vector<double> axes{1.5, 1.0, 0.7};  // ellipsoid semi-axes (3 values)
+  double major = 2, minor = 0.7;         // torus radii R > r
+  int nu = 96, nv = 48;                  // torus segments around the axis / the tube
+  double size = 1;                       // grid side length
+  int n = 33;                            // grid vertices per side
+  int subdivisions = 4;                  // icosphere, ellipsoid, creature
+  int pose = 0;                          // creature pose
+  double jitter = 0;                     // jitter fraction (0 = none)
+  unsigned long long seed = 1;           // jitter seed
+};
+
+// pfc-shape: the shape `params.shape`, jittered if params.jitter > 0. Throws
+// pfc::Error on non-positive axes or a torus with minor >= major.
+Mesh run_shape(const ShapeParams& params);
+
 }  // namespace pfc

@@ -573,4 +573,11 @@ CriticalDocument critical_from_json(const json& doc, const std::string& path) {
   return out;
 }
 
+CriticalResult run_critical(const Mesh& mesh, const std::vector<double>& field) {
+  CriticalResult out;
+  out.complex = build_complex(mesh);
+  out.morse = process_lower_stars(out.complex, field);
+  return out;
+}
+
 }  // namespace pfc

@@ -125,4 +125,17 @@ struct CriticalDocument {
 // read_document); throws pfc::Error naming `path` on a missing or bad key.
 CriticalDocument critical_from_json(const nlohmann::json& doc, const std::string& path);
 
+// ---- pfc-critical --------------------------------------------------------------
+struct CriticalParams {
+  std::string field = "gauss_curv";  // the PLY vertex property analysed
+};
+
+struct CriticalResult {
+  CellComplex complex;
+  MorseResult morse;
+};
+
+// pfc-critical: build_complex(mesh), then process_lower_stars with `field` (#V values).
+CriticalResult run_critical(const Mesh& mesh, const std::vector<double>& field);
+
 }  // namespace pfc

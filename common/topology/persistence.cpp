@@ -278,13 +278,6 @@ std::vector<PersistentFeature> select_features(const PersistenceResult& persiste
   return kept;
 }
 
-nlohmann::json to_json(const PersistenceParams& params) {
-  return nlohmann::json{{"kappa", params.kappa},
-                        {"scale_low_quantile", params.scale_low_quantile},
-                        {"scale_high_quantile", params.scale_high_quantile},
-                        {"min_separation", params.min_separation}};
-}
-
 void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persistence,
                              const std::vector<PersistentFeature>& features, double scale,
                              const PersistenceParams& params, const std::string& field_name) {
@@ -333,6 +326,14 @@ void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persi
                        {"features", static_cast<int>(features.size())},
                        {"feature_minima", f_min},
                        {"feature_maxima", f_max}};
+}
+
+PersistenceRun run_persistence(const CriticalDocument& critical, const PersistenceParams& params) {
+  PersistenceRun out;
+  out.persistence = compute_persistence(critical.morse);
+  out.scale = field_scale(critical.field, params);
+  out.features = select_features(out.persistence, out.scale, params, critical.positions);
+  return out;
 }
 
 }  // namespace pfc

@@ -91,9 +91,6 @@ std::vector<PersistentFeature> select_features(const PersistenceResult& persiste
                                      const PersistenceParams& params,
                                      const std::vector<std::array<double, 3>>& positions = {});
 
-// The parameters as echoed in the producer block: {"kappa", "scale_low_quantile", ...}.
-nlohmann::json to_json(const PersistenceParams& params);
-
 // ---- pfc.persistence files (format major version 1) -----------------------
 // Payload keys added to an envelope `doc` (see FORMATS.md):
 //   "field": NAME,
@@ -110,5 +107,16 @@ nlohmann::json to_json(const PersistenceParams& params);
 void add_persistence_payload(nlohmann::json& doc, const PersistenceResult& persistence,
                              const std::vector<PersistentFeature>& features, double scale,
                              const PersistenceParams& params, const std::string& field_name);
+
+// ---- pfc-persistence -----------------------------------------------------------
+struct PersistenceRun {
+  PersistenceResult persistence;          // the pairs, on the Morse complex
+  double scale = 1;                       // field_scale
+  std::vector<PersistentFeature> features;  // select_features
+};
+
+// pfc-persistence: compute_persistence on the Morse complex of `critical`
+// (read from a pfc.critical file), the scale of its field and the features.
+PersistenceRun run_persistence(const CriticalDocument& critical, const PersistenceParams& params);
 
 }  // namespace pfc

@@ -1,8 +1,9 @@
 // pfc-critical: critical cells of a per-vertex field (discrete Morse theory,
 // ProcessLowerStars of Robins, Wood & Sheppard 2011), written as pfc.critical JSON.
+#include "core/stage.h"
+#include "io/critical.h"
 #include "io/mesh_io.h"
 #include "topology/critical.h"
-#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("critical",
@@ -14,24 +15,20 @@ int main(int argc, char** argv) {
                    "vertex and value, each saddle's gradient paths to minima and maxima, the\n"
                    "components' extents and the field values (what pfc-persistence needs).",
                    argc, argv);
-  std::string input = "-", output = "-", field_name = "gauss_curv";
+  std::string input = "-", output = "-";
+  pfc::CriticalParams params;
   stage.add_input(input, "curvature PLY (from pfc-curvature)");
   stage.add_output(output, "pfc.critical JSON");
   stage.app()
-      .add_option("--field", field_name, "NAME: the PLY vertex property to analyse")
+      .add_option("--field", params.field, "NAME: the PLY vertex property to analyse")
       ->capture_default_str();
   return stage.run([&] {
     const pfc::MeshFile file = pfc::read_mesh_file(input);
-    const std::vector<double>& field = pfc::require_field(file, field_name, input);
-    const pfc::CellComplex complex = pfc::build_complex(file.mesh);
-    const pfc::MorseResult morse = pfc::process_lower_stars(complex, field);
-    stage.log(std::to_string(morse.n_minima) + " minima, " + std::to_string(morse.n_saddles) +
-              " saddles, " + std::to_string(morse.n_maxima) + " maxima (Euler characteristic " +
-              std::to_string(complex.euler_characteristic()) + ")");
-    const pfc::MeshInfo info = pfc::mesh_info(file.mesh);
-    pfc::json doc = pfc::make_envelope("pfc.critical", 1,
-                                       stage.producer(pfc::json{{"field", field_name}}), &info);
-    pfc::add_critical_payload(doc, complex, morse, field, field_name, file.mesh);
-    pfc::write_document(output, doc);
+    const std::vector<double>& field = pfc::require_field(file, params.field, input);
+    const pfc::CriticalResult r = pfc::run_critical(file.mesh, field);
+    stage.log(std::to_string(r.morse.n_minima) + " minima, " + std::to_string(r.morse.n_saddles) +
+              " saddles, " + std::to_string(r.morse.n_maxima) + " maxima (Euler characteristic " +
+              std::to_string(r.complex.euler_characteristic()) + ")");
+    pfc::write_critical(output, r, field, params, file.mesh, stage.producer(params));
   });
 }

@@ -1,8 +1,8 @@
 // pfc-curvature: per-vertex Gaussian curvature of a mesh, written as PLY with
 // the vertex properties gauss_curv and mean_curv (and quality = gauss_curv).
+#include "core/stage.h"
 #include "geometry/curvature.h"
 #include "io/mesh_io.h"
-#include "core/stage.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage("curvature",
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     if (file.report.n_flipped_faces || file.report.n_dropped_faces)
       stage.log("oriented " + std::to_string(file.report.n_flipped_faces) + " faces, dropped " +
                 std::to_string(file.report.n_dropped_faces) + " degenerate or duplicate faces");
-    pfc::CurvatureResult res = pfc::compute_curvature(file.mesh, params);
+    const pfc::CurvatureResult res = pfc::run_curvature(file.mesh, params);
     stage.debug("radius " + std::to_string(res.radius_mesh_units) + " mesh units, area " +
                 std::to_string(res.area) + (res.clustered ? ", fitted through cluster centroids" : ""));
     pfc::write_mesh_ply(output, file.mesh, {{"gauss_curv", res.gauss}, {"mean_curv", res.mean}},

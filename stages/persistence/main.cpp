@@ -1,10 +1,10 @@
 // pfc-persistence: persistence pairs of the extrema of the field in a
 // pfc.critical file, and the feature points (extrema of relative persistence
 // above kappa), written as pfc.persistence JSON.
-#include "io/envelope.h"
-#include "io/mesh_io.h"
-#include "topology/persistence.h"
 #include "core/stage.h"
+#include "io/critical.h"
+#include "io/persistence.h"
+#include "topology/persistence.h"
 
 int main(int argc, char** argv) {
   pfc::Stage stage(
@@ -41,20 +41,11 @@ int main(int argc, char** argv) {
   return stage.run([&] {
     if (params.scale_low_quantile > params.scale_high_quantile)
       throw pfc::Error("--scale-low-quantile must not exceed --scale-high-quantile");
-    const pfc::json doc = pfc::read_document(input, "pfc.critical", 1);
-    if (!mesh_path.empty()) pfc::check_mesh(doc, pfc::mesh_info(pfc::read_mesh(mesh_path)), input);
-    const pfc::CriticalDocument crit = pfc::critical_from_json(doc, input);
-    const pfc::PersistenceResult pers = pfc::compute_persistence(crit.morse);
-    const double scale = pfc::field_scale(crit.field, params);
-    const std::vector<pfc::PersistentFeature> features =
-        pfc::select_features(pers, scale, params, crit.positions);
-    stage.log(std::to_string(features.size()) + " features (kappa " + std::to_string(params.kappa) +
-              " of scale " + std::to_string(scale) + ") from " + std::to_string(pers.pairs.size()) +
+    const pfc::CriticalFile crit = pfc::read_critical(input, mesh_path);
+    const pfc::PersistenceRun r = pfc::run_persistence(crit.content, params);
+    stage.log(std::to_string(r.features.size()) + " features (kappa " + std::to_string(params.kappa) +
+              " of scale " + std::to_string(r.scale) + ") from " + std::to_string(r.persistence.pairs.size()) +
               " pairs");
-    pfc::json out = pfc::make_envelope("pfc.persistence", 1, stage.producer(pfc::to_json(params)),
-                                       nullptr);
-    out["mesh"] = pfc::require(doc, "mesh", input);
-    pfc::add_persistence_payload(out, pers, features, scale, params, crit.field_name);
-    pfc::write_document(output, out);
+    pfc::write_persistence(output, r, params, crit.content.field_name, crit.mesh, stage.producer(params));
   });
 }
