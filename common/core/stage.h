@@ -2,9 +2,10 @@
 // Naming, for every stage pfc-<x>: the one library entry point is
 // `pfc::run_<x>(inputs, const <X>Params&)` (subcommands: `run_<x>_<sub>`),
 // declared in the header named after the stage (matching/features.h for
-// pfc-features), returning a `<X>Result` or the output itself; the output's
-// format lives in io/ (`write_<format>` beside `read_<format>`, with the
-// params echo, io/params.h).
+// pfc-features), returning a `<X>Result` (PersistenceRun, that name being
+// taken) or the output itself (a Mesh, a render Scene); the output's format
+// lives in io/ (`write_<format>` beside `read_<format>`, and the params echo,
+// io/params.h).
 //
 // The shape of every pfc-<stage> program: CLI11 parsing with one help
 // template, input "-" = stdin and output "-" = stdout, one-line errors,

@@ -591,4 +591,8 @@ std::string degrade_summary(const Mesh& before, const Mesh& after) {
          std::to_string(euler_characteristic(after));
 }
 
+Degraded run_degrade(const Mesh& mesh, const DegradeParams& params, const Mesh* reference) {
+  return degrade(mesh, params, reference);
+}
+
 }  // namespace pfc

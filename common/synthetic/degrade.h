@@ -83,6 +83,8 @@ Degraded add_handles(const Mesh& mesh, const DegradeParams& params);
 // Euler characteristic V - E + F of `mesh` (isolated vertices count).
 int euler_characteristic(const Mesh& mesh);
 
+// pfc-degrade's entry point: degrade (the scheme of core/stage.h).
+Degraded run_degrade(const Mesh& mesh, const DegradeParams& params, const Mesh* reference = nullptr);
 // pfc-degrade's log: "V -> V' vertices, F -> F' faces, Euler characteristic X -> X'".
 std::string degrade_summary(const Mesh& before, const Mesh& after);
 

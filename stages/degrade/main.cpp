@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     const pfc::Mesh mesh = pfc::read_mesh(input);
     std::unique_ptr<pfc::Mesh> reference;
     if (!reference_path.empty()) reference = std::make_unique<pfc::Mesh>(pfc::read_mesh(reference_path));
-    const pfc::Degraded out = pfc::degrade(mesh, params, reference.get());
+    const pfc::Degraded out = pfc::run_degrade(mesh, params, reference.get());
     stage.log(type + " level " + std::to_string(params.level) + ": " + pfc::degrade_summary(mesh, out.mesh));
     pfc::write_mesh(output, out.mesh);
     if (!map_path.empty()) pfc::write_vertex_map(map_path, out.vertex_map);
