@@ -1,8 +1,6 @@
 #include "eval/evaluate.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <cmath>
 #include <cstdio>
 

@@ -887,8 +887,13 @@ void write_mesh(const std::string& path, const Mesh& mesh) {
   OpenMesh::IO::Options opt;
   if (ext == "ply" || ext == "stl") opt += OpenMesh::IO::Options::Binary;
   std::ostringstream os;
-  if (!OpenMesh::IO::write_mesh(mesh, os, ext, opt, 10))
-    throw Error("cannot encode the mesh as " + ext);
+  // OpenMesh's OBJ and STL writers announce themselves on omlog (stderr): a
+  // stage's stderr carries only its own messages, so that log is off here.
+  const bool log_was_on = omlog().is_enabled();
+  omlog().disable();
+  const bool encoded = OpenMesh::IO::write_mesh(mesh, os, ext, opt, 10);
+  if (log_was_on) omlog().enable();
+  if (!encoded) throw Error("cannot encode the mesh as " + ext);
   write_file_atomic(path, os.str());
 }
 

@@ -156,7 +156,7 @@ json to_json(const AssignParams& params) {
               {"alternatives", params.alternatives}};
 }
 
-Matches assign_sigma1(const Descriptors& a, const Descriptors& b, const AssignParams& params) {
+Matches run_assign(const Descriptors& a, const Descriptors& b, const AssignParams& params) {
   check_vectors(a, b);
   const Eigen::MatrixXd psi = psi_matrix(a, b, params);
   Matches m;

@@ -4,7 +4,7 @@
 // then the minimum-cost assignment (matching/hungarian.h), plus the
 // alternatives the kernel may choose instead.
 //
-// The stage's entry point is assign_sigma1; the pieces are below it.
+// The stage's entry point is run_assign; the pieces are below it.
 #include <string>
 #include <vector>
 
@@ -46,7 +46,7 @@ struct AssignParams {
 // its alternatives (alternative_pairs), as a pfc.matches document of stage
 // "sigma1" with both sides, history {"assign": to_json(params)} and a
 // summary (n_features_a, n_features_b, n_pairs, total_cost = sum of Ψ).
-Matches assign_sigma1(const Descriptors& a, const Descriptors& b, const AssignParams& params = {});
+Matches run_assign(const Descriptors& a, const Descriptors& b, const AssignParams& params = {});
 
 // The parameters as echoed in the output: allow_mixed_types, dissimilarity
 // (its name), area_radius, area_steps, alternatives.

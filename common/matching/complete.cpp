@@ -284,7 +284,7 @@ json params_json(const CompletionParams& c, const CompleteStageParams& params) {
 
 }  // namespace
 
-Matches complete_sigma3(Matches m, const CompleteStageParams& params) {
+Matches run_complete(Matches m, const CompleteStageParams& params) {
   CompletionParams c = params.completion;
   c.tau = recorded(params.tau, m.history, "kernel", "tau", c.tau);
   c.slack = recorded(params.slack, m.history, "kernel", "slack", c.slack);

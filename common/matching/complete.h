@@ -22,7 +22,7 @@
 // until a round adds nothing. A small Σ2 clustered on a few limbs places the
 // far points poorly; the anchors added by each round spread over the shape.
 //
-// The stage's entry point is complete_sigma3 (at the end of the file): the
+// The stage's entry point is run_complete (at the end of the file): the
 // completion and verification of every kernel to try (matching/selection.h).
 #include <optional>
 #include <vector>
@@ -114,6 +114,6 @@ struct CompleteStageParams {
 // n_completed, n_removed_by_verification, n_pairs, kernels_tried,
 // verification_floor, scale, verified_sizes).
 // Throws pfc::Error if the resolved tau is not in (0, 1).
-Matches complete_sigma3(Matches sigma2, const CompleteStageParams& params);
+Matches run_complete(Matches sigma2, const CompleteStageParams& params);
 
 }  // namespace pfc

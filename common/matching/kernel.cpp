@@ -412,7 +412,7 @@ std::vector<MatchPair> scored(const std::vector<MatchPair>& pool, const std::vec
 
 }  // namespace
 
-Matches kernel_sigma2(Matches m, const KernelStageParams& params) {
+Matches run_kernel(Matches m, const KernelStageParams& params) {
   // The kernel chooses among the assignment and its alternatives.
   std::vector<MatchPair> pool = m.pairs;
   if (params.use_alternatives) pool.insert(pool.end(), m.alternatives.begin(), m.alternatives.end());

@@ -25,7 +25,7 @@
 // each other no support in M and the kernel keeps at most one of them; the
 // completion (matching/complete.h) then adds the points of the clusters.
 //
-// The stage's entry point is kernel_sigma2 (at the end of the file).
+// The stage's entry point is run_kernel (at the end of the file).
 #include <string>
 #include <vector>
 
@@ -148,6 +148,6 @@ json to_json(const KernelStageParams& params);
 // proposed by an earlier run is not repeated). Stage "sigma2", history
 // "kernel" = to_json(params), and a summary (n_input_pairs, n_pairs,
 // n_rejected, n_proposals, eigenvalue, power_iterations).
-Matches kernel_sigma2(Matches sigma1, const KernelStageParams& params);
+Matches run_kernel(Matches sigma1, const KernelStageParams& params);
 
 }  // namespace pfc

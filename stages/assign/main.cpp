@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     if (input_a == "-" && input_b == "-") throw pfc::Error("only one input can be stdin");
     const pfc::Descriptors a = pfc::read_descriptors(input_a);
     const pfc::Descriptors b = pfc::read_descriptors(input_b);
-    const pfc::Matches m = pfc::assign_sigma1(a, b, params);
+    const pfc::Matches m = pfc::run_assign(a, b, params);
     pfc::write_matches(output, m, stage.producer(pfc::to_json(params)));
     stage.log(std::to_string(m.pairs.size()) + " pairs from " + std::to_string(m.a.features.size()) + " x " +
               std::to_string(m.b.features.size()) + " features, total Ψ " +

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     if (tau_opt->count() > 0) params.tau = tau;
     if (slack_opt->count() > 0) params.slack = slack;
     if (mixed_opt->count() > 0) params.allow_mixed_types = mixed;
-    const pfc::Matches m = pfc::complete_sigma3(pfc::read_matches(input, "sigma2"), params);
+    const pfc::Matches m = pfc::run_complete(pfc::read_matches(input, "sigma2"), params);
     const pfc::json& pj = m.history.at("complete");
     pfc::write_matches(output, m, stage.producer(pj));
     const pfc::json& s = m.summary;

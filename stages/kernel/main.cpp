@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     k.weight = pfc::parse_kernel_weight(weight);
     params.proposal_weights.clear();
     for (const std::string& w : proposal_weights) params.proposal_weights.push_back(pfc::parse_kernel_weight(w));
-    const pfc::Matches m = pfc::kernel_sigma2(pfc::read_matches(input, "sigma1"), params);
+    const pfc::Matches m = pfc::run_kernel(pfc::read_matches(input, "sigma1"), params);
     pfc::write_matches(output, m, stage.producer(pfc::to_json(params)));
     stage.log(std::to_string(m.pairs.size()) + " of " + std::to_string(m.summary["n_input_pairs"].get<size_t>()) +
               " pairs kept at tau = " + std::to_string(k.tau));

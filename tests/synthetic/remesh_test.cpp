@@ -476,6 +476,12 @@ TEST_CASE("remesh: pfc-remesh command line", "[remesh]") {
   ok({"-q", "loop", "a.off"}, dir.path + "/s3.off");
   CHECK(pfc::read_file(dir.path + "/s1.off") == pfc::read_file(dir.path + "/s2.off"));
   CHECK(pfc::read_file(dir.path + "/s1.off") == pfc::read_file(dir.path + "/s3.off"));
+  // With -q, stderr stays empty whatever the output format (OpenMesh's OBJ and
+  // STL writers log to stderr unless pfc turns their log off).
+  for (const char* out : {"q.obj", "q.stl", "q.ply", "q.off"}) {
+    INFO(out);
+    CHECK(ok({"-q", "loop", "a.off", "-o", out}).err.empty());
+  }
 
   ok({"-q", "decimate", "--vertices", "500", "a.off", "-o", "a.500.off", "--map", "a.500.map"});
   const Mesh d = pfc::read_mesh(dir.path + "/a.500.off");
