@@ -22,6 +22,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "core/error.h"
+
 namespace pfc_test {
 
 namespace fs = std::filesystem;
@@ -32,6 +34,17 @@ struct RunResult {
   bool timed_out = false;
   std::string err;       // stderr
 };
+
+// The message of the pfc::Error that f() throws, or "" when it throws none.
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const pfc::Error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -18,20 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using pfc::json;
+using pfc_test::error_of;
 using pfc_test::slurp;
 using pfc_test::spit;
 using pfc_test::TempDir;
 using pfc_test::tmp_left;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const pfc::Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 pfc::Producer producer() {
   pfc::Producer p;

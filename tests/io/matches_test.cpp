@@ -17,21 +17,13 @@
 namespace {
 
 using pfc::json;
+using pfc_test::error_of;
 using pfc_test::slurp;
 using pfc_test::spit;
 using pfc_test::TempDir;
 
 const double kInf = std::numeric_limits<double>::infinity();
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const pfc::Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -23,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using pfc::Mesh;
+using pfc_test::error_of;
 using pfc_test::slurp;
 using pfc_test::spit;
 using pfc_test::TempDir;
@@ -80,15 +81,6 @@ const char* kTetraOff =
     "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
 // The message of the pfc::Error that `f` throws ("" if none).
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const pfc::Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // Six times the signed volume enclosed by a closed mesh.
 double signed_volume6(const Mesh& m) {
