@@ -535,21 +535,33 @@ size_t find_end_header(const std::string& bytes) {
   return std::string::npos;
 }
 
-void check_ply(const std::string& bytes, const std::string& name) {
-  const size_t end = find_end_header(bytes);
-  if (end == std::string::npos) throw Error(name + " is truncated or not PLY: no end_header line");
+// A PLY header as check_ply reads it.
+struct PlyElement {
+  std::string name;
+  long long count;
+  std::vector<bool> lists;  // per property: a list?
+};
+struct PlyHeader {
+  bool ascii = false, have_format = false;
+  std::vector<std::string> vertex_props;  // the vertex element's property names
+  std::vector<PlyElement> layout;         // the elements in file order
+  long long total = 0;                    // elements of all kinds
+};
+
+// The header up to `end` (the offset of its end_header line), strictly
+// checked line by line: OpenMesh hangs or misreads on several malformed
+// headers (found by fuzzing).
+PlyHeader read_ply_header(const std::string& bytes, size_t end, const std::string& name) {
   Lines in(bytes);
   std::vector<std::string> tok;
-  bool ascii = false, have_element = false, have_format = false;
+  PlyHeader h;
+  bool have_element = false;
   std::string element;  // the element whose properties follow
-  std::vector<std::string> vertex_props;
-  struct ElementLayout {
-    std::string name;
-    long long count;
-    std::vector<bool> lists;  // per property: a list?
-  };
-  std::vector<ElementLayout> layout;
-  long long total = 0;
+  bool& ascii = h.ascii;
+  bool& have_format = h.have_format;
+  std::vector<std::string>& vertex_props = h.vertex_props;
+  std::vector<PlyElement>& layout = h.layout;
+  long long& total = h.total;
   auto identifier = [](const std::string& t) {
     return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
   };
@@ -604,11 +616,16 @@ void check_ply(const std::string& bytes, const std::string& name) {
       layout.back().count = n;
     }
   }
-  if (!have_format) throw Error(name + " has no PLY format line");
-  for (const char* c : {"x", "y", "z"})
-    if (std::find(vertex_props.begin(), vertex_props.end(), c) == vertex_props.end())
-      throw Error(name + ": the PLY vertex element has no property '" + c + "'");
-  if (!ascii) return;
+  return h;
+}
+
+// An ASCII body: as many lines as the header announces, one element a line
+// with exactly its properties, list lengths and face vertex ids in range
+// (OpenMesh's reader runs away on misaligned lines and on empty lists).
+void check_ply_ascii_body(const std::string& bytes, size_t end, const PlyHeader& h, const std::string& name) {
+  const std::vector<PlyElement>& layout = h.layout;
+  const long long total = h.total;
+  std::vector<std::string> tok;
   size_t body = bytes.find('\n', end);
   long long lines = 0;
   if (body != std::string::npos) {
@@ -659,6 +676,19 @@ void check_ply(const std::string& bytes, const std::string& name) {
                                          " values, its properties take " + std::to_string(t));
     }
   }
+}
+
+void check_ply(const std::string& bytes, const std::string& name) {
+  const size_t end = find_end_header(bytes);
+  if (end == std::string::npos) throw Error(name + " is truncated or not PLY: no end_header line");
+  const PlyHeader h = read_ply_header(bytes, end, name);
+  const bool have_format = h.have_format;
+  const std::vector<std::string>& vertex_props = h.vertex_props;
+  if (!have_format) throw Error(name + " has no PLY format line");
+  for (const char* c : {"x", "y", "z"})
+    if (std::find(vertex_props.begin(), vertex_props.end(), c) == vertex_props.end())
+      throw Error(name + ": the PLY vertex element has no property '" + c + "'");
+  if (h.ascii) check_ply_ascii_body(bytes, end, h, name);
 }
 
 void check_stl(const std::string& bytes, const std::string& name, bool binary) {
