@@ -75,6 +75,23 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
       if (p.contains("params")) os << "params: " << p["params"].dump() << "\n";
     }
     if (doc.contains("mesh")) os << "mesh: " << doc["mesh"].dump() << "\n";
+    if (doc.contains("summary") && doc["summary"].is_object() && doc["summary"].contains("orientation")) {
+      // The orientation record of a Σ3 (matching/orientation_result.h), in one line.
+      const json& o = doc["summary"]["orientation"];
+      const json& tv = o.value("triple_votes", json::object());
+      const json& ov = o.value("observer_views", json::object());
+      auto bad = [&](const char* k) {
+        const json& v = ov.value(k, json::object());
+        return std::to_string(v.value("bad", 0)) + "/" + std::to_string(v.value("bad", 0) + v.value("good", 0));
+      };
+      os << "orientation: " << o.value("kept", std::string("?")) << " kept, margin " << o.value("margin", 0.0)
+         << " (triple votes " << tv.value("agree", 0) << " agree / " << tv.value("disagree", 0)
+         << " disagree; bad observer views direct " << bad("direct") << ", mirrored " << bad("mirrored") << "); "
+         << (o.value("mixed", false) ? "mixed: " + std::to_string(o.value("dropped", json::array()).size()) +
+                                           " pair(s) inconsistent with it dropped"
+                                     : std::string("not mixed"))
+         << "\n";
+    }
   } else {
     os << "JSON document (not a pfc file: no \"format\" key)\n";
   }

@@ -276,7 +276,15 @@ json params_json(const CompletionParams& c, const CompleteStageParams& params) {
           {"verify_exclusion", v.exclusion},
           {"verify_ratio", v.ratio},
           {"verify_min_pairs", v.min_pairs},
-          {"scale", to_string(params.selection.scale)}};
+          {"scale", to_string(params.selection.scale)},
+          {"resolve_orientation", params.selection.orientation.enabled},
+          {"resolve_residual", params.selection.orientation.residual},
+          {"resolve_max_bad", params.selection.orientation.max_bad},
+          {"resolve_ratio", params.selection.orientation.ratio},
+          {"resolve_exclusion", params.selection.orientation.exclusion},
+          {"resolve_min_view_fraction", params.selection.orientation.min_view_fraction},
+          {"resolve_min_distance", params.selection.orientation.min_distance},
+          {"resolve_min_pairs", params.selection.orientation.min_pairs}};
   add_orientation_params(pj, params.orientation);
   add_observer_params(pj, params.observers);
   return pj;
@@ -307,11 +315,13 @@ Matches run_complete(Matches m, const CompleteStageParams& params) {
                    {"n_added", best.n_added},
                    {"n_completed", best.n_completed},
                    {"n_removed_by_verification", best.dropped.size()},
+                   {"n_removed_by_orientation", best.orientation_dropped.size()},
                    {"n_pairs", m.pairs.size()},
                    {"kernels_tried", sel.sizes.size()},
                    {"verification_floor", best.unverified},
                    {"scale", to_string(sel.scale_used)},
                    {"verified_sizes", sel.sizes}};
+  if (!best.orientation.empty()) m.summary["orientation"] = best.orientation;
   return m;
 }
 

@@ -1,5 +1,6 @@
 #include "matching/complete_options.h"
 
+#include <cmath>
 #include <string>
 
 namespace pfc {
@@ -42,6 +43,30 @@ void add_selection_options(CLI::App& app, SelectionParams& params) {
                  "auto = own, and common when the result chosen with own is unverified\n"
                  "(\"scale\" in the summary says which was used)")
       ->default_str(to_string(params.scale))->check(CLI::IsMember({"auto", "common", "own"}));
+  ResultOrientationParams& o = params.orientation;
+  app.add_flag("--resolve-orientation,!--no-resolve-orientation", o.enabled,
+               "judge each verified result as a whole, direct or mirrored (observers located by all\n"
+               "its pairs, both models; triple votes), drop the pairs of the minority orientation and\n"
+               "rank the kernels by what is left (summary \"orientation\"; off with --no-orientation too)")
+      ->capture_default_str();
+  app.add_option("--resolve-residual", o.residual,
+                 "REAL in (0, pi], radians: a view farther than this from the observer's fit is bad")
+      ->capture_default_str()->check(CLI::Range(1e-6, M_PI));
+  app.add_option("--resolve-max-bad", o.max_bad,
+                 "REAL in [0, 1]: only a pair with a larger fraction of bad views may be dropped ...")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--resolve-ratio", o.ratio,
+                 "REAL > 0: ... and more than this times the least fraction of its alternatives (other\n"
+                 "feature points farther than --resolve-exclusion from its points: a pair seen no better\n"
+                 "than a pair of far points is not explained by the orientation kept)")
+      ->capture_default_str()->check(CLI::Range(1e-6, 1e6));
+  app.add_option("--resolve-exclusion", o.exclusion,
+                 "REAL >= 0, fraction of s: the alternatives of a pair are feature points farther than\n"
+                 "this from its points")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  app.add_option("--resolve-min-views", o.min_view_fraction,
+                 "REAL in [0, 1]: a pair is judged only when seen by this fraction of the located observers")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
 }
 
 }  // namespace pfc

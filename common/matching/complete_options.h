@@ -10,6 +10,7 @@
 namespace pfc {
 
 void add_verification_options(CLI::App& app, VerificationParams& params);  // --verify, --verify-*
-void add_selection_options(CLI::App& app, SelectionParams& params);  // --select, --threads, --select-margin, --scale
+void add_selection_options(CLI::App& app, SelectionParams& params);  // --select, --threads, --select-margin, --scale,
+                                                                     // --resolve-*
 
 }  // namespace pfc

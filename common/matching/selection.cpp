@@ -66,7 +66,8 @@ std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair
                                          const CompletionParams& completion,
                                          const OrientationParams& orientation,
                                          const ObserverParams& observers,
-                                         const VerificationParams& verification, int threads) {
+                                         const VerificationParams& verification,
+                                         const ResultOrientationParams& whole, int threads) {
   const std::vector<FeatureType> types_a = feature_types(a), types_b = feature_types(b);
   std::vector<KernelOutcome> outcomes(kernels.size());
   parallel_strided(kernels.size(), worker_threads(threads, kernels.size()), [&](std::size_t k) {
@@ -88,8 +89,20 @@ std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair
     for (const MatchPair& p : all) flat.push_back(p.pair);
     const VerificationResult checked = verify_correspondences(flat, a.geodesics, b.geodesics, types_a,
                                                               types_b, a.scale, b.scale, verification);
-    for (int i : checked.kept) o.pairs.push_back(all[i]);
+    std::vector<MatchPair> verified;
+    std::vector<FeaturePair> verified_flat;
+    for (int i : checked.kept) {
+      verified.push_back(all[i]);
+      verified_flat.push_back(all[i].pair);
+    }
     for (int i : checked.removed) o.dropped.push_back(all[i]);
+    ResultOrientationParams judge = whole;
+    judge.enabled = whole.enabled && orientation.enabled;
+    judge.allow_mixed_types = verification.allow_mixed_types;
+    const ResultOrientation r = resolve_orientation(verified_flat, a, b, orientation, judge);
+    for (int i : r.kept_pairs) o.pairs.push_back(verified[i]);
+    for (int i : r.dropped) o.orientation_dropped.push_back(verified[i]);
+    if (judge.enabled) o.orientation = to_json(r, verified, a, b);
     o.n_kernel = kernel.size();
     o.n_added = added.size();
     o.n_completed = all.size();
@@ -109,7 +122,8 @@ SelectionResult complete_and_select(const Matches& m, const CompletionParams& co
   auto run = [&](ScaleMode scale) {
     if (scale == ScaleMode::Common) a.scale = b.scale = 0.5 * (m.a.scale + m.b.scale);
     std::vector<KernelOutcome> outcomes =
-        complete_each(kernels, a, b, completion, orientation, observers, verification, params.threads);
+        complete_each(kernels, a, b, completion, orientation, observers, verification, params.orientation,
+                      params.threads);
     SelectionResult r;
     r.scale_used = scale;
     for (const KernelOutcome& o : outcomes) r.sizes.push_back(o.pairs.size());

@@ -2,7 +2,9 @@
 // Choosing Σ3 among several kernels (pfc's addition, used by pfc-complete).
 //
 // Each kernel to try (Σ2 first, then the distinct proposals of the kernel
-// stage) is completed (matching/complete.h) and verified (matching/verification.h). The
+// stage) is completed (matching/complete.h), verified (matching/verification.h)
+// and judged as a whole for orientation (matching/orientation_result.h: the
+// pairs of the minority orientation are dropped). The
 // result of the first is kept unless a later one ends with more than
 // `margin` times as many pairs, or the one kept so far is unverified (its
 // verification stopped at the floor with pairs still contradicted) and the
@@ -19,6 +21,7 @@
 #include "io/matches.h"
 #include "matching/orientation.h"
 #include "matching/orientation_observers.h"
+#include "matching/orientation_result.h"
 #include "matching/verification.h"
 
 namespace pfc {
@@ -34,6 +37,10 @@ struct SelectionParams {
   double margin = 1.25;    // >= 1, see above
   ScaleMode scale = ScaleMode::Own;
   int threads = 0;         // kernels completed at once; 0 = all cores (the result does not depend on it)
+  // Each verified result judged as a whole and its minority orientation
+  // dropped (matching/orientation_result.h) before the choice, so that the
+  // kernels are ranked by their orientation-consistent size.
+  ResultOrientationParams orientation;
 };
 
 // One kernel completed and verified.
@@ -42,6 +49,8 @@ struct KernelOutcome {
   std::vector<MatchPair> dropped;  // removed by the verification, in the order of removal
   size_t n_kernel = 0, n_added = 0, n_completed = 0;
   bool unverified = false;  // the verification stopped at its floor, pairs still contradicted
+  std::vector<MatchPair> orientation_dropped;  // verified pairs of the minority orientation, in order of removal
+  json orientation = json::object();  // the record of matching/orientation_result.h (to_json), {} if off
 };
 
 struct SelectionResult {

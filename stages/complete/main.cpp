@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
                    "result is unverified and a proposal's is verified with no fewer pairs. Unverified:\n"
                    "the verification stopped at --verify-min-pairs with pairs still contradicted;\n"
                    "the summary's \"verification_floor\" is then true (and a warning printed, unless -q).\n"
+                   "Each verified result is judged as a whole, direct or mirrored (--resolve-orientation):\n"
+                   "the pairs of the minority orientation are dropped before the choice; the summary's\n"
+                   "\"orientation\" records the orientation kept, the evidence and the pairs dropped.\n"
                    "Output: pfc.matches (stage sigma3).",
                    argc, argv);
   std::string input = "-", output = "-";
@@ -66,6 +69,15 @@ int main(int argc, char** argv) {
               " + " + std::to_string(s["n_added"].get<size_t>()) + " - " +
               std::to_string(s["n_removed_by_verification"].get<size_t>()) + " (verification) pairs at tau = " +
               std::to_string(pj["tau"].get<double>()));
+    if (s.contains("orientation")) {
+      const pfc::json& o = s["orientation"];
+      std::string line = "orientation: " + o["kept"].get<std::string>() + ", margin " +
+                         std::to_string(o["margin"].get<double>());
+      if (o["mixed"].get<bool>())
+        line += "; the result mixed orientations: " + std::to_string(o["dropped"].size()) +
+                " pair(s) inconsistent with it dropped";
+      stage.log(line);
+    }
     if (s["verification_floor"].get<bool>())
       stage.log("warning: the verification stopped at its floor of " + std::to_string(params.verification.min_pairs) +
                 " pairs with pairs still contradicted; every kernel tried ended so: the result is not "
