@@ -77,11 +77,25 @@ struct FitGraph {
   std::vector<Eigen::Vector3d> pos;   // node positions
   std::vector<int> offset, adj;       // CSR adjacency between nodes
   std::vector<int> node_of_vertex;    // vertex -> node
-  std::vector<double> weight;         // clustered: members per node (least-squares weight)
+  std::vector<double> weight;         // clustered: members per node (least-squares weight); area_weights: area per node
   bool clustered = false;
 };
 
-FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points) {
+// A third of the incident faces' areas per vertex (#V, mesh units²).
+std::vector<double> vertex_areas(const Mesh& mesh) {
+  std::vector<double> area(mesh.n_vertices(), 0.0);
+  for (auto fh : mesh.faces()) {
+    auto it = mesh.cfv_iter(fh);
+    const auto v0 = *it, v1 = *++it, v2 = *++it;
+    const double a = 0.5 * OpenMesh::cross(mesh.point(v1) - mesh.point(v0), mesh.point(v2) - mesh.point(v0)).norm() / 3.0;
+    area[static_cast<size_t>(v0.idx())] += a;
+    area[static_cast<size_t>(v1.idx())] += a;
+    area[static_cast<size_t>(v2.idx())] += a;
+  }
+  return area;
+}
+
+FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points, bool area_weights) {
   FitGraph g;
   const int nv = static_cast<int>(mesh.n_vertices());
   std::vector<Eigen::Vector3d> vpos(static_cast<size_t>(nv));
@@ -127,6 +141,12 @@ FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points) {
     }
     for (size_t k = 0; k < g.pos.size(); ++k) g.pos[k] /= count[k];
     g.weight.assign(count.begin(), count.end());  // a centroid stands for its members
+    if (area_weights) {
+      const std::vector<double> va = vertex_areas(mesh);
+      std::fill(g.weight.begin(), g.weight.end(), 0.0);
+      for (int i = 0; i < nv; ++i)
+        g.weight[static_cast<size_t>(g.node_of_vertex[static_cast<size_t>(i)])] += va[static_cast<size_t>(i)];
+    }
     for (auto eh : mesh.edges()) {
       auto heh = mesh.halfedge_handle(eh, 0);
       int a = g.node_of_vertex[static_cast<size_t>(mesh.from_vertex_handle(heh).idx())];
@@ -139,6 +159,7 @@ FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points) {
     g.pos = std::move(vpos);
     g.node_of_vertex.resize(static_cast<size_t>(nv));
     std::iota(g.node_of_vertex.begin(), g.node_of_vertex.end(), 0);
+    if (area_weights) g.weight = vertex_areas(mesh);
     for (auto eh : mesh.edges()) {
       auto heh = mesh.halfedge_handle(eh, 0);
       edges.emplace_back(mesh.from_vertex_handle(heh).idx(), mesh.to_vertex_handle(heh).idx());
@@ -334,10 +355,11 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
   out.radius_mesh_units = params.radius * std::sqrt(out.area);
   out.gauss.assign(nv, 0.0);
   out.mean.assign(nv, 0.0);
-  const FitGraph graph = build_fit_graph(mesh, out.radius_mesh_units, params.max_ball_points);
-  // Clustered: a tapered ball of radius sqrt(2) r, as wide (mean squared
-  // distance) as the uniform ball of radius r.
-  const double gather_radius = graph.clustered ? std::sqrt(2.0) * out.radius_mesh_units : out.radius_mesh_units;
+  const FitGraph graph = build_fit_graph(mesh, out.radius_mesh_units, params.max_ball_points, params.area_weights);
+  // Clustered or area-weighted: a tapered ball of radius sqrt(2) r, as wide
+  // (mean squared distance) as the uniform ball of radius r.
+  const bool tapered = graph.clustered || params.area_weights;
+  const double gather_radius = tapered ? std::sqrt(2.0) * out.radius_mesh_units : out.radius_mesh_units;
   out.clustered = graph.clustered;
   const std::vector<OpenMesh::Vec3d> up = face_normal_sums(mesh);  // #V area-weighted, not normalised
   const int n_threads = worker_threads(params.threads, nv);
@@ -353,15 +375,17 @@ CurvatureResult compute_curvature(const Mesh& mesh, const CurvatureParams& param
                            static_cast<int>(i), nodes, outside, ring);
       pts.clear();
       wts.clear();
-      if (graph.clustered) {
+      if (graph.clustered && !params.area_weights) {
         pts.push_back(c);
         wts.push_back(1.0);
       }
-      const double r2 = gather_radius * gather_radius;
+      double r2 = gather_radius * gather_radius;
+      if (params.area_weights)  // grown by rings: taper over what was gathered
+        for (int k : nodes) r2 = std::max(r2, 1.1 * (graph.pos[static_cast<size_t>(k)] - c).squaredNorm());
       for (int k : nodes) {
         const Eigen::Vector3d& q = graph.pos[static_cast<size_t>(k)];
         pts.push_back(q);
-        if (graph.clustered) {
+        if (tapered) {
           // A centroid's weight: its member count, tapered to 0 at the ball's
           // edge so the fit, and the field, change smoothly from vertex to
           // vertex (a hard cut-off makes steps where a centroid enters the

@@ -36,6 +36,13 @@ struct CurvatureParams {
   // fitted through cluster centroids (connected vertices sharing a grid cell,
   // about half this many per ball), keeping the pass linear; 0 = never.
   int max_ball_points = 240;
+  // Each point of a fit weighs the surface area it stands for (a third of its
+  // faces' areas; a centroid: the sum over its members) times a taper
+  // (1 - d²/R²)² over the ball, R = sqrt(2) r (as wide, in mean squared
+  // distance, as the uniform ball of radius r), so the fit approximates the
+  // same integral over the surface however the ball is sampled. false: every
+  // vertex weighs 1 inside the ball of radius r (the paper's fit).
+  bool area_weights = false;
   int threads = 0;  // worker threads; 0 = all cores (the result does not depend on it)
 };
 

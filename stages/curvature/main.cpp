@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
   stage.app().add_option("--min-points", params.min_points,
                          "INT >= 6: grow the neighbourhood by rings until it has this many points")
       ->capture_default_str()->check(CLI::Range(6, 100000));
+  stage.app().add_flag("--area-weights,!--no-area-weights", params.area_weights,
+                       "weigh each point of a fit by the surface area it stands for, tapered over a\n"
+                       "ball of sqrt(2) times the radius (meshing-independent), instead of 1 inside it")
+      ->capture_default_str();
   stage.app().add_option("--max-ball-points", params.max_ball_points,
                          "INT >= 0: a mesh so dense that a ball holds more vertices is fitted through\n"
                          "cluster centroids (keeps the pass linear); 0 = never")
