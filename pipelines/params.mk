@@ -14,7 +14,7 @@ SMOOTH_NOISE ?= 0.06
 RADIUS ?= 0.02
 # pfc-persistence: persistence threshold, relative to the robust range of the
 # curvature (see pfc-persistence --help).
-KAPPA ?= 0.3
+KAPPA ?= 0.1
 # pfc-sample: number of geodesic farthest-point samples R.
 SAMPLES ?= 800
 # Geodesic distance method of every stage that needs one: fmm | dijkstra.

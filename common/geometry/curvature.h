@@ -42,7 +42,7 @@ struct CurvatureParams {
   // distance, as the uniform ball of radius r), so the fit approximates the
   // same integral over the surface however the ball is sampled. false: every
   // vertex weighs 1 inside the ball of radius r (the paper's fit).
-  bool area_weights = false;
+  bool area_weights = true;
   int threads = 0;  // worker threads; 0 = all cores (the result does not depend on it)
 };
 
