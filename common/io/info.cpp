@@ -52,6 +52,39 @@ void summarize(const json& v, const std::string& key, int depth, std::ostringstr
   }
 }
 
+// pfc.map: per direction the number of points, the coverage (share of the
+// target's vertices that are the nearest vertex of some image) and the method's
+// summary, instead of the raw arrays.
+void describe_map(const json& doc, std::ostringstream& os) {
+  os << "orientation: " << doc.value("orientation", json("?")).dump() << "\n";
+  if (doc.contains("method") && doc["method"].is_object()) {
+    const json& m = doc["method"];
+    os << "method:";
+    for (auto it = m.begin(); it != m.end(); ++it)
+      if (!it.value().is_structured()) os << " " << it.key() << "=" << it.value().dump();
+    os << "\n";
+    for (auto it = m.begin(); it != m.end(); ++it)
+      if (it.value().is_structured()) summarize(it.value(), it.key(), 1, os);
+  }
+  const json meshes = doc.value("meshes", json::object());
+  for (const char* dir : {"a_to_b", "b_to_a"}) {
+    if (!doc.contains(dir) || !doc[dir].is_object() || !doc[dir].contains("vertex")) continue;
+    const json& v = doc[dir]["vertex"];
+    const std::string target = std::string(dir) == "a_to_b" ? "b" : "a";
+    long n_target = meshes.contains(target) ? meshes[target].value("n_vertices", 0L) : 0L;
+    std::vector<char> hit(static_cast<size_t>(std::max(0L, n_target)), 0);
+    long n_hit = 0;
+    for (const auto& x : v)
+      if (x.is_number_integer()) {
+        long id = x.get<long>();
+        if (id >= 0 && id < n_target && !hit[static_cast<size_t>(id)]) hit[static_cast<size_t>(id)] = 1, ++n_hit;
+      }
+    os << dir << ": " << v.size() << " points, coverage " << std::setprecision(4)
+       << (n_target > 0 ? static_cast<double>(n_hit) / static_cast<double>(n_target) : 0.0) << " (" << n_hit
+       << " of " << n_target << " vertices of " << target << " are an image)\n";
+  }
+}
+
 std::string describe_json(const std::string& path, const std::string& bytes) {
   json doc;
   try {
@@ -78,10 +111,13 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
   } else {
     os << "JSON document (not a pfc file: no \"format\" key)\n";
   }
+  const bool is_map = doc.is_object() && doc.value("format", json("")) == "pfc.map";
+  if (is_map) describe_map(doc, os);
   if (doc.is_object()) {
     for (auto it = doc.begin(); it != doc.end(); ++it) {
       const std::string& k = it.key();
       if (k == "format" || k == "format_version" || k == "producer" || k == "mesh") continue;
+      if (is_map && (k == "a_to_b" || k == "b_to_a" || k == "method" || k == "orientation")) continue;
       summarize(it.value(), k, 0, os);
     }
   }

@@ -1,0 +1,52 @@
+#pragma once
+// The dense map between two meshes and its file, `pfc.map` (pfc-dense):
+// every vertex of A sent to a point of B and every vertex of B to a point of A.
+//
+//   { envelope (no "mesh" block) ...,
+//     "meshes": {"a": MeshInfo, "b": MeshInfo},
+//     "orientation": "direct" | "mirrored",
+//     "method": {...what the method did: name, parameters, iterations, residual...},
+//     "a_to_b": {"vertex": [#V(a) vertex ids of b],
+//                "face": [#V(a) face ids of b],
+//                "barycentric": [#V(a) x [u, v, w]]},
+//     "b_to_a": {...the same with a and b exchanged...} }
+//
+// FORMATS.md ("pfc.map") describes it with an example.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "io/envelope.h"
+
+namespace pfc {
+
+// The image of one vertex on the target mesh.
+struct SurfacePoint {
+  int vertex = -1;  // 0-based id of the target mesh's vertex nearest to the image
+  int face = -1;    // 0-based index in the target mesh's face list (core/mesh) of the face holding the image
+  std::array<double, 3> bary{};  // barycentric coordinates w.r.t. that face's 3 vertices in face-list order (sum 1)
+};
+
+// A dense map in both directions.
+struct DenseMap {
+  MeshInfo a, b;                     // fingerprints (io/envelope.h), like pfc.matches' "meshes" block
+  std::string orientation;           // "direct" | "mirrored" (from Σ3)
+  std::vector<SurfacePoint> a_to_b;  // #V(a): image on b of vertex i of a
+  std::vector<SurfacePoint> b_to_a;  // #V(b): image on a of vertex i of b
+  json method = json::object();      // what the method did: name, parameters, per-iteration sizes/energies, final residual
+};
+
+// The pfc.map document of `map` (format version 1.0).
+json map_to_json(const DenseMap& map, const Producer& producer);
+
+// Writes a pfc.map file to `path` ("-" = stdout), atomically.
+void write_map(const std::string& path, const DenseMap& map, const Producer& producer);
+
+// Reads a pfc.map file (path or "-"). Refuses (pfc::Error, one line naming the
+// file) another format or major version, an orientation other than
+// direct/mirrored, direction arrays whose length is not the mesh's n_vertices,
+// vertex or face ids out of range (0 <= id < n_vertices / n_faces of the
+// target), barycentrics that are not finite or do not sum to 1 (±1e-6).
+DenseMap read_map(const std::string& path);
+
+}  // namespace pfc
