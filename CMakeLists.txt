@@ -17,6 +17,9 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PNG)
+# The dense map (common/dense): sparse eigensolvers on Eigen, kd-trees.
+find_package(Spectra REQUIRED)
+find_package(nanoflann REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wshadow)
 if(PFC_SANITIZE)
@@ -31,7 +34,8 @@ add_library(pfc_common STATIC ${PFC_COMMON_SOURCES})
 target_include_directories(pfc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_compile_definitions(pfc_common PUBLIC PFC_VERSION="${PROJECT_VERSION}" _USE_MATH_DEFINES)
 target_link_libraries(pfc_common PUBLIC OpenMeshCore OpenMeshTools Eigen3::Eigen
-                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
+                      Spectra::Spectra nanoflann::nanoflann)
 if(PNG_FOUND)
   target_link_libraries(pfc_common PUBLIC PNG::PNG)
   target_compile_definitions(pfc_common PUBLIC PFC_HAVE_PNG=1)

@@ -15,6 +15,8 @@
 #   sigma1.json         Hungarian assignment (pfc-assign)
 #   sigma2.json         consistent kernel (pfc-kernel)
 #   correspondences.json  final correspondences Σ3 (pfc-complete)
+#   map.json            dense map, every vertex of A to B and back (pfc-dense;
+#                       DENSE=0 skips it)
 #   correspondences.png the picture (pfc-render; RENDER=0 skips it)
 #   evaluation.json     correspondence error C and counts (pfc-evaluate), when
 #                       ground truth is given (SYM or TRUTH) or EVALUATE=1;
@@ -58,10 +60,13 @@ PFC_FEATURES ?= $(BIN)/pfc-features
 PFC_ASSIGN ?= $(BIN)/pfc-assign
 PFC_KERNEL ?= $(BIN)/pfc-kernel
 PFC_COMPLETE ?= $(BIN)/pfc-complete
+PFC_DENSE ?= $(BIN)/pfc-dense
 PFC_EVALUATE ?= $(BIN)/pfc-evaluate
 PFC_RENDER ?= $(BIN)/pfc-render
 # RENDER=0 skips the picture of the result.
 RENDER ?= 1
+# DENSE=0 skips the dense map.
+DENSE ?= 1
 
 SMOOTH_FLAGS ?=
 CURVATURE_FLAGS ?=
@@ -72,6 +77,7 @@ FEATURES_FLAGS ?=
 ASSIGN_FLAGS ?=
 KERNEL_FLAGS ?=
 COMPLETE_FLAGS ?=
+DENSE_FLAGS ?=
 EVALUATE_FLAGS ?=
 RENDER_FLAGS ?=
 
@@ -80,7 +86,7 @@ RENDER_FLAGS ?=
 # recipes without a shell, saving a bash start (~6 ms) per stage; a swapped
 # stage or added flags may want bash's -eu -o pipefail, so then every recipe
 # runs through bash as above.
-STAGE_VARS := SMOOTH CURVATURE CRITICAL PERSISTENCE SAMPLE FEATURES ASSIGN KERNEL COMPLETE EVALUATE RENDER
+STAGE_VARS := SMOOTH CURVATURE CRITICAL PERSISTENCE SAMPLE FEATURES ASSIGN KERNEL COMPLETE DENSE EVALUATE RENDER
 GIVEN_STAGE_VARS := $(filter-out file undefined,$(foreach s,$(STAGE_VARS),$(origin PFC_$(s)) $(origin $(s)_FLAGS)))
 ifeq ($(GIVEN_STAGE_VARS),)
 SHELL := /bin/sh
@@ -103,15 +109,16 @@ CMD_features    = $(PFC_FEATURES) -q --geodesic $(GEODESIC) $(FEATURES_FLAGS)
 CMD_assign      = $(PFC_ASSIGN) -q $(ASSIGN_FLAGS)
 CMD_kernel      = $(PFC_KERNEL) -q --tau $(TAU) $(KERNEL_FLAGS)
 CMD_complete    = $(PFC_COMPLETE) -q --tau $(TAU) $(COMPLETE_FLAGS)
+CMD_dense       = $(PFC_DENSE) -q --k-end $(DENSE_K) --coarse-vertices $(DENSE_COARSE) $(DENSE_FLAGS)
 CMD_render      = $(PFC_RENDER) -q matches $(RENDER_FLAGS)
 CMD_evaluate    = $(PFC_EVALUATE) --geodesic $(GEODESIC) $(EVALUATE_FLAGS) \
                   $(if $(TRUTH),--truth $(TRUTH)) $(if $(SYM),--sym $(SYM))
-STAGES := smooth curvature critical persistence sample features assign kernel complete evaluate render
+STAGES := smooth curvature critical persistence sample features assign kernel complete dense evaluate render
 CMD := $(OUT)/.cmd
 MCMD := $(MESH_DIR)/.cmd
 
 HAS_TRUTH := $(if $(SYM)$(TRUTH)$(EVALUATE),1)
-all: $(OUT)/correspondences.json $(if $(HAS_TRUTH),$(OUT)/evaluation.json) \
+all: $(OUT)/correspondences.json $(if $(filter 1,$(DENSE)),$(OUT)/map.json) $(if $(HAS_TRUTH),$(OUT)/evaluation.json) \
      $(if $(filter 1,$(RENDER)),$(OUT)/correspondences.png)
 .PHONY: all
 
@@ -176,6 +183,9 @@ $(OUT)/sigma2.json: $(OUT)/sigma1.json $(CMD)/kernel $(call tool,KERNEL)
 	$(CMD_kernel) $< -o $@
 $(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete $(call tool,COMPLETE)
 	$(CMD_complete) $< -o $@
+# The dense map from Σ3 on the meshes the stages read.
+$(OUT)/map.json: $(OUT)/correspondences.json $(MESH_A) $(MESH_B) $(CMD)/dense $(call tool,DENSE)
+	$(CMD_dense) $< --mesh-a $(MESH_A) --mesh-b $(MESH_B) -o $@
 $(OUT)/evaluation.json: $(OUT)/correspondences.json $(MESH_A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM)
 	$(CMD_evaluate) $< --mesh-a $(MESH_A) -o $@
 

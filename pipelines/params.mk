@@ -21,3 +21,8 @@ SAMPLES ?= 800
 GEODESIC ?= fmm
 # pfc-kernel and pfc-complete: stretch tolerance tau, 0 < tau < 1.
 TAU ?= 0.75
+# pfc-dense: eigenfunctions of the final functional map (after ZoomOut from
+# 20), and the vertex count above which a mesh is computed on a coarse proxy
+# of that many vertices (the map lifted to the full mesh).
+DENSE_K ?= 60
+DENSE_COARSE ?= 6000

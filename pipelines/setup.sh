@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake make libopenmesh-dev libeigen3-dev nlohmann-json3-dev
           libcli11-dev catch2 libpng-dev gnuplot-nox python3 clang-14 libclang-rt-14-dev time
-          snakemake slurm-wlm munge)
+          snakemake slurm-wlm munge libspectra-dev libnanoflann-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,392 @@
+#include "dense/dense.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "dense/functional_map.h"
+#include "dense/laplacian.h"
+#include "geometry/curvature.h"
+#include "geometry/geodesic.h"
+#include "geometry/proxy.h"
+
+namespace pfc {
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Faces around each vertex (#V lists of face ids).
+std::vector<std::vector<int>> vertex_faces(int n_vertices, const std::vector<Triangle>& tris) {
+  std::vector<std::vector<int>> vf(static_cast<size_t>(n_vertices));
+  for (size_t f = 0; f < tris.size(); ++f)
+    for (int v : tris[f]) vf[static_cast<size_t>(v)].push_back(static_cast<int>(f));
+  return vf;
+}
+
+// Neighbours of each vertex (#V lists of vertex ids) from the triangles.
+std::vector<std::vector<int>> vertex_neighbours(int n_vertices, const std::vector<Triangle>& tris) {
+  std::vector<std::vector<int>> nb(static_cast<size_t>(n_vertices));
+  for (const Triangle& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      nb[static_cast<size_t>(t[k])].push_back(t[(k + 1) % 3]);
+      nb[static_cast<size_t>(t[k])].push_back(t[(k + 2) % 3]);
+    }
+  for (auto& l : nb) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+  return nb;
+}
+
+int count_components(const Mesh& mesh) {
+  const int n = static_cast<int>(mesh.n_vertices());
+  std::vector<char> seen(static_cast<size_t>(n), 0);
+  std::vector<int> stack;
+  int components = 0;
+  for (int s = 0; s < n; ++s) {
+    if (seen[static_cast<size_t>(s)]) continue;
+    ++components;
+    seen[static_cast<size_t>(s)] = 1;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (auto w : mesh.vv_range(mesh.vertex_handle(static_cast<unsigned>(v))))
+        if (!seen[static_cast<size_t>(w.idx())]) {
+          seen[static_cast<size_t>(w.idx())] = 1;
+          stack.push_back(w.idx());
+        }
+    }
+  }
+  return components;
+}
+
+// Sign of the enclosed volume (+1: faces wound counter-clockwise seen from outside).
+double volume_sign(const std::vector<Mesh::Point>& p, const std::vector<Triangle>& tris) {
+  double v = 0;
+  for (const Triangle& t : tris) v += OpenMesh::dot(p[t[0]], OpenMesh::cross(p[t[1]], p[t[2]]));
+  return v >= 0 ? 1 : -1;
+}
+
+// One mesh as the method sees it.
+struct Side {
+  const Mesh* fine = nullptr;
+  std::vector<Mesh::Point> fine_points;
+  std::vector<Triangle> fine_tris;
+  bool proxied = false;
+  GeodesicProxy proxy;                  // when proxied
+  std::vector<Mesh::Point> points;      // coarse vertex positions (#Vc)
+  std::vector<Triangle> tris;           // coarse faces
+  std::vector<std::vector<int>> faces_of;      // coarse: faces around each vertex
+  std::vector<std::vector<int>> neighbours;    // coarse: vertex neighbours
+  std::vector<int> lift_face;                  // #V(fine): coarse face holding the fine vertex (proxied)
+  std::vector<std::array<double, 3>> lift_bary;  // #V(fine): its barycentrics there
+  double sqrt_area = 1;
+  Eigenbasis basis;                     // on the coarse mesh scaled to unit area
+  Eigen::MatrixXd coef;                 // k_start x D: landmark functions' coefficients
+  Eigen::MatrixXd functions;            // #Vc x D: the landmark functions
+};
+
+const Mesh& coarse_mesh(const Side& s) { return s.proxied ? s.proxy.mesh : *s.fine; }
+int coarse_id_of_fine(const Side& s, int v) { return s.proxied ? s.proxy.represent[static_cast<size_t>(v)] : v; }
+
+void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams& params) {
+  const Mesh& mesh = *s.fine;
+  s.fine_points = mesh_points(mesh);
+  s.fine_tris = mesh_triangles(mesh, "dense");
+  s.proxied = static_cast<int>(mesh.n_vertices()) > params.coarse_vertices;
+  if (s.proxied) s.proxy = make_geodesic_proxy(mesh, params.coarse_vertices);
+  const Mesh& c = coarse_mesh(s);
+  s.points = mesh_points(c);
+  s.tris = mesh_triangles(c, "dense proxy");
+  const int nc = static_cast<int>(s.points.size());
+  s.faces_of = vertex_faces(nc, s.tris);
+  s.neighbours = vertex_neighbours(nc, s.tris);
+  if (s.proxied) {
+    // Each fine vertex on the nearest point of the coarse faces around its representative.
+    const size_t nf = s.fine_points.size();
+    s.lift_face.assign(nf, -1);
+    s.lift_bary.assign(nf, {1, 0, 0});
+    for (size_t v = 0; v < nf; ++v) {
+      const int r = s.proxy.represent[v];
+      double best = std::numeric_limits<double>::infinity();
+      for (int f : s.faces_of[static_cast<size_t>(r)]) {
+        const Triangle& t = s.tris[static_cast<size_t>(f)];
+        const TrianglePoint tp = closest_on_triangle(s.fine_points[v].data(), s.points[t[0]].data(),
+                                                     s.points[t[1]].data(), s.points[t[2]].data(), 3);
+        if (tp.dist2 < best) best = tp.dist2, s.lift_face[v] = f, s.lift_bary[v] = tp.bary;
+      }
+      if (s.lift_face[v] < 0) throw Error("dense: proxy vertex " + std::to_string(r) + " has no face");
+    }
+  }
+  s.sqrt_area = std::sqrt(surface_area(c));
+  if (!(s.sqrt_area > 0)) throw Error("dense: a mesh has no area");
+  EigenbasisParams ep;
+  ep.k = params.k_end;
+  s.basis = laplacian_eigenbasis(cotangent_laplacian(c, 1 / s.sqrt_area), ep);
+  // Landmark functions on the coarse mesh.
+  const GeodesicSolver solver(c);
+  const int n_scales = static_cast<int>(params.scales.size());
+  Eigen::MatrixXd f(nc, static_cast<Eigen::Index>(landmarks_fine.size()) * n_scales);
+  for (size_t l = 0; l < landmarks_fine.size(); ++l) {
+    const std::vector<double> d = solver.distances({coarse_id_of_fine(s, landmarks_fine[l])});
+    for (int k = 0; k < n_scales; ++k) {
+      const double scale = params.scales[static_cast<size_t>(k)] * s.sqrt_area;
+      for (int i = 0; i < nc; ++i)
+        f(i, static_cast<Eigen::Index>(l) * n_scales + k) = 1 / (1 + d[static_cast<size_t>(i)] / scale);
+    }
+  }
+  s.coef = s.basis.vectors.leftCols(params.k_start).transpose() * s.basis.mass.asDiagonal() * f;
+  s.functions = std::move(f);
+}
+
+// What one direction of the map found.
+struct Direction {
+  double fit_residual = 0;
+  ZoomOutResult zoom;
+  std::vector<SurfacePoint> points;  // #V(fine source)
+};
+
+// The map src -> dst for every fine vertex of src, from ZoomOut's result
+// (C: k_end x k_end, Phi_src C ~ Pi Phi_dst; the coarse pointwise map).
+std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const ZoomOutResult& zoom, int threads) {
+  const Eigen::MatrixXd& c = zoom.c;
+  const std::vector<int>& coarse_image = zoom.image;
+  const int k = static_cast<int>(c.cols());
+  const RowMatrix q = src.basis.vectors.leftCols(k) * c;  // #Vc(src) x k
+  const RowMatrix e = dst.basis.vectors.leftCols(k);       // #Vc(dst) x k
+  auto dist2 = [&](const double* x, int v) {
+    double d = 0;
+    const double* y = e.row(v).data();
+    for (int j = 0; j < k; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
+    return d;
+  };
+  std::unique_ptr<RowIndex> fine_index;  // 3D positions of the fine target (proxied dst)
+  std::vector<std::vector<int>> fine_faces_of;
+  if (dst.proxied) {
+    Eigen::MatrixXd pts(static_cast<Eigen::Index>(dst.fine_points.size()), 3);
+    for (size_t i = 0; i < dst.fine_points.size(); ++i)
+      for (int j = 0; j < 3; ++j) pts(static_cast<Eigen::Index>(i), j) = dst.fine_points[i][j];
+    fine_index.reset(new RowIndex(pts, 3));
+    fine_faces_of = vertex_faces(static_cast<int>(dst.fine_points.size()), dst.fine_tris);
+  }
+  const size_t n = src.fine_points.size();
+  std::vector<SurfacePoint> out(n);
+  parallel_strided(n, threads, [&](size_t v) {
+    // The query: the fine vertex's point of the embedding, and where to start looking.
+    std::vector<double> x(static_cast<size_t>(k));
+    std::array<int, 3> starts{};
+    int n_starts = 1;
+    if (src.proxied) {
+      const Triangle& t = src.tris[static_cast<size_t>(src.lift_face[v])];
+      const auto& w = src.lift_bary[v];
+      for (int j = 0; j < k; ++j) x[static_cast<size_t>(j)] = w[0] * q(t[0], j) + w[1] * q(t[1], j) + w[2] * q(t[2], j);
+      for (int i = 0; i < 3; ++i) starts[static_cast<size_t>(i)] = coarse_image[static_cast<size_t>(t[i])];
+      n_starts = 3;
+    } else {
+      for (int j = 0; j < k; ++j) x[static_cast<size_t>(j)] = q(static_cast<Eigen::Index>(v), j);
+      starts[0] = coarse_image[v];
+    }
+    int best = starts[0];
+    double best_d = dist2(x.data(), best);
+    for (int i = 1; i < n_starts; ++i) {
+      const double d = dist2(x.data(), starts[static_cast<size_t>(i)]);
+      if (d < best_d) best_d = d, best = starts[static_cast<size_t>(i)];
+    }
+    for (bool moved = true; moved;) {  // descent over the target's vertices
+      moved = false;
+      for (int w : dst.neighbours[static_cast<size_t>(best)]) {
+        const double d = dist2(x.data(), w);
+        if (d < best_d) best_d = d, best = w, moved = true;
+      }
+    }
+    // The nearest point of the faces around it, in the embedding.
+    int face = -1;
+    std::array<double, 3> bary{1, 0, 0};
+    double face_d = std::numeric_limits<double>::infinity();
+    for (int f : dst.faces_of[static_cast<size_t>(best)]) {
+      const Triangle& t = dst.tris[static_cast<size_t>(f)];
+      const TrianglePoint tp = closest_on_triangle(x.data(), e.row(t[0]).data(), e.row(t[1]).data(), e.row(t[2]).data(), k);
+      if (tp.dist2 < face_d) face_d = tp.dist2, face = f, bary = tp.bary;
+    }
+    const Triangle& t = dst.tris[static_cast<size_t>(face)];
+    const Mesh::Point p = bary[0] * dst.points[t[0]] + bary[1] * dst.points[t[1]] + bary[2] * dst.points[t[2]];
+    SurfacePoint sp;
+    if (!dst.proxied) {
+      sp.face = face;
+      sp.bary = bary;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 3; ++i) {
+        const double d = (dst.points[t[i]] - p).sqrnorm();
+        if (d < nearest) nearest = d, sp.vertex = t[i];
+      }
+    } else {
+      // Lift to the full target: its vertex nearest to the point, and the nearest point of the faces around it.
+      sp.vertex = fine_index->nearest(p.data());
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int f : fine_faces_of[static_cast<size_t>(sp.vertex)]) {
+        const Triangle& ft = dst.fine_tris[static_cast<size_t>(f)];
+        const TrianglePoint tp = closest_on_triangle(p.data(), dst.fine_points[ft[0]].data(),
+                                                     dst.fine_points[ft[1]].data(), dst.fine_points[ft[2]].data(), 3);
+        if (tp.dist2 < nearest) nearest = tp.dist2, sp.face = f, sp.bary = tp.bary;
+      }
+    }
+    out[v] = sp;
+  });
+  return out;
+}
+
+Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
+  const Triangle& t = dst.fine_tris[static_cast<size_t>(sp.face)];
+  return sp.bary[0] * dst.fine_points[t[0]] + sp.bary[1] * dst.fine_points[t[1]] + sp.bary[2] * dst.fine_points[t[2]];
+}
+
+// Share of src's faces whose image turns as dst's surface does (outward normals on both).
+double direct_share(const Side& src, const Side& dst, const std::vector<SurfacePoint>& map) {
+  const double sign = volume_sign(src.fine_points, src.fine_tris) * volume_sign(dst.fine_points, dst.fine_tris);
+  double agree = 0, total = 0;
+  for (const Triangle& t : src.fine_tris) {
+    const Mesh::Point p0 = image_point(dst, map[static_cast<size_t>(t[0])]);
+    const Mesh::Point n = OpenMesh::cross(image_point(dst, map[static_cast<size_t>(t[1])]) - p0,
+                                          image_point(dst, map[static_cast<size_t>(t[2])]) - p0);
+    const Triangle& ft = dst.fine_tris[static_cast<size_t>(map[static_cast<size_t>(t[0])].face)];
+    const Mesh::Point m = OpenMesh::cross(dst.fine_points[ft[1]] - dst.fine_points[ft[0]],
+                                          dst.fine_points[ft[2]] - dst.fine_points[ft[0]]);
+    const double d = OpenMesh::dot(n, m) * sign;
+    if (d == 0) continue;
+    total += 1;
+    if (d > 0) agree += 1;
+  }
+  return total > 0 ? agree / total : 0.5;
+}
+
+json direction_json(const Direction& d) {
+  json steps = json::array();
+  for (const ZoomOutStep& s : d.zoom.steps) steps.push_back(json{{"k", s.k}, {"energy", s.energy}});
+  return json{{"init_residual", d.fit_residual},
+              {"zoomout", steps},
+              {"residual", d.zoom.steps.empty() ? 0.0 : d.zoom.steps.back().energy}};
+}
+
+json side_json(const Side& s) {
+  json ev = json::array();
+  for (int i = 0; i < std::min<int>(6, static_cast<int>(s.basis.values.size())); ++i) ev.push_back(s.basis.values[i]);
+  return json{{"n_vertices", static_cast<int>(s.points.size())},
+              {"n_faces", static_cast<int>(s.tris.size())},
+              {"proxy", s.proxied},
+              {"eigensolver_restarts", s.basis.iterations},
+              {"eigenvalues_unit_area", ev},
+              {"lambda_k_end", s.basis.values[s.basis.values.size() - 1]}};
+}
+
+void check_params(const DenseParams& p) {
+  if (p.min_pairs < 1) throw Error("dense: --min-pairs must be >= 1");
+  if (p.k_start < 2 || p.k_end < p.k_start || p.k_step < 1)
+    throw Error("dense: need 2 <= --k-start <= --k-end and --k-step >= 1");
+  if (p.coarse_vertices < p.k_end + 2) throw Error("dense: --coarse-vertices must exceed --k-end + 1");
+  if (p.init != "fit" && p.init != "functions") throw Error("dense: --init must be fit or functions");
+  if (p.scales.empty()) throw Error("dense: no landmark function scales");
+  for (double s : p.scales)
+    if (!(s > 0)) throw Error("dense: landmark function scales must be > 0");
+  if (!(p.guide >= 0)) throw Error("dense: --guide must be >= 0");
+  if (!(p.commutativity >= 0)) throw Error("dense: --commutativity must be >= 0");
+}
+
+}  // namespace
+
+json to_json(const DenseParams& p) {
+  return json{{"min_pairs", p.min_pairs}, {"coarse_vertices", p.coarse_vertices}, {"k_start", p.k_start},
+              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"guide", p.guide},
+              {"scales", p.scales},       {"commutativity", p.commutativity}};
+}
+
+DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params) {
+  check_params(params);
+  DenseMap out;
+  out.a = mesh_info(a);
+  out.b = mesh_info(b);
+  for (int side = 0; side < 2; ++side) {
+    const MeshInfo& rec = side == 0 ? m.a.mesh : m.b.mesh;
+    const MeshInfo& got = side == 0 ? out.a : out.b;
+    if (rec.fingerprint != got.fingerprint || rec.n_vertices != got.n_vertices || rec.n_faces != got.n_faces)
+      throw Error(std::string("dense: the correspondences were not made on this mesh ") + (side == 0 ? "a" : "b") +
+                  " (recorded: " + std::to_string(rec.n_vertices) + " vertices, fingerprint " + rec.fingerprint +
+                  "; given: " + std::to_string(got.n_vertices) + " vertices, fingerprint " + got.fingerprint + ")");
+  }
+  if (static_cast<int>(m.pairs.size()) < params.min_pairs)
+    throw Error("dense: " + std::to_string(m.pairs.size()) + " correspondences, the dense map needs at least " +
+                std::to_string(params.min_pairs) + " (--min-pairs)");
+  for (const Mesh* mesh : {&a, &b}) {
+    const int nc = count_components(*mesh);
+    if (nc > 1)
+      throw Error(std::string("dense: mesh ") + (mesh == &a ? "a" : "b") + " has " + std::to_string(nc) +
+                  " connected components (or unused vertices); the dense map needs one");
+    if (static_cast<int>(mesh->n_vertices()) < params.k_end + 2)
+      throw Error(std::string("dense: mesh ") + (mesh == &a ? "a" : "b") + " has " +
+                  std::to_string(mesh->n_vertices()) + " vertices, fewer than --k-end + 2");
+  }
+  std::vector<int> land_a, land_b;
+  for (const MatchPair& p : m.pairs) {
+    land_a.push_back(m.a.features.at(static_cast<size_t>(p.pair.a)).vertex);
+    land_b.push_back(m.b.features.at(static_cast<size_t>(p.pair.b)).vertex);
+  }
+  const int threads = worker_threads(params.threads, 2);
+  Side sa, sb;
+  sa.fine = &a;
+  sb.fine = &b;
+  run_threads(threads, [&](int t) {
+    if (threads == 1 || t == 0) prepare(sa, land_a, params);
+    if (threads == 1 || t == 1) prepare(sb, land_b, params);
+  });
+  // Eigenvalues in units of lambda_k_start of A (both meshes at unit area).
+  const double unit = std::max(1e-12, sa.basis.values[params.k_start - 1]);
+  const Eigen::VectorXd la = sa.basis.values.head(params.k_start) / unit;
+  const Eigen::VectorXd lb = sb.basis.values.head(params.k_start) / unit;
+  const double mu = params.commutativity * sa.coef.squaredNorm() / params.k_start;
+  Direction ab, ba;
+  const ZoomOutParams zp{params.k_start, params.k_end, params.k_step};
+  auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
+                       Direction& d) {
+    std::vector<int> image0;
+    std::vector<double> d2;
+    if (params.init == "fit") {
+      const Eigen::MatrixXd c0 = fit_functional_map(src.coef, dst.coef, ls, ld, mu, nullptr);
+      image0 = nearest_rows(src.basis.vectors.leftCols(params.k_start) * c0,
+                            dst.basis.vectors.leftCols(params.k_start), &d2);
+    } else {
+      image0 = nearest_rows(src.functions, dst.functions, &d2);
+    }
+    double sum = 0;
+    for (double x : d2) sum += x;
+    d.fit_residual = sum / std::max<size_t>(1, d2.size());
+    d.zoom = zoomout(src.basis.vectors, src.basis.mass, dst.basis.vectors, src.neighbours, dst.neighbours, image0, zp,
+                     &src.functions, &dst.functions, params.guide / std::max<Eigen::Index>(1, src.functions.cols()));
+  };
+  run_threads(threads, [&](int t) {
+    if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
+    if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
+  });
+  const int vertex_threads = worker_threads(params.threads, a.n_vertices() + b.n_vertices());
+  out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads);
+  out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads);
+  const double share_ab = direct_share(sa, sb, out.a_to_b);
+  const double share_ba = direct_share(sb, sa, out.b_to_a);
+  out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";
+  out.method = json{{"name", "functional map + zoomout"},
+                    {"n_landmarks", land_a.size()},
+                    {"n_functions", static_cast<int>(sa.coef.cols())},
+                    {"params", to_json(params)},
+                    {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},
+                    {"a_to_b", direction_json(ab)},
+                    {"b_to_a", direction_json(ba)},
+                    {"direct_share", json{{"a_to_b", share_ab}, {"b_to_a", share_ba}}}};
+  return out;
+}
+
+}  // namespace pfc

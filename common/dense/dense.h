@@ -1,0 +1,51 @@
+#pragma once
+// pfc-dense: a dense map between the two meshes of a Σ3 file, grown from its
+// feature correspondences (the only source of correspondence).
+//
+// The method (docs/DESIGN.md, "The dense map"):
+//  1. each mesh (a coarse proxy of it above `coarse_vertices` vertices,
+//     geometry/proxy.h) scaled to unit area, its cotangent Laplacian with the
+//     lumped mass and the k_end smallest eigenpairs (dense/laplacian.h);
+//  2. landmark functions 1/(1 + g(x, p_l)/(s sqrt(area))) of the geodesic
+//     distance from each Σ3 point p_l, for each scale s of `scales`;
+//  3. the k_start x k_start functional map fitted to them with the
+//     Laplacian commutativity term, one per direction, and its pointwise map
+//     (global nearest neighbours in the k_start-dimensional embedding);
+//  4. ZoomOut from k_start to k_end eigenfunctions over all (coarse)
+//     vertices, the nearest neighbours searched locally (dense/functional_map.h);
+//  5. every vertex: the nearest point of the faces of the target's spectral
+//     embedding around its image, lifted from the coarse to the full target
+//     mesh by the nearest surface point in space.
+// The orientation is that of the map: the share of A's faces whose image
+// turns the same way as B's surface there ("direct" above one half).
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+#include "io/map.h"
+#include "io/matches.h"
+
+namespace pfc {
+
+struct DenseParams {
+  int min_pairs = 4;               // fewest Σ3 pairs the fit accepts
+  int coarse_vertices = 6000;      // a mesh with more vertices is computed on a proxy of this many
+  int k_start = 20;                // eigenfunctions of the fitted map
+  int k_end = 60;                  // eigenfunctions after ZoomOut
+  int k_step = 5;                  // eigenfunctions added per ZoomOut iteration
+  std::string init = "fit";        // initial pointwise map: "functions" (nearest landmark-function vector) | "fit" (fitted functional map)
+  std::vector<double> scales{0.05, 0.2};  // landmark function scales, fractions of sqrt(area)
+  double commutativity = 0.1;      // mu: weight of the Laplacian commutativity term (eigenvalues / lambda_k_start)
+  double guide = 0;                // weight of the landmark functions in ZoomOut's search (per function mean)
+  int threads = 0;                 // worker threads, 0 = all cores; the result does not depend on it
+};
+
+// Throws pfc::Error (one line) on fewer than min_pairs pairs, meshes whose
+// fingerprints are not those recorded in `sigma3`, a mesh of several
+// connected components, parameters out of range.
+DenseMap run_dense(const Matches& sigma3, const Mesh& a, const Mesh& b, const DenseParams& params);
+
+// The params block echoed into the output (producer.params).
+json to_json(const DenseParams& params);
+
+}  // namespace pfc

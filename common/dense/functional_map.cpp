@@ -1,0 +1,229 @@
+#include "dense/functional_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include <Eigen/Dense>
+#include <nanoflann.hpp>
+
+#include "core/error.h"
+
+namespace pfc {
+
+Eigen::MatrixXd fit_functional_map(const Eigen::MatrixXd& coef_a, const Eigen::MatrixXd& coef_b,
+                                   const Eigen::VectorXd& lambda_a, const Eigen::VectorXd& lambda_b, double mu,
+                                   double* residual) {
+  const int k = static_cast<int>(coef_a.rows());
+  if (coef_b.rows() != k || coef_a.cols() != coef_b.cols() || lambda_a.size() < k || lambda_b.size() < k)
+    throw Error("functional map: inconsistent shapes");
+  // The energy separates by rows of C: row i solves
+  //   (B B^T + mu diag_j (lambda_a_i - lambda_b_j)^2) c_i = B a_i^T.
+  const Eigen::MatrixXd bbt = coef_b * coef_b.transpose();
+  const Eigen::MatrixXd bat = coef_b * coef_a.transpose();  // k x k: column i = B a_i^T
+  Eigen::MatrixXd c(k, k);
+  for (int i = 0; i < k; ++i) {
+    Eigen::MatrixXd m = bbt;
+    for (int j = 0; j < k; ++j) {
+      const double dl = lambda_a[i] - lambda_b[j];
+      m(j, j) += mu * dl * dl + 1e-12;
+    }
+    c.row(i) = m.ldlt().solve(bat.col(i)).transpose();
+  }
+  if (residual) {
+    const double norm = coef_a.norm();
+    *residual = norm > 0 ? (c * coef_b - coef_a).norm() / norm : 0;
+  }
+  return c;
+}
+
+// ---- RowIndex -------------------------------------------------------------
+
+struct RowIndex::Impl {
+  // nanoflann's dataset interface over a row-major copy.
+  struct Rows {
+    std::vector<double> data;  // n x d, row-major
+    int d = 0;
+    size_t kdtree_get_point_count() const { return d > 0 ? data.size() / static_cast<size_t>(d) : 0; }
+    double kdtree_get_pt(size_t i, size_t k) const { return data[i * static_cast<size_t>(d) + k]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Rows>, Rows, -1, int>;
+  Rows rows;
+  std::unique_ptr<Tree> tree;
+};
+
+RowIndex::RowIndex(const Eigen::MatrixXd& points, int dims) : impl_(new Impl) {
+  if (dims < 1 || dims > points.cols() || points.rows() < 1) throw Error("row index: bad shape");
+  Impl::Rows& r = impl_->rows;
+  r.d = dims;
+  r.data.resize(static_cast<size_t>(points.rows()) * static_cast<size_t>(dims));
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    for (int k = 0; k < dims; ++k) r.data[static_cast<size_t>(i) * static_cast<size_t>(dims) + static_cast<size_t>(k)] = points(i, k);
+  impl_->tree.reset(new Impl::Tree(dims, r, nanoflann::KDTreeSingleIndexAdaptorParams(16)));
+}
+
+RowIndex::~RowIndex() = default;
+RowIndex::RowIndex(RowIndex&&) noexcept = default;
+
+int RowIndex::dims() const { return impl_->rows.d; }
+
+int RowIndex::nearest(const double* query, double* dist2) const {
+  int index = 0;
+  double d2 = 0;
+  nanoflann::KNNResultSet<double, int> result(1);
+  result.init(&index, &d2);
+  impl_->tree->findNeighbors(result, query, nanoflann::SearchParams());
+  if (dist2) *dist2 = d2;
+  return index;
+}
+
+// ---- Nearest rows ------------------------------------------------------------
+
+std::vector<int> nearest_rows(const Eigen::MatrixXd& queries, const Eigen::MatrixXd& points,
+                              std::vector<double>* dist2) {
+  if (queries.cols() != points.cols() || points.rows() < 1) throw Error("nearest rows: bad shape");
+  const Eigen::Index n = queries.rows(), m = points.rows(), block = 256;
+  const Eigen::MatrixXd pt = points.transpose();                // d x m
+  const Eigen::RowVectorXd pn = points.rowwise().squaredNorm().transpose();  // 1 x m
+  std::vector<int> out(static_cast<size_t>(n));
+  if (dist2) dist2->assign(static_cast<size_t>(n), 0);
+  for (Eigen::Index r0 = 0; r0 < n; r0 += block) {
+    const Eigen::Index rows = std::min(block, n - r0);
+    Eigen::MatrixXd d = -2 * queries.middleRows(r0, rows) * pt;  // rows x m
+    d.rowwise() += pn;
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      Eigen::Index at = 0;
+      const double best = d.row(i).minCoeff(&at);
+      out[static_cast<size_t>(r0 + i)] = static_cast<int>(at);
+      if (dist2) (*dist2)[static_cast<size_t>(r0 + i)] = std::max(0.0, best + queries.row(r0 + i).squaredNorm());
+    }
+  }
+  return out;
+}
+
+// ---- ZoomOut --------------------------------------------------------------
+
+ZoomOutResult zoomout(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_a, const Eigen::MatrixXd& phi_b,
+                      const std::vector<std::vector<int>>& neighbours_a,
+                      const std::vector<std::vector<int>>& neighbours_b, const std::vector<int>& image0,
+                      const ZoomOutParams& params, const Eigen::MatrixXd* guide_a, const Eigen::MatrixXd* guide_b,
+                      double guide_weight) {
+  const bool guided = guide_weight > 0 && guide_a && guide_b;
+  if (guided && (guide_a->rows() != phi_a.rows() || guide_b->rows() != phi_b.rows() || guide_a->cols() != guide_b->cols()))
+    throw Error("zoomout: inconsistent guide functions");
+  using GuideMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const GuideMatrix ga = guided ? GuideMatrix(*guide_a) : GuideMatrix(), gb = guided ? GuideMatrix(*guide_b) : GuideMatrix();
+  const int nd = guided ? static_cast<int>(ga.cols()) : 0;
+  const int na = static_cast<int>(phi_a.rows()), nb = static_cast<int>(phi_b.rows());
+  if (params.k_start < 1 || params.k_end < params.k_start || params.step < 1 || phi_a.cols() < params.k_end ||
+      phi_b.cols() < params.k_end || static_cast<int>(image0.size()) != na || mass_a.size() != na ||
+      static_cast<int>(neighbours_a.size()) != na || static_cast<int>(neighbours_b.size()) != nb)
+    throw Error("zoomout: inconsistent sizes");
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  ZoomOutResult out;
+  out.image = image0;
+  std::vector<int> next(static_cast<size_t>(na));
+  for (int k = params.k_start;; k = std::min(params.k_end, k + params.step)) {
+    // C at size k from the current pointwise map.
+    Eigen::MatrixXd pulled(na, k);  // Phi_b[image, :k]
+    for (int i = 0; i < na; ++i) pulled.row(i) = phi_b.row(out.image[static_cast<size_t>(i)]).leftCols(k);
+    out.c = phi_a.leftCols(k).transpose() * mass_a.asDiagonal() * pulled;
+    const RowMatrix q = phi_a.leftCols(k) * out.c;  // #V(A) x k
+    const RowMatrix e = phi_b.leftCols(k);          // #V(B) x k
+    auto dist2 = [&](int i, int v) {
+      const double* x = q.row(i).data();
+      const double* y = e.row(v).data();
+      double d = 0;
+      for (int j = 0; j < k; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
+      if (nd > 0) {
+        const double* u = ga.row(i).data();
+        const double* w = gb.row(v).data();
+        double g = 0;
+        for (int j = 0; j < nd; ++j) g += (u[j] - w[j]) * (u[j] - w[j]);
+        d += guide_weight * g;
+      }
+      return d;
+    };
+    double energy = 0;
+    for (int i = 0; i < na; ++i) {
+      int best = out.image[static_cast<size_t>(i)];
+      double best_d = dist2(i, best);
+      for (int j : neighbours_a[static_cast<size_t>(i)]) {
+        const int v = out.image[static_cast<size_t>(j)];
+        if (v == best) continue;
+        const double d = dist2(i, v);
+        if (d < best_d || (d == best_d && v < best)) best_d = d, best = v;
+      }
+      for (bool moved = true; moved;) {
+        moved = false;
+        for (int w : neighbours_b[static_cast<size_t>(best)]) {
+          const double d = dist2(i, w);
+          if (d < best_d) best_d = d, best = w, moved = true;
+        }
+      }
+      next[static_cast<size_t>(i)] = best;
+      energy += best_d;
+    }
+    out.image.swap(next);
+    out.steps.push_back({k, energy / std::max(1, na)});
+    if (k >= params.k_end) break;
+  }
+  return out;
+}
+
+// ---- Closest point on a triangle in R^d -------------------------------------
+
+TrianglePoint closest_on_triangle(const double* q, const double* p0, const double* p1, const double* p2, int d) {
+  // Ericson, Real-Time Collision Detection 5.1.5, with dot products only (any dimension).
+  double d1 = 0, d2 = 0, d3 = 0, d4 = 0, d5 = 0, d6 = 0;
+  for (int k = 0; k < d; ++k) {
+    const double ab = p1[k] - p0[k], ac = p2[k] - p0[k];
+    const double ap = q[k] - p0[k], bp = q[k] - p1[k], cp = q[k] - p2[k];
+    d1 += ab * ap;
+    d2 += ac * ap;
+    d3 += ab * bp;
+    d4 += ac * bp;
+    d5 += ab * cp;
+    d6 += ac * cp;
+  }
+  TrianglePoint t;
+  auto set = [&](double u, double v, double w) { t.bary = {u, v, w}; };
+  const double va = d3 * d6 - d5 * d4, vb = d5 * d2 - d1 * d6, vc = d1 * d4 - d3 * d2;
+  if (d1 <= 0 && d2 <= 0) {
+    set(1, 0, 0);
+  } else if (d3 >= 0 && d4 <= d3) {
+    set(0, 1, 0);
+  } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    set(1 - v, v, 0);
+  } else if (d6 >= 0 && d5 <= d6) {
+    set(0, 0, 1);
+  } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    set(1 - w, 0, w);
+  } else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    set(0, 1 - w, w);
+  } else {
+    const double denom = va + vb + vc;
+    if (!(denom > 0)) {  // degenerate triangle: its nearest corner
+      set(1, 0, 0);
+    } else {
+      const double v = vb / denom, w = vc / denom;
+      set(1 - v - w, v, w);
+    }
+  }
+  double dist2 = 0;
+  for (int k = 0; k < d; ++k) {
+    const double x = t.bary[0] * p0[k] + t.bary[1] * p1[k] + t.bary[2] * p2[k] - q[k];
+    dist2 += x * x;
+  }
+  t.dist2 = dist2;
+  return t;
+}
+
+}  // namespace pfc

@@ -1,0 +1,98 @@
+#pragma once
+// Functional maps between two meshes' Laplace-Beltrami bases
+// (dense/laplacian.h): the fit to corresponding functions with the
+// commutativity term, ZoomOut (spectral upsampling, Melzi et al. 2019), and
+// the pointwise map a functional map stands for.
+//
+// Convention: for a pointwise map T: A -> B, the functional map C (kA x kB)
+// takes the coefficients of a function f on B to those of f o T on A:
+// Phi_A C ~ Pi Phi_B (Pi: #V(A) x #V(B), Pi(i, T(i)) = 1), so T(i) is the row
+// of Phi_B nearest to row i of Phi_A C.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "core/mesh.h"
+
+namespace pfc {
+
+// The C (k x k, k = rows of the coefficients) minimising
+//   ||C coef_b - coef_a||^2 + mu sum_ij (lambda_a_i - lambda_b_j)^2 C_ij^2
+// for coef_a, coef_b: k x D coefficients of D corresponding functions on A
+// and B (Phi^T M f), lambda the first k eigenvalues (any common unit);
+// `residual` (unless null) receives ||C coef_b - coef_a|| / ||coef_a||.
+Eigen::MatrixXd fit_functional_map(const Eigen::MatrixXd& coef_a, const Eigen::MatrixXd& coef_b,
+                                   const Eigen::VectorXd& lambda_a, const Eigen::VectorXd& lambda_b, double mu,
+                                   double* residual);
+
+// Nearest rows (Euclidean) of a point set in R^d, a kd-tree (nanoflann).
+class RowIndex {
+ public:
+  // The first `dims` columns of `points` (n x >= dims), copied.
+  RowIndex(const Eigen::MatrixXd& points, int dims);
+  ~RowIndex();
+  RowIndex(RowIndex&&) noexcept;
+  // The row nearest to `query` (`dims` values); `dist2` (unless null) its squared distance.
+  int nearest(const double* query, double* dist2 = nullptr) const;
+  int dims() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// For each row of `queries` (n x d) the nearest row of `points` (m x d),
+// by brute force in blocks (matrix products); `dist2` (unless null) receives
+// the squared distances. Ties go to the lower row.
+std::vector<int> nearest_rows(const Eigen::MatrixXd& queries, const Eigen::MatrixXd& points,
+                              std::vector<double>* dist2 = nullptr);
+
+struct ZoomOutParams {
+  int k_start = 20;  // size of the initial functional map
+  int k_end = 100;   // size of the final one
+  int step = 5;      // basis functions added per iteration
+};
+
+// One ZoomOut iteration: the map at size k and its energy.
+struct ZoomOutStep {
+  int k = 0;              // basis size of the step
+  double energy = 0;      // mean over A's vertices of the squared distance to the image's embedding (unit-area basis)
+};
+
+struct ZoomOutResult {
+  Eigen::MatrixXd c;               // k_end x k_end: the final functional map
+  std::vector<int> image;          // #V(A): the final pointwise map, 0-based vertex ids of B
+  std::vector<ZoomOutStep> steps;  // per iteration, k increasing
+};
+
+// ZoomOut from the pointwise map `image0` (#V(A) vertex ids of B): at each
+// size k, C = Phi_a[:, :k]^T M_a Phi_b[image, :k], then every vertex i of A
+// to the vertex of B nearest to row i of Phi_a C in the embedding Phi_b[:, :k].
+// The nearest vertex is searched locally (the global search of ZoomOut costs
+// #V(A) #V(B) k per step): from the best of i's current image and its
+// neighbours' images, descending over B's edges while the distance drops.
+// phi_a, phi_b: #V x >= k_end, M-orthonormal; mass_a: #V(A);
+// neighbours_b: B's vertex adjacency; neighbours_a: A's.
+// With `guide_weight` > 0 the distance searched adds guide_weight times the
+// squared distance between rows of guide_a (#V(A) x D) and guide_b (#V(B) x
+// D), corresponding functions (the landmark functions) that keep the map on
+// the landmarks' side.
+ZoomOutResult zoomout(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_a, const Eigen::MatrixXd& phi_b,
+                      const std::vector<std::vector<int>>& neighbours_a,
+                      const std::vector<std::vector<int>>& neighbours_b, const std::vector<int>& image0,
+                      const ZoomOutParams& params, const Eigen::MatrixXd* guide_a = nullptr,
+                      const Eigen::MatrixXd* guide_b = nullptr, double guide_weight = 0);
+
+// A point of a triangle: its barycentric coordinates.
+struct TrianglePoint {
+  std::array<double, 3> bary{};  // w.r.t. the triangle's corners in order, sum 1, each in [0, 1]
+  double dist2 = 0;              // squared distance from the query
+};
+
+// The point of triangle (p0, p1, p2) nearest to q, all in R^d (d values each).
+TrianglePoint closest_on_triangle(const double* q, const double* p0, const double* p1, const double* p2, int d);
+
+}  // namespace pfc

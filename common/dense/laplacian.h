@@ -1,0 +1,43 @@
+#pragma once
+// The Laplace-Beltrami operator of a triangle mesh and its smallest
+// eigenpairs: the basis the functional map (dense/functional_map.h) lives in.
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "core/mesh.h"
+
+namespace pfc {
+
+// The cotangent stiffness matrix W (#V x #V, symmetric positive semi-definite,
+// W_ij = -(cot a_ij + cot b_ij) / 2 off the diagonal, rows summing to 0) and
+// the lumped mass (#V values, a third of the area of the faces around each
+// vertex), both for the mesh scaled by `scale` (positions times scale; 1 = as is).
+// Cotangents are clamped to [-1e4, 1e4] so that a degenerate face cannot make
+// the matrix singular beyond its constant null space.
+struct Laplacian {
+  Eigen::SparseMatrix<double> stiffness;  // W, #V x #V
+  Eigen::VectorXd mass;                   // #V values, area units (of the scaled mesh)
+};
+Laplacian cotangent_laplacian(const Mesh& mesh, double scale = 1);
+
+struct EigenbasisParams {
+  int k = 100;              // eigenpairs wanted (the smallest)
+  double shift = -1e-3;     // sigma of the shift-invert (below 0: W - sigma M is positive definite)
+  double tolerance = 1e-8;  // relative accuracy of the Lanczos iteration (Spectra)
+  int max_iterations = 1000;
+};
+
+// The k smallest solutions of W phi = lambda M phi, lambda increasing, the
+// eigenvectors M-orthonormal (Phi^T M Phi = I). Throws pfc::Error when the
+// solver does not converge or the mesh has fewer than k + 2 vertices.
+struct Eigenbasis {
+  Eigen::VectorXd values;   // k eigenvalues, increasing (the first ~0)
+  Eigen::MatrixXd vectors;  // #V x k
+  Eigen::VectorXd mass;     // #V lumped masses
+  int iterations = 0;       // Lanczos restarts used
+};
+Eigenbasis laplacian_eigenbasis(const Laplacian& laplacian, const EigenbasisParams& params = {});
+
+}  // namespace pfc

@@ -1,0 +1,84 @@
+// pfc-dense: a dense map between the two meshes of a Σ3 file, every vertex of
+// A sent to a point of B and back, grown from the feature correspondences
+// (common/dense/dense.h). Output: pfc.map; --text: the plain vertex map.
+#include <string>
+
+#include "core/stage.h"
+#include "dense/dense.h"
+#include "io/atomic_file.h"
+#include "io/map.h"
+#include "io/matches.h"
+#include "io/mesh_io.h"
+
+int main(int argc, char** argv) {
+  pfc::Stage stage("dense",
+                   "Dense map from Σ3: every vertex of A to a point of B (nearest vertex, face and\n"
+                   "barycentric coordinates) and every vertex of B to A. Σ3 is the only source of\n"
+                   "correspondence: landmark functions 1/(1 + g(x, p)/(s sqrt(area))) of the geodesic\n"
+                   "distance from each Σ3 point fit a functional map in the Laplace-Beltrami bases of\n"
+                   "both meshes (cotangent Laplacian, lumped mass, unit area), with the Laplacian\n"
+                   "commutativity term; ZoomOut (spectral upsampling) refines it from --k-start to\n"
+                   "--k-end eigenfunctions; each vertex goes to the nearest point of the other mesh's\n"
+                   "spectral embedding. Meshes above --coarse-vertices vertices are computed on a\n"
+                   "coarse proxy and lifted to the full mesh (nearest surface point). The orientation\n"
+                   "(direct | mirrored) is the map's own, so it follows Σ3. Refuses fewer than\n"
+                   "--min-pairs pairs, meshes the matches were not made on, several connected\n"
+                   "components. Output: pfc.map JSON (FORMATS.md).",
+                   argc, argv);
+  std::string input = "-", output = "-", mesh_a, mesh_b, text;
+  pfc::DenseParams params;
+  stage.add_input(input, "pfc.matches (sigma3, from pfc-complete)");
+  stage.add_output(output, "pfc.map");
+  stage.app().add_option("--mesh-a", mesh_a, "mesh A (mesh a of the matches; fingerprint checked)")
+      ->required()->type_name("FILE");
+  stage.app().add_option("--mesh-b", mesh_b, "mesh B (mesh b of the matches; fingerprint checked)")
+      ->required()->type_name("FILE");
+  stage.app().add_option("--text", text,
+                         "also write the vertex map A -> B as text: line i = 0-based vertex of B nearest\n"
+                         "to the image of vertex i of A")
+      ->type_name("FILE");
+  stage.app().add_option("--min-pairs", params.min_pairs, "INT >= 1: fewest Σ3 pairs accepted")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  stage.app().add_option("--coarse-vertices", params.coarse_vertices,
+                         "INT: a mesh with more vertices is computed on a proxy of this many (> --k-end + 1)")
+      ->capture_default_str()->check(CLI::Range(4, 100000000));
+  stage.app().add_option("--k-start", params.k_start, "INT >= 2: eigenfunctions of the fitted functional map")
+      ->capture_default_str()->check(CLI::Range(2, 10000));
+  stage.app().add_option("--k-end", params.k_end, "INT >= --k-start: eigenfunctions after ZoomOut")
+      ->capture_default_str()->check(CLI::Range(2, 10000));
+  stage.app().add_option("--k-step", params.k_step, "INT >= 1: eigenfunctions added per ZoomOut iteration")
+      ->capture_default_str()->check(CLI::Range(1, 10000));
+  stage.app().add_option("--init", params.init,
+                         "initial pointwise map: functions (nearest vector of landmark functions) | fit\n"
+                         "(functional map fitted to them)")
+      ->capture_default_str()->check(CLI::IsMember({"functions", "fit"}));
+  stage.app().add_option("--scales", params.scales,
+                         "REAL > 0 ...: landmark function scales s, fractions of sqrt(surface area)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  stage.app().add_option("--commutativity", params.commutativity,
+                         "REAL >= 0: weight of the Laplacian commutativity term")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e12));
+  stage.app().add_option("--guide", params.guide,
+                         "REAL >= 0: weight of the landmark functions beside the spectral embedding in\n"
+                         "ZoomOut's nearest-point search (mean squared difference per function)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e12));
+  stage.app().add_option("--threads", params.threads, "INT >= 0: threads, 0 = all cores (same result)")
+      ->capture_default_str()->check(CLI::Range(0, 1024));
+  return stage.run([&] {
+    const pfc::Matches m = pfc::read_matches(input, "sigma3");
+    const pfc::Mesh a = pfc::read_mesh(mesh_a);
+    const pfc::Mesh b = pfc::read_mesh(mesh_b);
+    pfc::check_mesh(m.a.mesh, pfc::mesh_info(a), input);
+    pfc::check_mesh(m.b.mesh, pfc::mesh_info(b), input);
+    const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
+    if (!text.empty()) {
+      std::string bytes;
+      bytes.reserve(map.a_to_b.size() * 7);
+      for (const pfc::SurfacePoint& p : map.a_to_b) bytes += std::to_string(p.vertex) + "\n";
+      pfc::write_file_atomic(text, bytes);
+    }
+    pfc::write_map(output, map, stage.producer(pfc::to_json(params)));
+    stage.log(std::to_string(map.a_to_b.size()) + " + " + std::to_string(map.b_to_a.size()) +
+              " vertices mapped from " + std::to_string(m.pairs.size()) + " pairs, orientation " + map.orientation);
+  });
+}

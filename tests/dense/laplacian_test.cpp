@@ -1,0 +1,53 @@
+// Tests of common/dense/laplacian.h on analytic shapes: the unit sphere's
+// Laplace-Beltrami spectrum l (l + 1) with multiplicities 1, 3, 5, 7, the
+// eigenvectors M-orthonormal, the stiffness rows summing to 0 and the mass to
+// the area; the unit-area scaling; the refusal of too small a mesh.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "dense/laplacian.h"
+#include "geometry/curvature.h"
+#include "synthetic/shape.h"
+#include "test_support.h"
+
+TEST_CASE("laplacian: unit sphere spectrum l(l+1) with multiplicities 2l+1", "[dense][laplacian]") {
+  const pfc::Mesh sphere = pfc::make_icosphere(1.0, 3);  // 642 vertices
+  const pfc::Laplacian lap = pfc::cotangent_laplacian(sphere);
+  CHECK(lap.mass.sum() == Approx(pfc::surface_area(sphere)).epsilon(1e-12));
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(lap.mass.size());
+  CHECK((lap.stiffness * ones).cwiseAbs().maxCoeff() < 1e-9);
+  pfc::EigenbasisParams params;
+  // 20 asked, 16 checked: restarted Lanczos may miss a copy of the last
+  // eigenvalue of an exactly degenerate group (the icosphere's l = 3 splits 4 + 3).
+  params.k = 20;
+  const pfc::Eigenbasis basis = pfc::laplacian_eigenbasis(lap, params);
+  REQUIRE(basis.values.size() == 20);
+  CHECK(std::abs(basis.values[0]) < 1e-6);
+  for (int i = 1; i <= 3; ++i) CHECK(basis.values[i] == Approx(2).epsilon(0.02));
+  for (int i = 4; i <= 8; ++i) CHECK(basis.values[i] == Approx(6).epsilon(0.02));
+  for (int i = 9; i <= 15; ++i) CHECK(basis.values[i] == Approx(12).epsilon(0.03));
+  for (int i = 1; i < 16; ++i) CHECK(basis.values[i] >= basis.values[i - 1]);
+  const Eigen::MatrixXd gram = basis.vectors.transpose() * lap.mass.asDiagonal() * basis.vectors;
+  CHECK((gram - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-6);
+}
+
+TEST_CASE("laplacian: scaling to unit area scales the eigenvalues by the area", "[dense][laplacian]") {
+  const pfc::Mesh sphere = pfc::make_icosphere(2.0, 2);
+  const double area = pfc::surface_area(sphere);
+  pfc::EigenbasisParams params;
+  params.k = 4;
+  const pfc::Eigenbasis raw = pfc::laplacian_eigenbasis(pfc::cotangent_laplacian(sphere), params);
+  const pfc::Eigenbasis unit = pfc::laplacian_eigenbasis(pfc::cotangent_laplacian(sphere, 1 / std::sqrt(area)), params);
+  CHECK(raw.values[1] == Approx(0.5).epsilon(0.03));  // 2 / r^2
+  CHECK(unit.values[1] == Approx(raw.values[1] * area).epsilon(1e-6));
+}
+
+TEST_CASE("laplacian: too few vertices for k eigenpairs", "[dense][laplacian]") {
+  const pfc::Mesh sphere = pfc::make_icosphere(1.0, 0);  // 12 vertices
+  pfc::EigenbasisParams params;
+  params.k = 20;
+  CHECK(pfc_test::error_of([&] { pfc::laplacian_eigenbasis(pfc::cotangent_laplacian(sphere), params); })
+            .find("need at least 22 vertices") != std::string::npos);
+}
