@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <Eigen/Dense>
@@ -74,6 +75,30 @@ double volume_sign(const std::vector<Mesh::Point>& p, const std::vector<Triangle
   return v >= 0 ? 1 : -1;
 }
 
+// `count` Euclidean farthest points of `p` (deterministic, from vertex 0), increasing ids; all when fewer.
+std::vector<int> farthest_points(const std::vector<Mesh::Point>& p, int count) {
+  const int n = static_cast<int>(p.size());
+  std::vector<int> out;
+  if (count >= n) {
+    for (int i = 0; i < n; ++i) out.push_back(i);
+    return out;
+  }
+  std::vector<double> d(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+  int next = 0;
+  for (int s = 0; s < count; ++s) {
+    out.push_back(next);
+    const Mesh::Point c = p[static_cast<size_t>(next)];
+    double best = -1;
+    for (int i = 0; i < n; ++i) {
+      double& di = d[static_cast<size_t>(i)];
+      di = std::min(di, (p[static_cast<size_t>(i)] - c).sqrnorm());
+      if (di > best) best = di, next = i;
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 // One mesh as the method sees it.
 struct Side {
   const Mesh* fine = nullptr;
@@ -91,6 +116,7 @@ struct Side {
   Eigenbasis basis;                     // on the coarse mesh scaled to unit area
   Eigen::MatrixXd coef;                 // k_start x D: landmark functions' coefficients
   Eigen::MatrixXd functions;            // #Vc x D: the landmark functions
+  std::vector<int> targets;             // coarse ids the initial map may reach (farthest points)
 };
 
 const Mesh& coarse_mesh(const Side& s) { return s.proxied ? s.proxy.mesh : *s.fine; }
@@ -101,7 +127,13 @@ void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams&
   s.fine_points = mesh_points(mesh);
   s.fine_tris = mesh_triangles(mesh, "dense");
   s.proxied = static_cast<int>(mesh.n_vertices()) > params.coarse_vertices;
-  if (s.proxied) s.proxy = make_geodesic_proxy(mesh, params.coarse_vertices);
+  if (s.proxied) {
+    // One proxy at a time: proxy_from_parts points std::cerr at a local
+    // buffer while it adds faces, which two threads at once would leave dangling.
+    static std::mutex proxy_mutex;
+    const std::lock_guard<std::mutex> lock(proxy_mutex);
+    s.proxy = make_geodesic_proxy(mesh, params.coarse_vertices);
+  }
   const Mesh& c = coarse_mesh(s);
   s.points = mesh_points(c);
   s.tris = mesh_triangles(c, "dense proxy");
@@ -144,6 +176,7 @@ void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams&
   }
   s.coef = s.basis.vectors.leftCols(params.k_start).transpose() * s.basis.mass.asDiagonal() * f;
   s.functions = std::move(f);
+  s.targets = farthest_points(s.points, params.init_targets);
 }
 
 // What one direction of the map found.
@@ -294,6 +327,7 @@ void check_params(const DenseParams& p) {
   if (p.scales.empty()) throw Error("dense: no landmark function scales");
   for (double s : p.scales)
     if (!(s > 0)) throw Error("dense: landmark function scales must be > 0");
+  if (p.init_targets < 1) throw Error("dense: --init-targets must be >= 1");
   if (!(p.guide >= 0)) throw Error("dense: --guide must be >= 0");
   if (!(p.commutativity >= 0)) throw Error("dense: --commutativity must be >= 0");
 }
@@ -302,12 +336,13 @@ void check_params(const DenseParams& p) {
 
 json to_json(const DenseParams& p) {
   return json{{"min_pairs", p.min_pairs}, {"coarse_vertices", p.coarse_vertices}, {"k_start", p.k_start},
-              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"guide", p.guide},
+              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide},
               {"scales", p.scales},       {"commutativity", p.commutativity}};
 }
 
 DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params) {
   check_params(params);
+  Eigen::initParallel();  // Eigen's matrix products set up static state on first use: before the threads do
   DenseMap out;
   out.a = mesh_info(a);
   out.b = mesh_info(b);
@@ -353,15 +388,23 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   const ZoomOutParams zp{params.k_start, params.k_end, params.k_step};
   auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
                        Direction& d) {
+    // The initial map reaches dst's farthest-point targets only (the first
+    // ZoomOut step's local search moves each image to its nearest vertex).
     std::vector<int> image0;
     std::vector<double> d2;
+    const Eigen::Index nt = static_cast<Eigen::Index>(dst.targets.size());
     if (params.init == "fit") {
       const Eigen::MatrixXd c0 = fit_functional_map(src.coef, dst.coef, ls, ld, mu, nullptr);
-      image0 = nearest_rows(src.basis.vectors.leftCols(params.k_start) * c0,
-                            dst.basis.vectors.leftCols(params.k_start), &d2);
+      Eigen::MatrixXd t(nt, params.k_start);
+      for (Eigen::Index i = 0; i < nt; ++i)
+        t.row(i) = dst.basis.vectors.row(dst.targets[static_cast<size_t>(i)]).leftCols(params.k_start);
+      image0 = nearest_rows(src.basis.vectors.leftCols(params.k_start) * c0, t, &d2);
     } else {
-      image0 = nearest_rows(src.functions, dst.functions, &d2);
+      Eigen::MatrixXd t(nt, dst.functions.cols());
+      for (Eigen::Index i = 0; i < nt; ++i) t.row(i) = dst.functions.row(dst.targets[static_cast<size_t>(i)]);
+      image0 = nearest_rows(src.functions, t, &d2);
     }
+    for (int& v : image0) v = dst.targets[static_cast<size_t>(v)];
     double sum = 0;
     for (double x : d2) sum += x;
     d.fit_residual = sum / std::max<size_t>(1, d2.size());

@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
   stage.app().add_option("--commutativity", params.commutativity,
                          "REAL >= 0: weight of the Laplacian commutativity term")
       ->capture_default_str()->check(CLI::Range(0.0, 1e12));
+  stage.app().add_option("--init-targets", params.init_targets,
+                         "INT >= 1: the initial map reaches this many farthest points of the target\n"
+                         "(the first ZoomOut step moves each image to its nearest vertex)")
+      ->capture_default_str()->check(CLI::Range(1, 100000000));
   stage.app().add_option("--guide", params.guide,
                          "REAL >= 0: weight of the landmark functions beside the spectral embedding in\n"
                          "ZoomOut's nearest-point search (mean squared difference per function)")
