@@ -336,7 +336,7 @@ void check_params(const DenseParams& p) {
 
 json to_json(const DenseParams& p) {
   return json{{"min_pairs", p.min_pairs}, {"coarse_vertices", p.coarse_vertices}, {"k_start", p.k_start},
-              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide},
+              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide}, {"reject", p.reject},
               {"scales", p.scales},       {"commutativity", p.commutativity}};
 }
 
@@ -383,7 +383,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   const double unit = std::max(1e-12, sa.basis.values[params.k_start - 1]);
   const Eigen::VectorXd la = sa.basis.values.head(params.k_start) / unit;
   const Eigen::VectorXd lb = sb.basis.values.head(params.k_start) / unit;
-  const double mu = params.commutativity * sa.coef.squaredNorm() / params.k_start;
+  double mu = params.commutativity * sa.coef.squaredNorm() / params.k_start;
   Direction ab, ba;
   const ZoomOutParams zp{params.k_start, params.k_end, params.k_step};
   auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
@@ -415,6 +415,39 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
     if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
   });
+  // The pairs the map contradicts (either direction sends one point farther
+  // than reject sqrt(area) from its partner) are dropped and the map made again.
+  std::vector<int> dropped;
+  if (params.reject > 0) {
+    std::vector<int> kept;
+    for (size_t l = 0; l < land_a.size(); ++l) {
+      const int ca = coarse_id_of_fine(sa, land_a[l]), cb = coarse_id_of_fine(sb, land_b[l]);
+      const double dab = (sb.points[static_cast<size_t>(ab.zoom.image[static_cast<size_t>(ca)])] - sb.points[static_cast<size_t>(cb)]).norm() / sb.sqrt_area;
+      const double dba = (sa.points[static_cast<size_t>(ba.zoom.image[static_cast<size_t>(cb)])] - sa.points[static_cast<size_t>(ca)]).norm() / sa.sqrt_area;
+      (std::max(dab, dba) > params.reject ? dropped : kept).push_back(static_cast<int>(l));
+    }
+    if (!dropped.empty() && static_cast<int>(kept.size()) >= params.min_pairs) {
+      const int n_scales = static_cast<int>(params.scales.size());
+      for (Side* side : {&sa, &sb}) {
+        Eigen::MatrixXd coef(side->coef.rows(), static_cast<Eigen::Index>(kept.size()) * n_scales);
+        Eigen::MatrixXd fun(side->functions.rows(), coef.cols());
+        for (size_t j = 0; j < kept.size(); ++j)
+          for (int k = 0; k < n_scales; ++k) {
+            coef.col(static_cast<Eigen::Index>(j) * n_scales + k) = side->coef.col(kept[j] * n_scales + k);
+            fun.col(static_cast<Eigen::Index>(j) * n_scales + k) = side->functions.col(kept[j] * n_scales + k);
+          }
+        side->coef = std::move(coef);
+        side->functions = std::move(fun);
+      }
+      mu = params.commutativity * sa.coef.squaredNorm() / params.k_start;
+      run_threads(threads, [&](int t) {
+        if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
+        if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
+      });
+    } else {
+      dropped.clear();
+    }
+  }
   const int vertex_threads = worker_threads(params.threads, a.n_vertices() + b.n_vertices());
   out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads);
   out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads);
@@ -423,6 +456,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";
   out.method = json{{"name", "functional map + zoomout"},
                     {"n_landmarks", land_a.size()},
+                    {"dropped_pairs", dropped},
                     {"n_functions", static_cast<int>(sa.coef.cols())},
                     {"params", to_json(params)},
                     {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},

@@ -37,6 +37,7 @@ struct DenseParams {
   std::vector<double> scales{0.05, 0.2};  // landmark function scales, fractions of sqrt(area)
   double commutativity = 0.1;      // mu: weight of the Laplacian commutativity term (eigenvalues / lambda_k_start)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh
+  double reject = 0;               // drop the Σ3 pairs the first map sends farther apart than this x sqrt(area) and map again (0: off)
   double guide = 0;                // weight of the landmark functions in ZoomOut's search (per function mean)
   int threads = 0;                 // worker threads, 0 = all cores; the result does not depend on it
 };

@@ -62,6 +62,10 @@ int main(int argc, char** argv) {
                          "INT >= 1: the initial map reaches this many farthest points of the target\n"
                          "(the first ZoomOut step moves each image to its nearest vertex)")
       ->capture_default_str()->check(CLI::Range(1, 100000000));
+  stage.app().add_option("--reject", params.reject,
+                         "REAL >= 0, fraction of sqrt(area): drop the pairs the first map sends farther\n"
+                         "from their partner and map again (0 = off)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   stage.app().add_option("--guide", params.guide,
                          "REAL >= 0: weight of the landmark functions beside the spectral embedding in\n"
                          "ZoomOut's nearest-point search (mean squared difference per function)")
