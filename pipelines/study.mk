@@ -9,7 +9,10 @@
 # Outputs under $(STUDY_OUT) (out/study; with QUICK=1 the reports in out/study/quick):
 #   results.csv, results.json   one row per run (study_table.py)
 #   SUMMARY.md                  mean C per class x degradation x level, targets, plots
-#   plots/*.png                 Figure 1 (a)-(d) (gnuplot, study_plots.gp)
+#   plots/*.png                 Figure 1 (a)-(d) (gnuplot, study_plots.gp) and the dense
+#                               map's cumulative error curves, clean and every degradation
+#                               at PICTURE_LEVEL (dense-cumulative.png, dense_cumulative.gp;
+#                               not with MATCH_ARGS=DENSE=0)
 #   pictures/*.png              one result picture per class and degradation
 #                               (the pose with the median C at level 2), cross-class pairs
 #   runs/<class>/<pose>.<deg><level>/   each run's match.mk OUT (wall_seconds, run.txt)
@@ -37,6 +40,7 @@ PYTHON ?= python3
 GNUPLOT ?= gnuplot
 TABLE := $(PYTHON) $(PIPELINES)study_table.py
 PLOTS_GP := $(PIPELINES)study_plots.gp
+DENSE_GP := $(PIPELINES)dense_cumulative.gp
 
 # QUICK=1: one pose per class (cat6, centaur1, horse5), every degradation and level, the sweeps and the cross pairs. The runs are shared
 # with the full study (a later full build reuses them); the table, plots,
@@ -74,7 +78,7 @@ PICTURE_LEVEL ?= 2
 
 # Every run also depends on the programs it calls and on the match pipeline.
 STAGE_BINS := $(wildcard $(addprefix $(BIN)/pfc-,smooth curvature critical persistence sample \
-              features assign kernel complete evaluate))
+              features assign kernel complete dense evaluate))
 MATCH_DEPS := $(MATCH) $(PIPELINES)params.mk $(STAGE_BINS)
 
 # The parameters of this study, kept in a stamp file rewritten only when they
@@ -231,16 +235,21 @@ PICTURE_PNG := $(foreach c,$(CLASSES),$(foreach d,clean $(DEGRADATIONS),$(PICTUR
 # ---------------------------------------------------------------------------
 # The table, the plot data, the plots and the summary.
 TABLE_OUT := $(REPORT)/results.csv $(REPORT)/results.json $(PLOTS)/kappa.dat $(PLOTS)/tau.dat \
-             $(PLOTS)/mean_c.dat $(foreach c,$(CLASSES),$(PLOTS)/pairs-$(c).dat)
+             $(PLOTS)/mean_c.dat $(foreach c,$(CLASSES),$(PLOTS)/pairs-$(c).dat) $(PLOTS)/cumulative.dat
 $(TABLE_OUT) &: $(RUN_DONE) $(addsuffix /.done,$(KAPPA_DIRS) $(TAU_DIRS)) $(PIPELINES)study_table.py
 	@mkdir -p $(PLOTS)
 	$(TABLE) table --out $(REPORT) --plots $(PLOTS) --level $(PICTURE_LEVEL) \
 	  --kappa-dirs $(KAPPA_DIRS) --tau-dirs $(TAU_DIRS) --runs $(ALL_RUNS)
 
-PLOT_PNG := $(PLOTS)/fig1a-kappa.png $(PLOTS)/fig1b-tau.png $(PLOTS)/fig1c-mean-c.png \
-            $(foreach c,$(CLASSES),$(PLOTS)/fig1d-$(c).png)
-$(PLOT_PNG) &: $(TABLE_OUT) $(PLOTS_GP)
+FIG_PNG := $(PLOTS)/fig1a-kappa.png $(PLOTS)/fig1b-tau.png $(PLOTS)/fig1c-mean-c.png \
+           $(foreach c,$(CLASSES),$(PLOTS)/fig1d-$(c).png)
+$(FIG_PNG) &: $(TABLE_OUT) $(PLOTS_GP)
 	$(GNUPLOT) -e "dir='$(PLOTS)'; classes='$(CLASSES)'; level='$(PICTURE_LEVEL)'" $(PLOTS_GP)
+# The dense map's curves (the runs have map.json unless MATCH_ARGS holds DENSE=0).
+DENSE_PNG := $(if $(findstring DENSE=0,$(MATCH_ARGS)),,$(PLOTS)/dense-cumulative.png)
+$(PLOTS)/dense-cumulative.png: $(TABLE_OUT) $(DENSE_GP)
+	$(GNUPLOT) -e "data='$(PLOTS)/cumulative.dat'; out='$@'; name='mean per degradation, level $(PICTURE_LEVEL)'; mode='series'" $(DENSE_GP)
+PLOT_PNG := $(FIG_PNG) $(DENSE_PNG)
 
 $(REPORT)/SUMMARY.md: $(TABLE_OUT) $(PLOT_PNG) $(PICTURE_PNG) $(CROSS_PNG) $(PIPELINES)study_table.py
 	$(TABLE) summary --out $(REPORT) --params $(PARAMS) --plots $(PLOT_PNG) --pictures $(PICTURE_PNG) $(CROSS_PNG) \

@@ -5,13 +5,18 @@
   study_table.py table --out DIR --plots DIR --level L \\
                  --kappa-dirs D... --tau-dirs D... --runs RUN_DIR...
         writes DIR/results.csv, DIR/results.json and the gnuplot data
-        (kappa.dat, tau.dat, mean_c.dat, clean.gp, pairs-<class>.dat) in --plots
+        (kappa.dat, tau.dat, mean_c.dat, clean.gp, pairs-<class>.dat and, with
+        dense maps, cumulative.dat) in --plots
   study_table.py summary --out DIR --plots PNG... --pictures PNG... --spans FILE...
         writes DIR/SUMMARY.md from DIR/results.json
 
 A run dir is a match.mk OUT with run.txt (key=value lines written by study.mk),
 status (ok | failed), wall_seconds, evaluation.json, sigma1.json, sigma2.json
-and correspondences.json. Standard library only."""
+and correspondences.json. When evaluation.json has a "dense" block
+(pfc-evaluate --map), the rows gain dense_C, dense_orientation, dense_within
+(share within 0.05 d_g), dense_coverage and dense_tearing, the summary a dense
+table, and plots/cumulative.dat the mean cumulative curve per degradation at
+--level (and clean). Standard library only."""
 import argparse
 import csv
 import filecmp
@@ -25,7 +30,8 @@ TARGETS = {"noise": [0.03, 0.03, 0.03], "outliers": [0.03, 0.03, 0.03],
            "holes": [0.03, 0.03, 0.03], "partial": [0.05, 0.08, 0.12]}
 COLUMNS = ["class", "pose", "degradation", "level", "kappa", "tau", "R", "status",
            "X", "X_tilde", "sigma1", "sigma2", "sigma3", "n_correct", "n_symmetric",
-           "n_mismatch", "C", "geodesic_diameter", "unverified", "smoothed", "wall_seconds", "run_dir"]
+           "n_mismatch", "C", "geodesic_diameter", "unverified", "smoothed", "wall_seconds",
+           "dense_C", "dense_orientation", "dense_within", "dense_coverage", "dense_tearing", "run_dir"]
 
 
 def load(path):
@@ -89,6 +95,14 @@ def read_run(d):
     row["sigma3"] = e["n_correspondences"]
     for k in ("n_correct", "n_symmetric", "n_mismatch", "C", "geodesic_diameter"):
         row[k] = e[k]
+    dn = e.get("dense")
+    if dn:
+        row["dense_C"] = dn["C"]
+        row["dense_orientation"] = dn["orientation"]
+        row["dense_within"] = dn.get("within_0.05")
+        row["dense_coverage"] = dn["coverage"]
+        row["dense_tearing"] = dn.get("tearing", {}).get("share")
+        row["_cumulative"] = dn.get("cumulative")
     try:  # pfc-complete's flag: its verification stopped at the floor, pairs still contradicted
         row["unverified"] = bool(load(os.path.join(d, "correspondences.json"))["summary"]
                                  .get("verification_floor", False))
@@ -144,6 +158,7 @@ def write_sweep(path, name, dirs):
 def cmd_table(args):
     rows = [read_run(d) for d in args.runs]
     os.makedirs(args.plots, exist_ok=True)
+    curves = {r["run_dir"]: r.pop("_cumulative", None) for r in rows}
     with open(os.path.join(args.out, "results.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS)
         w.writeheader()
@@ -180,6 +195,20 @@ def cmd_table(args):
                          and r["level"] == lv]
                     vals.append(fmt(mean(m)))
                 f.write(p + " " + " ".join(vals) + "\n")
+    # The dense cumulative curves: mean share per threshold, clean and each degradation at --level.
+    series = []
+    for deg in DEGRADATIONS:
+        lv = 0 if deg == "clean" else args.level
+        cs = [curves[r["run_dir"]] for r in rows if r["degradation"] == deg and r["level"] == lv
+              and curves.get(r["run_dir"])]
+        if cs:
+            series.append(("clean" if deg == "clean" else "%s%d" % (deg, lv), cs))
+    with open(os.path.join(args.plots, "cumulative.dat"), "w") as f:
+        f.write("threshold " + " ".join(n for n, _ in series) + "\n")
+        if series:
+            for k in range(min(len(c) for _, cs in series for c in cs)):
+                f.write("%g " % series[0][1][0][k][0] +
+                        " ".join("%.4f" % (sum(c[k][1] for c in cs) / len(cs)) for _, cs in series) + "\n")
 
 
 def cmd_summary(args):
@@ -217,6 +246,29 @@ def cmd_summary(args):
             L.append("| %s | %s | " % (deg, "-" if lv == 0 else lv) +
                      " | ".join(fmt(group_mean(rows, s, deg, lv)) for s in scopes) + " | %d |" % n)
     L.append("")
+    dense_rows = [r for r in ok if r.get("dense_C") is not None]
+    if dense_rows:
+        L.append("## Dense map (pfc-dense, evaluated by pfc-evaluate --map on the vertices with truth)")
+        L.append("")
+        L.append("Mean dense C per scope; then over all classes: runs, mirrored runs, mean share within "
+                 "0.05 d_g, mean coverage, mean tearing.")
+        L.append("")
+        L.append("| degradation | level | " + " | ".join(scopes) + " | runs | mirrored | within 0.05 "
+                 "| coverage | tearing |")
+        L.append("|---|---|" + "---|" * len(scopes) + "---|---|---|---|---|")
+        for deg in DEGRADATIONS:
+            for lv in ([0] if deg == "clean" else [1, 2, 3]):
+                g = [r for r in dense_rows if r["degradation"] == deg and r["level"] == lv]
+                if not g:
+                    continue
+                cells = [fmt(mean(r["dense_C"] for r in g if s == "all" or r["class"] == s)) for s in scopes]
+                L.append("| %s | %s | %s | %d | %d | %s | %s | %s |" % (
+                    deg, "-" if lv == 0 else lv, " | ".join(cells), len(g),
+                    sum(1 for r in g if r["dense_orientation"] == "mirrored"),
+                    fmt(mean(r["dense_within"] for r in g), "%.3f"),
+                    fmt(mean(r["dense_coverage"] for r in g), "%.3f"),
+                    fmt(mean(r["dense_tearing"] for r in g), "%.4f")))
+        L.append("")
     L.append("## Matches by category, summed over all classes")
     L.append("")
     L.append("| degradation | level | runs | Σ3 | correct | symmetric | mismatch | runs with C ≤ 0.03 "

@@ -5,6 +5,9 @@
 #   make -f pipelines/tosca.mk all-table  # all 22 pairs, a table
 #
 # Parameters as in match.mk (KAPPA=..., TAU=...); results in $(TOSCA_OUT)/<a>--<b>/.
+# With the dense map (match.mk's DENSE, on by default) every table gains the
+# dense columns and writes the dense cumulative error curves of its pairs to
+# $(TOSCA_OUT)/cumulative-<table>.dat and, with gnuplot, .png.
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
 PIPELINES := $(dir $(lastword $(MAKEFILE_LIST)))
@@ -20,11 +23,20 @@ a_of = $(firstword $(subst --, ,$(1)))
 b_of = $(lastword $(subst --, ,$(1)))
 class_of = $(patsubst %0,%,$(call a_of,$(1)))
 
+GNUPLOT ?= gnuplot
+# The table of pairs $(2) (OUT dirs) named $(1), with the cumulative curves.
+define print_table
+@python3 $(PIPELINES)table.py --cumulative $(TOSCA_OUT)/cumulative-$(1).dat $(2)
+@if command -v $(GNUPLOT) > /dev/null && [ $$(head -n 1 $(TOSCA_OUT)/cumulative-$(1).dat | wc -w) -gt 2 ]; then \
+  $(GNUPLOT) -e "data='$(TOSCA_OUT)/cumulative-$(1).dat'; out='$(TOSCA_OUT)/cumulative-$(1).png'; name='$(1)'" \
+    $(PIPELINES)dense_cumulative.gp; fi
+endef
+
 .PHONY: table all-table FORCE
 table: $(foreach p,$(SIX),$(TOSCA_OUT)/$(p)/.done)
-	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/,$(SIX))
+	$(call print_table,table,$(addprefix $(TOSCA_OUT)/,$(SIX)))
 all-table: $(foreach p,$(ALL),$(TOSCA_OUT)/$(p)/.done)
-	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/,$(ALL))
+	$(call print_table,all-table,$(addprefix $(TOSCA_OUT)/,$(ALL)))
 
 # Independently meshed surfaces (../shared/data/tosca_5k: every pose remeshed on
 # its own to about 5,000 vertices), the same 22 pairs three ways:
@@ -36,11 +48,11 @@ all-table: $(foreach p,$(ALL),$(TOSCA_OUT)/$(p)/.done)
 DATA5K ?= $(abspath $(DATA)/../tosca_5k)
 .PHONY: remeshed-table mixed-table mixed-rev-table
 remeshed-table: $(foreach p,$(ALL),$(TOSCA_OUT)/5k/$(p)/.done)
-	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/5k/,$(ALL))
+	$(call print_table,remeshed-table,$(addprefix $(TOSCA_OUT)/5k/,$(ALL)))
 mixed-table: $(foreach p,$(ALL),$(TOSCA_OUT)/full-5k/$(p)/.done)
-	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/full-5k/,$(ALL))
+	$(call print_table,mixed-table,$(addprefix $(TOSCA_OUT)/full-5k/,$(ALL)))
 mixed-rev-table: $(foreach p,$(ALL),$(TOSCA_OUT)/5k-full/$(p)/.done)
-	@python3 $(PIPELINES)table.py $(addprefix $(TOSCA_OUT)/5k-full/,$(ALL))
+	$(call print_table,mixed-rev-table,$(addprefix $(TOSCA_OUT)/5k-full/,$(ALL)))
 
 TRUTH_5K_FULL := $(foreach c,cat centaur horse,$(TOSCA_OUT)/truth/$(c)0-5k.txt)
 $(TRUTH_5K_FULL): $(TOSCA_OUT)/truth/%0-5k.txt: $(DATA)/%0.off $(DATA5K)/%0.off $(PIPELINES)nearest_truth.py

@@ -1,5 +1,7 @@
 #include "io/evaluation.h"
 
+#include <cstdio>
+
 namespace pfc {
 
 void to_json(json& j, const EvaluateParams& p) {
@@ -10,8 +12,46 @@ void to_json(json& j, const EvaluateParams& p) {
            {"sym", p.sym.empty() ? std::string("none") : p.sym}};
 }
 
+void to_json(json& j, const DenseEvaluationParams& p) {
+  j = json{{"within_threshold", p.within_threshold}, {"cumulative_max", p.cumulative_max},
+           {"cumulative_step", p.cumulative_step}, {"tear_threshold", p.tear_threshold},
+           {"max_vertices", p.max_vertices}};
+}
+
+std::string within_key(double threshold) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "within_%g", threshold);
+  return buf;
+}
+
+json dense_evaluation_json(const DenseEvaluation& ev, int max_vertices, const std::string& map_orientation) {
+  json d;
+  d["C"] = ev.C;
+  d["C_truth"] = ev.C_truth;
+  if (ev.has_symmetric) d["C_symmetric"] = ev.C_symmetric;
+  d["orientation"] = ev.orientation;
+  d["map_orientation"] = map_orientation;
+  d["mean_error_sqrt_area"] = ev.mean_error_sqrt_area;
+  d["area_a"] = ev.area;
+  d["n_evaluated"] = ev.n_evaluated;
+  d["n_no_truth"] = ev.n_no_truth;
+  d[within_key(ev.within_threshold)] = ev.within;
+  d["within_threshold"] = ev.within_threshold;
+  d["coverage"] = ev.coverage;
+  json cum = json::array();
+  for (const auto& c : ev.cumulative) cum.push_back(json::array({c.first, c.second}));
+  d["cumulative"] = cum;
+  d["subset"] = json{{"method", ev.subset.method},
+                     {"n_vertices", ev.subset.vertices.size()},
+                     {"max_vertices", max_vertices}};
+  if (ev.has_tearing)
+    d["tearing"] = json{{"share", ev.tearing}, {"n_torn", ev.n_torn}, {"n_edges", ev.n_edges},
+                        {"threshold", ev.tear_threshold}};
+  return d;
+}
+
 void write_evaluation(const std::string& path, const EvaluateResult& r, const Matches& m,
-                      const MeshInfo& mesh, const Producer& producer) {
+                      const MeshInfo& mesh, const Producer& producer, const json* dense) {
   const Evaluation& ev = r.evaluation;
   json doc = make_envelope("pfc.evaluation", 1, producer, &mesh);
   doc["meshes"] = json{{"a", to_json(m.a.mesh)}, {"b", to_json(m.b.mesh)}};
@@ -45,6 +85,7 @@ void write_evaluation(const std::string& path, const EvaluateResult& r, const Ma
                          {"class", to_string(pe.cls)}});
   }
   doc["pairs"] = pairs;
+  if (dense) doc["dense"] = *dense;
   write_document(path, doc);
 }
 

@@ -85,6 +85,39 @@ void describe_map(const json& doc, std::ostringstream& os) {
   }
 }
 
+// pfc.evaluation with a "dense" block: its figures on one line and the
+// cumulative curve every 0.05 d_g, before the generic listing.
+void describe_dense_evaluation(const json& d, std::ostringstream& os) {
+  auto num = [&](const char* key) {
+    std::ostringstream v;
+    v << std::setprecision(4);
+    if (d.contains(key) && d[key].is_number()) v << d[key].get<double>(); else v << "?";
+    return v.str();
+  };
+  os << "dense: C = " << num("C") << " (" << d.value("orientation", std::string("?")) << ", C_truth "
+     << num("C_truth");
+  if (d.contains("C_symmetric")) os << ", C_symmetric " << num("C_symmetric");
+  os << "), mean error / sqrt(area) = " << num("mean_error_sqrt_area") << ", within 0.05 d_g "
+     << num("within_0.05") << ", coverage " << num("coverage");
+  if (d.contains("tearing") && d["tearing"].is_object() && d["tearing"].contains("share") &&
+      d["tearing"]["share"].is_number())
+    os << ", tearing " << std::setprecision(4) << d["tearing"]["share"].get<double>();
+  os << "; " << d.value("n_evaluated", 0) << " vertices evaluated";
+  if (d.contains("subset") && d["subset"].is_object())
+    os << " (" << d["subset"].value("method", std::string("?")) << ")";
+  os << "\n";
+  if (d.contains("cumulative") && d["cumulative"].is_array()) {
+    os << "dense cumulative (threshold d_g: share):";
+    for (const auto& c : d["cumulative"])
+      if (c.is_array() && c.size() == 2 && c[0].is_number() && c[1].is_number()) {
+        const double x = c[0].get<double>();
+        if (std::fabs(x * 20 - std::round(x * 20)) < 1e-9)
+          os << " " << std::setprecision(3) << x << ": " << std::setprecision(3) << c[1].get<double>();
+      }
+    os << "\n";
+  }
+}
+
 std::string describe_json(const std::string& path, const std::string& bytes) {
   json doc;
   try {
@@ -113,6 +146,9 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
   }
   const bool is_map = doc.is_object() && doc.value("format", json("")) == "pfc.map";
   if (is_map) describe_map(doc, os);
+  if (doc.is_object() && doc.value("format", json("")) == "pfc.evaluation" && doc.contains("dense") &&
+      doc["dense"].is_object())
+    describe_dense_evaluation(doc["dense"], os);
   if (doc.is_object()) {
     for (auto it = doc.begin(); it != doc.end(); ++it) {
       const std::string& k = it.key();

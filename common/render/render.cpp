@@ -874,6 +874,80 @@ Scene run_render_matches(const Matches& matches, const std::string& matches_path
   return scene;
 }
 
+TransferPattern transfer_pattern(const Mesh& mesh_a, int cells) {
+  if (cells < 1) throw Error("transfer pattern: cells must be >= 1");
+  TransferPattern p;
+  p.cells = cells;
+  if (mesh_a.n_vertices() == 0) return p;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (auto vh : mesh_a.vertices()) {
+    const Vec3 q = to_eigen(mesh_a.point(vh));
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  p.origin = lo;
+  p.longest = std::max((hi - lo).maxCoeff(), 1e-300);
+  p.extent = ((hi - lo) / p.longest).cwiseMax(1e-12);
+  return p;
+}
+
+std::vector<Eigen::Vector3d> transfer_coordinates(const Mesh& mesh_a, const TransferPattern& pattern) {
+  std::vector<Eigen::Vector3d> u;
+  u.reserve(mesh_a.n_vertices());
+  for (auto vh : mesh_a.vertices()) u.push_back((to_eigen(mesh_a.point(vh)) - pattern.origin) / pattern.longest);
+  return u;
+}
+
+Color pattern_color(const Eigen::Vector3d& u, const TransferPattern& pattern) {
+  // Base colour: u spread over the box per axis, kept away from black.
+  const Vec3 t = u.cwiseQuotient(pattern.extent).cwiseMax(0.0).cwiseMin(1.0);
+  long parity = 0;
+  for (int k = 0; k < 3; ++k) parity += static_cast<long>(std::floor(u[k] * pattern.cells));
+  const double shade = (parity % 2 == 0) ? 1.0 : 0.55;
+  return {clamp01(shade * (0.15 + 0.85 * t[0])), clamp01(shade * (0.15 + 0.85 * t[1])),
+          clamp01(shade * (0.15 + 0.85 * t[2]))};
+}
+
+std::vector<Eigen::Vector3d> coordinates_through_map(const std::vector<Eigen::Vector3d>& coords_a,
+                                                     const std::vector<Triangle>& faces_a,
+                                                     const std::vector<SurfacePoint>& b_to_a) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(b_to_a.size());
+  for (size_t j = 0; j < b_to_a.size(); ++j) {
+    const SurfacePoint& sp = b_to_a[j];
+    if (sp.face < 0 || sp.face >= static_cast<int>(faces_a.size()))
+      throw Error("transfer: face " + std::to_string(sp.face) + " of vertex " + std::to_string(j) +
+                  " out of range [0, " + std::to_string(faces_a.size()) + ")");
+    const Triangle& f = faces_a[static_cast<size_t>(sp.face)];
+    Vec3 u = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      if (f[k] < 0 || f[k] >= static_cast<int>(coords_a.size())) throw Error("transfer: face vertex out of range");
+      u += sp.bary[k] * coords_a[static_cast<size_t>(f[k])];
+    }
+    out.push_back(u);
+  }
+  return out;
+}
+
+Scene run_render_transfer(const DenseMap& map, const std::string& map_path, const Mesh& mesh_a,
+                          const Mesh& mesh_b, int cells) {
+  check_mesh(map.a, mesh_info(mesh_a), map_path);
+  check_mesh(map.b, mesh_info(mesh_b), map_path);
+  if (map.b_to_a.size() != mesh_b.n_vertices())
+    throw Error(map_path + ": b_to_a has " + std::to_string(map.b_to_a.size()) + " points, mesh b " +
+                std::to_string(mesh_b.n_vertices()) + " vertices");
+  const TransferPattern pattern = transfer_pattern(mesh_a, cells);
+  const std::vector<Vec3> ua = transfer_coordinates(mesh_a, pattern);
+  const std::vector<Vec3> ub = coordinates_through_map(ua, mesh_triangles(mesh_a, map_path), map.b_to_a);
+  Scene scene;
+  SceneMesh a{&mesh_a, {}, {}}, b{&mesh_b, {}, {}};
+  for (const Vec3& u : ua) a.colors.push_back(pattern_color(u, pattern));
+  for (const Vec3& u : ub) b.colors.push_back(pattern_color(u, pattern));
+  scene.meshes.push_back(std::move(a));
+  scene.meshes.push_back(std::move(b));
+  return scene;
+}
+
 void write_render(const Scene& scene, const RenderOptions& o, bool lines) {
   write_png(o.output, render_scene(scene, o.params));
   if (o.ply.empty()) return;

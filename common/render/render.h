@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "io/envelope.h"
+#include "io/map.h"
 #include "io/matches.h"
 #include "io/mesh_io.h"
 #include "core/mesh.h"
@@ -187,6 +188,32 @@ struct MatchMarks {
 MatchMarks marks_from_matches(const Matches& matches, const json* evaluation,
                               const std::string& evaluation_path);
 
+// ---- a dense map's picture: a pattern on A, carried to B -------------------
+// The pattern is a function of a point's texture coordinate u (its position
+// in A's bounding box, divided by the box's longest side: u in [0, 1]^3 along
+// the longest axis): the base colour is u itself, spread per axis over the
+// box (so left and right, front and back, top and bottom differ: a mirrored
+// map shows), darkened on alternate cells of a 3D checker of `cells` cubes
+// along the longest side (so a tear or a local fold shows as broken squares).
+struct TransferPattern {
+  Eigen::Vector3d origin{0, 0, 0};  // A's bounding-box minimum, mesh units of A
+  Eigen::Vector3d extent{1, 1, 1};  // its side lengths divided by the longest (each in (0, 1])
+  double longest = 1;               // the longest side, mesh units of A
+  int cells = 8;                    // checker cubes along the longest side (>= 1)
+};
+TransferPattern transfer_pattern(const Mesh& mesh_a, int cells);
+// The texture coordinates of A's vertices (#V(A)).
+std::vector<Eigen::Vector3d> transfer_coordinates(const Mesh& mesh_a, const TransferPattern& pattern);
+// The colour of texture coordinate u.
+Color pattern_color(const Eigen::Vector3d& u, const TransferPattern& pattern);
+// B's texture coordinates through the map: for vertex j of B, the
+// barycentric blend of `coords_a` (#V(A)) over face b_to_a[j].face of
+// `faces_a` (A's face list, core/mesh order). Throws pfc::Error on a face out
+// of range or a map of the wrong size.
+std::vector<Eigen::Vector3d> coordinates_through_map(const std::vector<Eigen::Vector3d>& coords_a,
+                                                     const std::vector<Triangle>& faces_a,
+                                                     const std::vector<SurfacePoint>& b_to_a);
+
 // ---- pfc-render: one entry point per subcommand -----------------------------
 // The options every subcommand shares, as given on the command line.
 struct RenderOptions {
@@ -218,6 +245,11 @@ Scene run_render_points(const MeshFile& file, const std::string& path, const std
 // the pfc.evaluation file `evaluation_path` when not empty.
 Scene run_render_matches(const Matches& matches, const std::string& matches_path, const Mesh& mesh_a,
                          const Mesh& mesh_b, const std::string& evaluation_path);
+// transfer: meshes a and b of `map` side by side (fingerprints checked;
+// `map_path` names it in errors), a in its own pattern (`cells` checker cubes
+// along its longest side), b coloured through the map's b_to_a.
+Scene run_render_transfer(const DenseMap& map, const std::string& map_path, const Mesh& mesh_a,
+                          const Mesh& mesh_b, int cells);
 // The picture of `scene` to options.output and, with options.ply, the scene
 // PLY; with `lines` also the links to <ply without .ply>.lines.ply.
 void write_render(const Scene& scene, const RenderOptions& options, bool lines);

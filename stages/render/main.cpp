@@ -2,6 +2,7 @@
 // vertex field, a mesh with marked points, or two meshes side by side with
 // their correspondences; optionally the same scene as PLY for MeshLab.
 #include "core/stage.h"
+#include "io/map.h"
 #include "io/matches.h"
 #include "io/mesh_io.h"
 #include "render/render.h"
@@ -13,7 +14,10 @@ int main(int argc, char** argv) {
                    "  points:  a mesh with critical points or features (minima blue squares, maxima\n"
                    "           red discs, saddles green diamonds; hidden ones dimmed),\n"
                    "  matches: two meshes side by side with correspondences (same colour per pair,\n"
-                   "           joined by a line; lines green/orange/red by class with --evaluation).",
+                   "           joined by a line; lines green/orange/red by class with --evaluation),\n"
+                   "  transfer: a dense map (pfc.map): mesh a in a pattern of its own (colour = position\n"
+                   "           in its bounding box, checker cubes darkened), mesh b coloured through\n"
+                   "           the map; flips show as swapped colours, tears as broken squares.",
                    argc, argv);
   CLI::App& app = stage.app();
   app.require_subcommand(1);
@@ -53,6 +57,18 @@ int main(int argc, char** argv) {
   matches->add_option("--evaluation", m_eval, "pfc.evaluation: colour lines by class")->type_name("FILE");
   pfc::add_render_options(*matches, mo, "1600x800");
 
+  std::string t_input = "-", t_mesh_a, t_mesh_b;
+  int t_cells = 8;
+  pfc::RenderOptions to;  // transfer
+  CLI::App* transfer = app.add_subcommand("transfer", "a dense map: a pattern on mesh a carried to mesh b");
+  transfer->add_option("input", t_input, "pfc.map (pfc-dense); '-' = stdin")
+      ->capture_default_str()->type_name("FILE");
+  transfer->add_option("--mesh-a", t_mesh_a, "mesh a of the map")->required()->type_name("FILE");
+  transfer->add_option("--mesh-b", t_mesh_b, "mesh b of the map")->required()->type_name("FILE");
+  transfer->add_option("--cells", t_cells, "INT >= 1: checker cubes along mesh a's longest side")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
+  pfc::add_render_options(*transfer, to, "1600x800");
+
   return stage.run([&] {
     if (field->parsed()) {
       pfc::apply_render_options(fo, 800, 800);
@@ -68,6 +84,14 @@ int main(int argc, char** argv) {
       const pfc::Scene scene = pfc::run_render_points(file, p_input, p_points, p_saddles, p_field);
       stage.log(std::to_string(scene.meshes[0].marks.size()) + " points");
       pfc::write_render(scene, po, false);
+    } else if (transfer->parsed()) {
+      pfc::apply_render_options(to, 1600, 800);
+      const pfc::DenseMap map = pfc::read_map(t_input);
+      const pfc::Mesh mesh_a = pfc::read_mesh(t_mesh_a), mesh_b = pfc::read_mesh(t_mesh_b);
+      const pfc::Scene scene = pfc::run_render_transfer(map, t_input, mesh_a, mesh_b, t_cells);
+      stage.log("transfer: " + std::to_string(mesh_a.n_vertices()) + " -> " + std::to_string(mesh_b.n_vertices()) +
+                " vertices (" + map.orientation + ")");
+      pfc::write_render(scene, to, false);
     } else {
       pfc::apply_render_options(mo, 1600, 800);
       const pfc::Matches m = pfc::read_matches(m_input);

@@ -4,7 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -266,4 +269,127 @@ TEST_CASE("render: marks and links of a matches file, coloured by evaluation", "
   CHECK_THROWS_AS(marks_from_matches(m, &ev, "ev.json"), pfc::Error);
   ev["pairs"].erase(1);
   CHECK_THROWS_AS(marks_from_matches(m, &ev, "ev.json"), pfc::Error);
+}
+
+namespace {
+
+// A dense map between `a` and `b` sending vertex j of b to vertex image[j] of
+// a (as the corner of a face holding it), and a to b by vertex id.
+DenseMap vertex_map_between(const Mesh& a, const Mesh& b, const std::vector<int>& image) {
+  DenseMap m;
+  m.a = mesh_info(a);
+  m.b = mesh_info(b);
+  m.orientation = "direct";
+  const auto tri = mesh_triangles(a);
+  std::vector<SurfacePoint> corner(a.n_vertices());
+  for (size_t f = 0; f < tri.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      corner[tri[f][k]] = {tri[f][k], static_cast<int>(f), {0, 0, 0}};
+      corner[tri[f][k]].bary[k] = 1;
+    }
+  for (int v : image) m.b_to_a.push_back(corner[v]);
+  for (size_t v = 0; v < a.n_vertices(); ++v) m.a_to_b.push_back({static_cast<int>(v % b.n_vertices()), 0, {1, 0, 0}});
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("render: transfer colours b through the map, by barycentric blend", "[render][transfer]") {
+  const Mesh a = make_ellipsoid(1.5, 1.0, 0.7, 3);
+  const TransferPattern pat = transfer_pattern(a, 8);
+  CHECK(pat.longest == Approx(3.0));
+  CHECK(pat.extent.x() == Approx(1.0));
+  const auto ua = transfer_coordinates(a, pat);
+  // The pattern: the base colour follows the position, alternate cells darker.
+  const Color lo = pattern_color(Eigen::Vector3d(0.01, 0.01, 0.01), pat);
+  const Color next = pattern_color(Eigen::Vector3d(0.01 + 1.0 / 8, 0.01, 0.01), pat);
+  CHECK(next.r < lo.r + 0.85f * 0.125f);  // darker cell
+  CHECK(lo.r == Approx(0.15 + 0.85 * 0.01).epsilon(0.01));
+  // A face's barycentric blend of its corners' coordinates.
+  const auto tri = mesh_triangles(a);
+  const SurfacePoint mid{tri[5][0], 5, {0.2, 0.3, 0.5}};
+  const auto ub = coordinates_through_map(ua, tri, {mid});
+  const Eigen::Vector3d want = 0.2 * ua[tri[5][0]] + 0.3 * ua[tri[5][1]] + 0.5 * ua[tri[5][2]];
+  CHECK((ub[0] - want).norm() < 1e-12);
+  CHECK_THROWS_AS(coordinates_through_map(ua, tri, {{0, static_cast<int>(tri.size()), {1, 0, 0}}}), Error);
+
+  // The scene: b's vertex j gets the colour of a's vertex image[j].
+  const Mesh b = make_ellipsoid(1.5, 1.0, 0.7, 2);
+  std::vector<int> image;
+  for (size_t j = 0; j < b.n_vertices(); ++j) image.push_back(static_cast<int>((j * 7) % a.n_vertices()));
+  const Scene scene = run_render_transfer(vertex_map_between(a, b, image), "m.json", a, b, 8);
+  REQUIRE(scene.meshes.size() == 2);
+  REQUIRE(scene.meshes[1].colors.size() == b.n_vertices());
+  for (size_t j = 0; j < b.n_vertices(); j += 17) {
+    const Color want_c = scene.meshes[0].colors[image[j]];
+    CHECK(scene.meshes[1].colors[j].r == want_c.r);
+    CHECK(scene.meshes[1].colors[j].g == want_c.g);
+    CHECK(scene.meshes[1].colors[j].b == want_c.b);
+  }
+  // A map made for other meshes is refused.
+  CHECK_THROWS_AS(run_render_transfer(vertex_map_between(a, b, image), "m.json", b, b, 8), Error);
+}
+
+TEST_CASE("render: the transfer picture of the identity shows b as a", "[render][transfer]") {
+  const Mesh a = make_ellipsoid(1.5, 1.0, 0.7, 3);
+  std::vector<int> identity;
+  for (size_t j = 0; j < a.n_vertices(); ++j) identity.push_back(static_cast<int>(j));
+  RenderParams p;
+  p.width = 200;
+  p.height = 100;
+  p.view = parse_view("top");
+  const Image same = render_scene(run_render_transfer(vertex_map_between(a, a, identity), "m.json", a, a, 6), p);
+  // Left half (a) and right half (b) are the same picture.
+  int differ = 0, coloured = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x) {
+      const std::uint8_t* l = same.pixel(x, y);
+      const std::uint8_t* r = same.pixel(x + 100, y);
+      coloured += !(l[0] == 255 && l[1] == 255 && l[2] == 255);
+      for (int k = 0; k < 3; ++k) differ += std::abs(int(l[k]) - int(r[k])) > 2;
+    }
+  CHECK(coloured > 2000);
+  CHECK(differ == 0);
+  // Through the mirror x -> -x, b's picture is a's mirrored: many pixels differ.
+  std::vector<int> mirror(a.n_vertices());
+  std::map<std::array<long, 3>, int> at;
+  auto key = [](const Mesh::Point& q) {
+    return std::array<long, 3>{std::lround(q[0] * 1e6), std::lround(q[1] * 1e6), std::lround(q[2] * 1e6)};
+  };
+  for (auto vh : a.vertices()) at[key(a.point(vh))] = vh.idx();
+  for (auto vh : a.vertices()) {
+    Mesh::Point q = a.point(vh);
+    q[0] = -q[0];
+    mirror[vh.idx()] = at.at(key(q));
+  }
+  const Image flipped = render_scene(run_render_transfer(vertex_map_between(a, a, mirror), "m.json", a, a, 6), p);
+  int differ_flip = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x)
+      differ_flip += std::abs(int(flipped.pixel(x, y)[0]) - int(flipped.pixel(x + 100, y)[0])) > 20;
+  CHECK(differ_flip > coloured / 4);
+}
+
+TEST_CASE("render: pfc-render transfer draws a PNG and refuses a map of other meshes", "[render][transfer][cli]") {
+  const std::string bin = std::string(PFC_BIN_DIR) + "/pfc-render";
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("pfc_render_transfer_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  const Mesh a = make_ellipsoid(1.5, 1.0, 0.7, 2), b = make_ellipsoid(1.5, 1.0, 0.6, 2);
+  write_mesh(dir + "/a.off", a);
+  write_mesh(dir + "/b.off", b);
+  std::vector<int> identity;
+  for (size_t j = 0; j < b.n_vertices(); ++j) identity.push_back(static_cast<int>(j));
+  write_map(dir + "/map.json", vertex_map_between(a, b, identity), Producer{"test", {}, json::object()});
+  CHECK(run(bin + " transfer --help > /dev/null") == 0);
+  REQUIRE(run(bin + " -q transfer " + dir + "/map.json --mesh-a " + dir + "/a.off --mesh-b " + dir +
+              "/b.off --size 160x80 -o " + dir + "/t.png") == 0);
+  CHECK(read_file(dir + "/t.png").substr(1, 3) == "PNG");
+  CHECK(run(bin + " -q transfer " + dir + "/map.json --mesh-a " + dir + "/b.off --mesh-b " + dir +
+            "/b.off -o " + dir + "/bad.png 2> " + dir + "/err.txt") == 1);
+  const std::string err = read_file(dir + "/err.txt");
+  CHECK(err.rfind("pfc-render: error: ", 0) == 0);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  CHECK(!std::filesystem::exists(dir + "/bad.png"));
+  std::filesystem::remove_all(dir);
 }

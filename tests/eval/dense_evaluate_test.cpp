@@ -1,0 +1,208 @@
+// Tests of common/eval/dense_evaluate.h: the dense map's C on constructed
+// maps of a generated surface, its branches, coverage and tearing.
+#include <cmath>
+#include <map>
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "eval/dense_evaluate.h"
+#include "geometry/curvature.h"
+#include "geometry/target_distances.h"
+#include "synthetic/shape.h"
+
+namespace {
+
+// An ellipsoid (semi-axes 1.5, 1, 0.7) and its mirror x -> -x, exact on the
+// subdivided icosahedron (its vertex set is symmetric under each reflection).
+struct Surface {
+  pfc::Mesh mesh = pfc::make_ellipsoid(1.5, 1.0, 0.7, 4);  // 2,562 vertices, edges ~0.08 < 0.05 d_g
+  std::vector<int> sym;
+  Surface() {
+    std::map<std::array<long, 3>, int> at;
+    auto key = [](const pfc::Mesh::Point& p) {
+      return std::array<long, 3>{std::lround(p[0] * 1e6), std::lround(p[1] * 1e6), std::lround(p[2] * 1e6)};
+    };
+    for (auto vh : mesh.vertices()) at[key(mesh.point(vh))] = vh.idx();
+    for (auto vh : mesh.vertices()) {
+      pfc::Mesh::Point q = mesh.point(vh);
+      q[0] = -q[0];
+      sym.push_back(at.at(key(q)));
+    }
+  }
+  int n() const { return static_cast<int>(mesh.n_vertices()); }
+};
+
+// A map as a pfc.map would hold it: vertex images only (face -1 is not read here).
+pfc::DenseMap map_of(const pfc::Mesh& a, const pfc::Mesh& b, const std::vector<int>& image) {
+  pfc::DenseMap m;
+  m.a = pfc::mesh_info(a);
+  m.b = pfc::mesh_info(b);
+  m.orientation = "direct";
+  for (int v : image) m.a_to_b.push_back({v, 0, {1, 0, 0}});
+  for (int v = 0; v < static_cast<int>(b.n_vertices()); ++v) m.b_to_a.push_back({v, 0, {1, 0, 0}});
+  return m;
+}
+
+std::vector<int> identity(int n) {
+  std::vector<int> v(n);
+  for (int i = 0; i < n; ++i) v[i] = i;
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("dense evaluation: the identity map has C 0, everything within, full coverage", "[dense]") {
+  const Surface s;
+  pfc::DenseEvaluationParams p;
+  p.max_vertices = 0;
+  const pfc::DenseEvaluation ev = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, identity(s.n())), "m.json", s.mesh,
+                                                          &s.mesh, {}, s.sym, 4.0, pfc::GeodesicMethod::FastMarching, p);
+  CHECK(ev.C == 0.0);
+  CHECK(ev.C_truth == 0.0);
+  CHECK(ev.C_symmetric > 0.1);  // a vertex to its mirror: far
+  CHECK(ev.orientation == "direct");
+  CHECK(ev.n_evaluated == s.n());
+  CHECK(ev.subset.method == "all");
+  CHECK(ev.within == 1.0);
+  CHECK(ev.coverage == 1.0);
+  REQUIRE(ev.cumulative.size() == 26);
+  CHECK(ev.cumulative.front().first == 0.0);
+  CHECK(ev.cumulative.back().first == Approx(0.25));
+  CHECK(ev.cumulative.front().second == 1.0);
+  CHECK(ev.has_tearing);
+  CHECK(ev.n_torn == 0);
+  CHECK(ev.n_edges == static_cast<int>(s.mesh.n_edges()));
+  CHECK(ev.area == Approx(pfc::surface_area(s.mesh)));
+}
+
+TEST_CASE("dense evaluation: a map sent through the symmetry is mirrored with C_symmetric 0", "[dense]") {
+  const Surface s;
+  pfc::DenseEvaluationParams p;
+  p.max_vertices = 0;
+  const pfc::DenseEvaluation ev = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, s.sym), "m.json", s.mesh, &s.mesh,
+                                                          {}, s.sym, 4.0, pfc::GeodesicMethod::FastMarching, p);
+  CHECK(ev.orientation == "mirrored");
+  CHECK(ev.C_symmetric == 0.0);
+  CHECK(ev.C == 0.0);
+  CHECK(ev.C_truth > 0.1);
+  CHECK(ev.within == 1.0);
+  CHECK(ev.n_torn == 0);  // an isometry does not tear
+  // Without the symmetric map the same map is direct and bad.
+  const pfc::DenseEvaluation no_sym = pfc::run_dense_evaluate(
+      map_of(s.mesh, s.mesh, s.sym), "m.json", s.mesh, &s.mesh, {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, p);
+  CHECK(no_sym.orientation == "direct");
+  CHECK(no_sym.C == Approx(ev.C_truth));
+  CHECK(no_sym.within < 0.5);
+}
+
+TEST_CASE("dense evaluation: a map shifted by one edge, and a shifted mirror, give small C", "[dense]") {
+  const Surface s;
+  std::vector<int> shifted(s.n()), shifted_mirror(s.n());
+  for (auto vh : s.mesh.vertices()) {
+    const int nb = (*s.mesh.vv_range(vh).begin()).idx();  // one neighbour
+    shifted[vh.idx()] = nb;
+    shifted_mirror[vh.idx()] = s.sym[nb];
+  }
+  pfc::DenseEvaluationParams p;
+  p.max_vertices = 0;
+  const double dg = 4.0;
+  const pfc::DenseEvaluation d = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, shifted), "m.json", s.mesh, nullptr,
+                                                         {}, s.sym, dg, pfc::GeodesicMethod::FastMarching, p);
+  const double mel = pfc::mean_edge_length(s.mesh);
+  CHECK(d.orientation == "direct");
+  CHECK(d.C > 0.2 * mel / dg);
+  CHECK(d.C < 2 * mel / dg);
+  CHECK_FALSE(d.has_tearing);
+  const pfc::DenseEvaluation m = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, shifted_mirror), "m.json", s.mesh,
+                                                         nullptr, {}, s.sym, dg, pfc::GeodesicMethod::FastMarching, p);
+  CHECK(m.orientation == "mirrored");
+  CHECK(m.C_symmetric == Approx(d.C_truth));
+  CHECK(m.C_truth > 0.1);
+  // The curve rises from the share mapped exactly (none) to 1 and never falls.
+  CHECK(d.cumulative.front().second == 0.0);
+  CHECK(d.cumulative.back().second == 1.0);
+  for (size_t k = 1; k < d.cumulative.size(); ++k) CHECK(d.cumulative[k].second >= d.cumulative[k - 1].second);
+}
+
+TEST_CASE("dense evaluation: C equals its definition on a path, truth and no-truth vertices", "[dense]") {
+  // S: a path of 11 vertices, d(u, v) = |u - v|, d_g = 10, mirror v <-> 10 - v.
+  const pfc::TargetDistances dist = [](int s, const std::vector<int>& t) {
+    std::vector<double> out;
+    for (int v : t) out.push_back(std::abs(v - s));
+    return out;
+  };
+  std::vector<int> sym(11);
+  for (int v = 0; v < 11; ++v) sym[v] = 10 - v;
+  // S~ has 4 vertices: truth 0 -> 0, 1 -> 5, 2 -> -1 (none), 3 -> 9.
+  const std::vector<int> truth{0, 1, -1, 9};
+  pfc::DenseSubset subset;
+  subset.vertices = {0, 2, 5, 10};
+  const std::vector<int> image{0, 0, 1, 3, 3, 1, 3, 3, 3, 3, 2};  // #V(S) = 11
+  // a=0 -> b0 -> t0: g 0, g' |0-10| = 10; a=2 -> b1 -> t1: g 1, g' |2-9| = 7;
+  // a=5 -> b1 -> t1: g 4, g' |5-9| = 4; a=10 -> b2: no truth.
+  const pfc::DenseEvaluation ev = pfc::evaluate_dense_errors(image, truth, sym, subset, 10.0, 4.0, dist);
+  CHECK(ev.n_evaluated == 3);
+  CHECK(ev.n_no_truth == 1);
+  CHECK(ev.C_truth == Approx(5.0 / 30));
+  CHECK(ev.C_symmetric == Approx(21.0 / 30));
+  CHECK(ev.C == Approx(5.0 / 30));
+  CHECK(ev.orientation == "direct");
+  CHECK(ev.mean_error_sqrt_area == Approx(5.0 / 3 / 2));
+  CHECK(ev.within == Approx(1.0 / 3));  // only g = 0 is < 0.5
+  // shares with error <= x d_g: x = 0.1 -> errors 0, 1 (of 0, 1, 4)
+  CHECK(ev.cumulative[10].first == Approx(0.1));
+  CHECK(ev.cumulative[10].second == Approx(2.0 / 3));
+  CHECK(pfc::dense_coverage(image, 4) == 1.0);
+  CHECK(pfc::dense_coverage({0, 0, 3}, 4) == 0.5);
+  CHECK_THROWS_AS(pfc::dense_coverage({0, 4}, 4), pfc::Error);
+  CHECK_THROWS_AS(pfc::evaluate_dense_errors({0, 7}, truth, {}, subset, 10.0, 4.0, dist), pfc::Error);
+}
+
+TEST_CASE("dense evaluation: a torn map is counted, the subset is farthest-point samples", "[dense]") {
+  const Surface s;
+  // The upper half (z > 0) stays, the lower half goes to its point reflection:
+  // the edges across z = 0 tear, the others do not.
+  std::map<std::array<long, 3>, int> at;
+  for (auto vh : s.mesh.vertices()) {
+    const auto p = s.mesh.point(vh);
+    at[{std::lround(p[0] * 1e6), std::lround(p[1] * 1e6), std::lround(p[2] * 1e6)}] = vh.idx();
+  }
+  std::vector<int> image(s.n());
+  for (auto vh : s.mesh.vertices()) {
+    const auto p = s.mesh.point(vh);
+    image[vh.idx()] = p[2] > 1e-9 ? vh.idx()
+                                  : at.at({std::lround(-p[0] * 1e6), std::lround(-p[1] * 1e6), std::lround(p[2] * 1e6)});
+  }
+  int crossing = 0;
+  for (auto eh : s.mesh.edges()) {
+    const auto h = s.mesh.halfedge_handle(eh, 0);
+    const double z0 = s.mesh.point(s.mesh.from_vertex_handle(h))[2], z1 = s.mesh.point(s.mesh.to_vertex_handle(h))[2];
+    crossing += (z0 > 1e-9) != (z1 > 1e-9);
+  }
+  pfc::DenseEvaluationParams p;
+  p.max_vertices = 100;
+  const pfc::DenseEvaluation ev = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, image), "m.json", s.mesh, &s.mesh,
+                                                          {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, p);
+  // Every point of the cut (z = 0) is >= 1 from the z axis: its images are
+  // >= 2 apart, far beyond 0.05 d_g = 0.2.
+  CHECK(crossing > 0);
+  CHECK(ev.n_torn == crossing);
+  CHECK(ev.subset.method == "farthest_point_samples");
+  CHECK(ev.subset.vertices.size() == 100);
+  CHECK(ev.n_evaluated == 100);
+}
+
+TEST_CASE("dense evaluation: refuses a map made for other meshes", "[dense]") {
+  const Surface s;
+  const pfc::Mesh other = pfc::make_ellipsoid(1.5, 1.0, 0.6, 4);
+  const pfc::DenseMap m = map_of(s.mesh, s.mesh, identity(s.n()));
+  CHECK_THROWS_AS(pfc::run_dense_evaluate(m, "m.json", other, nullptr, {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, {}),
+                  pfc::Error);
+  CHECK_THROWS_AS(pfc::run_dense_evaluate(m, "m.json", s.mesh, &other, {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, {}),
+                  pfc::Error);
+  // A truth map of the wrong size for mesh b.
+  CHECK_THROWS_AS(pfc::run_dense_evaluate(m, "m.json", s.mesh, nullptr, {0, 1}, {}, 4.0,
+                                          pfc::GeodesicMethod::FastMarching, {}),
+                  pfc::Error);
+}
