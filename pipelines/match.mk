@@ -18,9 +18,13 @@
 #   map.json            dense map, every vertex of A to B and back (pfc-dense;
 #                       DENSE=0 skips it)
 #   correspondences.png the picture (pfc-render; RENDER=0 skips it)
+#   transfer.png        the dense map's picture: A in a pattern of its own, B
+#                       coloured through the map (pfc-render transfer; with
+#                       the dense map and RENDER=1)
 #   evaluation.json     correspondence error C and counts (pfc-evaluate), when
 #                       ground truth is given (SYM or TRUTH) or EVALUATE=1;
-#                       measured on mesh a as the stages saw it (<a>.smooth.off)
+#                       measured on mesh a as the stages saw it (<a>.smooth.off);
+#                       with the dense map also its "dense" block (--map)
 # Swap any stage for another command: PFC_KERNEL=./my-kernel, and add flags
 # with KERNEL_FLAGS=...; the same holds for every stage.
 
@@ -111,15 +115,17 @@ CMD_kernel      = $(PFC_KERNEL) -q --tau $(TAU) $(KERNEL_FLAGS)
 CMD_complete    = $(PFC_COMPLETE) -q --tau $(TAU) $(COMPLETE_FLAGS)
 CMD_dense       = $(PFC_DENSE) -q --k-end $(DENSE_K) --coarse-vertices $(DENSE_COARSE) $(DENSE_FLAGS)
 CMD_render      = $(PFC_RENDER) -q matches $(RENDER_FLAGS)
+CMD_transfer    = $(PFC_RENDER) -q transfer $(RENDER_FLAGS)
 CMD_evaluate    = $(PFC_EVALUATE) --geodesic $(GEODESIC) $(EVALUATE_FLAGS) \
                   $(if $(TRUTH),--truth $(TRUTH)) $(if $(SYM),--sym $(SYM))
-STAGES := smooth curvature critical persistence sample features assign kernel complete dense evaluate render
+STAGES := smooth curvature critical persistence sample features assign kernel complete dense evaluate render transfer
 CMD := $(OUT)/.cmd
 MCMD := $(MESH_DIR)/.cmd
 
 HAS_TRUTH := $(if $(SYM)$(TRUTH)$(EVALUATE),1)
 all: $(OUT)/correspondences.json $(if $(filter 1,$(DENSE)),$(OUT)/map.json) $(if $(HAS_TRUTH),$(OUT)/evaluation.json) \
-     $(if $(filter 1,$(RENDER)),$(OUT)/correspondences.png)
+     $(if $(filter 1,$(RENDER)),$(OUT)/correspondences.png) \
+     $(if $(and $(filter 1,$(DENSE)),$(filter 1,$(RENDER))),$(OUT)/transfer.png)
 .PHONY: all
 
 $(sort $(OUT) $(MESH_DIR) $(CMD) $(MCMD)):
@@ -186,11 +192,17 @@ $(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete $(call tool,COMP
 # The dense map from Σ3 on the meshes the stages read.
 $(OUT)/map.json: $(OUT)/correspondences.json $(MESH_A) $(MESH_B) $(CMD)/dense $(call tool,DENSE)
 	$(CMD_dense) $< --mesh-a $(MESH_A) --mesh-b $(MESH_B) -o $@
-$(OUT)/evaluation.json: $(OUT)/correspondences.json $(MESH_A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM)
-	$(CMD_evaluate) $< --mesh-a $(MESH_A) -o $@
+# With the dense map, its evaluation too (tearing measured on mesh b).
+$(OUT)/evaluation.json: $(OUT)/correspondences.json $(MESH_A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM) \
+                        $(if $(filter 1,$(DENSE)),$(OUT)/map.json $(MESH_B))
+	$(CMD_evaluate) $< --mesh-a $(MESH_A) $(if $(filter 1,$(DENSE)),--map $(OUT)/map.json --mesh-b $(MESH_B)) -o $@
 
 # The picture: both meshes side by side, each pair in its colour and joined by
 # a line (green/orange/red by correct/symmetric/mismatch with ground truth).
 $(OUT)/correspondences.png: $(OUT)/correspondences.json $(MESH_A) $(MESH_B) $(CMD)/render $(call tool,RENDER) \
                             $(if $(HAS_TRUTH),$(OUT)/evaluation.json)
 	$(CMD_render) --mesh-a $(MESH_A) --mesh-b $(MESH_B) $< $(if $(HAS_TRUTH),--evaluation $(OUT)/evaluation.json) -o $@
+
+# The dense map's picture: A in its position/checker pattern, B coloured through b_to_a.
+$(OUT)/transfer.png: $(OUT)/map.json $(MESH_A) $(MESH_B) $(CMD)/transfer $(call tool,RENDER)
+	$(CMD_transfer) $< --mesh-a $(MESH_A) --mesh-b $(MESH_B) -o $@
