@@ -29,17 +29,17 @@ std::vector<int> image_vertices(const std::vector<SurfacePoint>& points, int n_t
 
 }  // namespace
 
-DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int max_vertices) {
+DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int all_up_to, int samples) {
   DenseSubset subset;
   const int nv = static_cast<int>(mesh.n_vertices());
-  if (max_vertices <= 0 || nv <= max_vertices) {
+  if (nv <= all_up_to || samples <= 0 || nv <= samples) {
     subset.method = "all";
     subset.vertices.resize(static_cast<size_t>(nv));
     for (int v = 0; v < nv; ++v) subset.vertices[static_cast<size_t>(v)] = v;
     return subset;
   }
   SamplingParams sp;
-  sp.count = max_vertices;
+  sp.count = samples;
   subset.method = "farthest_point_samples";
   subset.vertices = farthest_point_samples(solver, mesh, sp).samples;
   std::sort(subset.vertices.begin(), subset.vertices.end());
@@ -218,7 +218,7 @@ DenseEvaluation run_dense_evaluate(const DenseMap& map, const std::string& map_p
   const TargetDistances to_targets = [&](int s, const std::vector<int>& targets) {
     return distances_to_targets(solver, mesh_a, s, targets);
   };
-  const DenseSubset subset = dense_subset(solver, mesh_a, params.max_vertices);
+  const DenseSubset subset = dense_subset(solver, mesh_a, params.all_up_to, params.samples);
   DenseEvaluation ev =
       evaluate_dense_errors(image, truth, sym, subset, diameter, surface_area(mesh_a), to_targets, params);
   ev.coverage = dense_coverage(image, map.b.n_vertices);

@@ -32,8 +32,9 @@ struct DenseEvaluationParams {
   double cumulative_max = 0.25;    // the cumulative curve's last threshold, fraction of d_g
   double cumulative_step = 0.01;   // its step, fraction of d_g (26 points by default)
   double tear_threshold = 0.05;    // an edge tears when its images are >= this fraction of d_g apart on S~
-  int max_vertices = 2000;         // evaluate every vertex of S when #V(S) <= this, else this many
-                                   // geodesic farthest-point samples of S (geometry/sample.h); 0 = all
+  int all_up_to = 10000;           // evaluate every vertex of S when #V(S) <= this (0: never), else
+  int samples = 2000;              // this many geodesic farthest-point samples of S (geometry/sample.h;
+                                   // 0 = every vertex, whatever #V(S))
   int threads = 0;                 // threads for the geodesics; 0 = all cores (same result)
 };
 
@@ -66,8 +67,9 @@ struct DenseEvaluation {
   int n_torn = 0;                   // of them torn
 };
 
-// The subset of S evaluated under params.max_vertices (deterministic).
-DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int max_vertices);
+// The subset of S evaluated: every vertex when #V(S) <= all_up_to or samples
+// <= 0 or #V(S) <= samples, else `samples` farthest-point samples (deterministic).
+DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int all_up_to, int samples);
 
 // The error part of the evaluation, as a pure function: `image` #V(S)
 // vertices of S~ (0-based), `truth` #V(S~) vertices of S or -1 (empty =

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 #include <string>
 
@@ -174,6 +175,10 @@ GeodesicProxy proxy_from_parts(const Mesh& mesh, std::vector<int> kept,
   out.mesh.reserve(m, faces.size() * 3 / 2 + 16, faces.size());
   for (int v : out.kept) out.mesh.add_vertex(mesh.point(Mesh::VertexHandle(v)));
   // OpenMesh reports a face it cannot add on std::cerr; the error below says it in one line.
+  // std::cerr is global: two proxies built at once (pfc-dense prepares both meshes on two
+  // threads) must not swap its buffer in turn, or the later restore leaves it on a dead sink.
+  static std::mutex cerr_mutex;
+  const std::lock_guard<std::mutex> cerr_lock(cerr_mutex);
   std::ostringstream sink;
   std::streambuf* const cerr_buf = std::cerr.rdbuf(sink.rdbuf());
   struct Restore {

@@ -15,7 +15,7 @@ void to_json(json& j, const EvaluateParams& p) {
 void to_json(json& j, const DenseEvaluationParams& p) {
   j = json{{"within_threshold", p.within_threshold}, {"cumulative_max", p.cumulative_max},
            {"cumulative_step", p.cumulative_step}, {"tear_threshold", p.tear_threshold},
-           {"max_vertices", p.max_vertices}};
+           {"all_up_to", p.all_up_to}, {"samples", p.samples}};
 }
 
 std::string within_key(double threshold) {
@@ -24,7 +24,8 @@ std::string within_key(double threshold) {
   return buf;
 }
 
-json dense_evaluation_json(const DenseEvaluation& ev, int max_vertices, const std::string& map_orientation) {
+json dense_evaluation_json(const DenseEvaluation& ev, const DenseEvaluationParams& params,
+                           const std::string& map_orientation) {
   json d;
   d["C"] = ev.C;
   d["C_truth"] = ev.C_truth;
@@ -43,7 +44,8 @@ json dense_evaluation_json(const DenseEvaluation& ev, int max_vertices, const st
   d["cumulative"] = cum;
   d["subset"] = json{{"method", ev.subset.method},
                      {"n_vertices", ev.subset.vertices.size()},
-                     {"max_vertices", max_vertices}};
+                     {"all_up_to", params.all_up_to},
+                     {"samples", params.samples}};
   if (ev.has_tearing)
     d["tearing"] = json{{"share", ev.tearing}, {"n_torn", ev.n_torn}, {"n_edges", ev.n_edges},
                         {"threshold", ev.tear_threshold}};

@@ -19,7 +19,7 @@
 //    "mean_error_sqrt_area", "area_a": mesh units^2, "n_evaluated", "n_no_truth",
 //    "within_0.05" (key named after within_threshold), "within_threshold",
 //    "coverage", "cumulative": [[threshold (fraction of d_g), share], ...],
-//    "subset": {"method": "all" | "farthest_point_samples", "n_vertices", "max_vertices"},
+//    "subset": {"method": "all" | "farthest_point_samples", "n_vertices", "all_up_to", "samples"},
 //    "tearing": {"share", "n_torn", "n_edges", "threshold"} (with --mesh-b),
 //    "map_orientation": the map's own "orientation"}
 #include <string>
@@ -35,9 +35,9 @@ namespace pfc {
 void to_json(json& j, const EvaluateParams& params);
 void to_json(json& j, const DenseEvaluationParams& params);
 
-// The "dense" block of `evaluation` (`max_vertices`: the subset cap used;
+// The "dense" block of `evaluation` (`params`: the subset rule used, echoed;
 // `map_orientation`: the map's own orientation).
-json dense_evaluation_json(const DenseEvaluation& evaluation, int max_vertices,
+json dense_evaluation_json(const DenseEvaluation& evaluation, const DenseEvaluationParams& params,
                            const std::string& map_orientation);
 // The key of the "within" share: "within_" + the threshold ("within_0.05").
 std::string within_key(double threshold);

@@ -60,9 +60,11 @@ int main(int argc, char** argv) {
                          "mesh S~ (mesh b of the map; fingerprint checked): with --map, measure\n"
                          "tearing (share of S's edges whose images are >= --tear-threshold d_g apart on S~)")
       ->type_name("FILE")->needs(map_opt);
-  stage.app().add_option("--dense-max-vertices", dense.max_vertices,
-                         "INT >= 0: with --map, evaluate every vertex of S when #V(S) <= this, else\n"
-                         "this many geodesic farthest-point samples of S; 0 = every vertex")
+  stage.app().add_option("--dense-all-up-to", dense.all_up_to,
+                         "INT >= 0: with --map, evaluate every vertex of S when #V(S) <= this")
+      ->capture_default_str()->check(CLI::Range(0, 1 << 30));
+  stage.app().add_option("--dense-samples", dense.samples,
+                         "INT >= 0: else this many geodesic farthest-point samples of S (0 = every vertex)")
       ->capture_default_str()->check(CLI::Range(0, 1 << 30));
   stage.app().add_option("--tear-threshold", dense.tear_threshold,
                          "REAL > 0, fraction of d_g: an edge tears when its images are this far apart")
@@ -96,7 +98,7 @@ int main(int argc, char** argv) {
       const pfc::DenseEvaluation d =
           pfc::run_dense_evaluate(map, map_path, mesh, mesh_b_path.empty() ? nullptr : &mesh_b, truth, sym,
                                   r.evaluation.geodesic_diameter, params.geodesic, dense);
-      dense_block = pfc::dense_evaluation_json(d, dense.max_vertices, map.orientation);
+      dense_block = pfc::dense_evaluation_json(d, dense, map.orientation);
       producer_params["map"] = map_path;
       producer_params["mesh_b"] = mesh_b_path.empty() ? std::string("none") : mesh_b_path;
       producer_params["dense"] = dense;

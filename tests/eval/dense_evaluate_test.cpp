@@ -55,7 +55,7 @@ std::vector<int> identity(int n) {
 TEST_CASE("dense evaluation: the identity map has C 0, everything within, full coverage", "[dense]") {
   const Surface s;
   pfc::DenseEvaluationParams p;
-  p.max_vertices = 0;
+  p.samples = 0;
   const pfc::DenseEvaluation ev = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, identity(s.n())), "m.json", s.mesh,
                                                           &s.mesh, {}, s.sym, 4.0, pfc::GeodesicMethod::FastMarching, p);
   CHECK(ev.C == 0.0);
@@ -79,7 +79,7 @@ TEST_CASE("dense evaluation: the identity map has C 0, everything within, full c
 TEST_CASE("dense evaluation: a map sent through the symmetry is mirrored with C_symmetric 0", "[dense]") {
   const Surface s;
   pfc::DenseEvaluationParams p;
-  p.max_vertices = 0;
+  p.samples = 0;
   const pfc::DenseEvaluation ev = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, s.sym), "m.json", s.mesh, &s.mesh,
                                                           {}, s.sym, 4.0, pfc::GeodesicMethod::FastMarching, p);
   CHECK(ev.orientation == "mirrored");
@@ -105,7 +105,7 @@ TEST_CASE("dense evaluation: a map shifted by one edge, and a shifted mirror, gi
     shifted_mirror[vh.idx()] = s.sym[nb];
   }
   pfc::DenseEvaluationParams p;
-  p.max_vertices = 0;
+  p.samples = 0;
   const double dg = 4.0;
   const pfc::DenseEvaluation d = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, shifted), "m.json", s.mesh, nullptr,
                                                          {}, s.sym, dg, pfc::GeodesicMethod::FastMarching, p);
@@ -181,7 +181,8 @@ TEST_CASE("dense evaluation: a torn map is counted, the subset is farthest-point
     crossing += (z0 > 1e-9) != (z1 > 1e-9);
   }
   pfc::DenseEvaluationParams p;
-  p.max_vertices = 100;
+  p.all_up_to = 0;
+  p.samples = 100;
   const pfc::DenseEvaluation ev = pfc::run_dense_evaluate(map_of(s.mesh, s.mesh, image), "m.json", s.mesh, &s.mesh,
                                                           {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, p);
   // Every point of the cut (z = 0) is >= 1 from the z axis: its images are
