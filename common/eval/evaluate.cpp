@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "geometry/components.h"
 #include "geometry/target_distances.h"
 
 namespace pfc {
@@ -203,11 +204,10 @@ EvaluateResult run_evaluate(const Matches& matches, const Mesh& mesh_a, const st
   } else {
     DiameterParams dparams;
     dparams.max_sweeps = params.diameter_sweeps;
-    for (auto vh : mesh_a.vertices())
-      if (!mesh_a.is_isolated(vh)) {
-        dparams.start = vh.idx();
-        break;
-      }
+    // On the largest component by area (the one the stages matched): its
+    // lowest vertex (on a one-component mesh, the first vertex with a face).
+    const MeshComponents components = mesh_components(mesh_a);
+    if (components.n_components() > 0) dparams.start = components.lowest_vertex[0];
     out.diameter_start = dparams.start;
     out.evaluation =
         evaluate_correspondences(vpairs, truth, sym, field, dparams, to_targets, params, out.estimate);

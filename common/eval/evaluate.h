@@ -128,7 +128,7 @@ struct EvaluateResult {
   Evaluation evaluation;
   double threshold = 0;         // the threshold used, fraction of d_g
   bool diameter_given = false;  // d_g was params.diameter, else:
-  int diameter_start = 0;       // the first sweep's vertex (the first one with a face)
+  int diameter_start = 0;       // the first sweep's vertex (the lowest of the largest component by area)
   DiameterEstimate estimate;    // the sweeps' result
 };
 

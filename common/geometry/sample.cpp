@@ -78,11 +78,18 @@ int farthest(const std::vector<int>& verts, const std::vector<double>& dist) {
 }  // namespace
 
 Sampling farthest_point_samples(const GeodesicSolver& solver, const Mesh& mesh,
-                                const SamplingParams& params) {
+                                const SamplingParams& params, const std::vector<char>& keep) {
   if (params.count < 1) throw Error("sample count must be >= 1, got " + std::to_string(params.count));
   if (solver.n_vertices() != static_cast<int>(mesh.n_vertices()))
     throw Error("geodesic solver and mesh disagree on the number of vertices");
-  const auto comps = face_components(mesh);
+  if (!keep.empty() && keep.size() != mesh.n_vertices())
+    throw Error("farthest_point_samples: " + std::to_string(keep.size()) + " keep flags for " +
+                std::to_string(mesh.n_vertices()) + " vertices");
+  auto comps = face_components(mesh);
+  if (!keep.empty())
+    comps.erase(std::remove_if(comps.begin(), comps.end(),
+                               [&](const Component& k) { return !keep[k.vertices.front()]; }),
+                comps.end());
   Sampling out;
   out.distance.assign(mesh.n_vertices(), kUnreachable);
   std::vector<int> usable;  // vertices of the sampled components, ascending ids
@@ -164,11 +171,18 @@ SampleResult run_sample(const Mesh& mesh, const SampleParams& params) {
   GeodesicParams gp;
   gp.method = params.geodesic;
   SampleResult out;
+  const ComponentRestriction restriction = restrict_to_largest_component(mesh);
+  out.components = restriction.summary;
+  out.has_components = true;
+  const bool restrict = restriction.summary.restricts();
   Sampling s;
   if (params.proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > params.proxy_vertices) {
     const GeodesicProxy proxy = make_geodesic_proxy(mesh, std::max(4, params.proxy_vertices));
     const GeodesicSolver solver(proxy.mesh, gp);
-    s = farthest_point_samples(solver, proxy.mesh, params);
+    std::vector<char> keep;  // proxy vertex i is input vertex proxy.kept[i]
+    if (restrict)
+      for (int v : proxy.kept) keep.push_back(restriction.kept[v]);
+    s = farthest_point_samples(solver, proxy.mesh, params, keep);
     for (int& v : s.samples) v = proxy.kept[v];  // proxy vertices are input vertices
     out.has_proxy = true;
     out.proxy_vertices = proxy.kept;
@@ -181,7 +195,7 @@ SampleResult run_sample(const Mesh& mesh, const SampleParams& params) {
     }
   } else {
     const GeodesicSolver solver(mesh, gp);
-    s = farthest_point_samples(solver, mesh, params);
+    s = farthest_point_samples(solver, mesh, params, restrict ? restriction.kept : std::vector<char>{});
   }
   out.samples = std::move(s.samples);
   out.covering_radius = s.covering_radius;

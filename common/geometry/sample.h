@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/components.h"
 #include "geometry/geodesic.h"
 #include "core/mesh.h"
 
@@ -32,8 +33,10 @@ struct Sampling {
 // are sampled). Then each next sample is the vertex farthest from all samples
 // so far (ties: lowest id), and the distance field is lowered by
 // GeodesicSolver::add_source, never recomputed in full.
+// `keep` (#V flags, empty = all): only the components whose vertices are kept
+// are sampled (a component is taken whole or not at all, by its lowest vertex).
 Sampling farthest_point_samples(const GeodesicSolver& solver, const Mesh& mesh,
-                                const SamplingParams& params = {});
+                                const SamplingParams& params = {}, const std::vector<char>& keep = {});
 
 // ---- pfc-sample -------------------------------------------------------------
 struct SampleParams : SamplingParams {
@@ -51,11 +54,15 @@ struct SampleResult {
   std::vector<int> proxy_vertices;              // #V(proxy) input vertex ids, increasing
   std::vector<std::array<int, 3>> proxy_faces;  // #F(proxy) triples of indices into proxy_vertices
   std::string source;           // the file it was read from, for messages (empty: computed)
+  ComponentSummary components;  // what of the mesh was sampled (geometry/components.h)
+  bool has_components = false;  // `components` is known (computed, or read from the file)
 };
 
-// pfc-sample: farthest_point_samples on `mesh`, or on its geodesic proxy when
-// the mesh has more than params.proxy_vertices vertices (samples mapped to
-// input ids, the proxy kept in the result).
+// pfc-sample: farthest_point_samples on the largest component by area of
+// `mesh` (restrict_to_largest_component: islands and stray vertices get no
+// sample), or on its geodesic proxy when the mesh has more than
+// params.proxy_vertices vertices (samples mapped to input ids, the proxy kept
+// in the result).
 SampleResult run_sample(const Mesh& mesh, const SampleParams& params);
 
 }  // namespace pfc

@@ -9,6 +9,8 @@ void write_critical(const std::string& path, const CriticalResult& result, const
   const MeshInfo info = mesh_info(mesh);
   json doc = make_envelope("pfc.critical", 1, producer, &info);
   add_critical_payload(doc, result.complex, result.morse, field, params.field, mesh);
+  doc["mesh_components"] = to_json(result.components);
+  doc["mesh_components"]["n_critical_ignored"] = result.n_ignored_cells;
   write_document(path, doc);
 }
 
@@ -18,6 +20,7 @@ CriticalFile read_critical(const std::string& path, const std::string& mesh_path
   CriticalFile out;
   out.content = critical_from_json(doc, path);
   out.mesh = require(doc, "mesh", path);
+  out.components = components_from_document(doc, path);
   return out;
 }
 

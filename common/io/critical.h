@@ -1,9 +1,13 @@
 #pragma once
 // pfc.critical files (from pfc-critical, read by pfc-persistence and
 // pfc-render points). The payload keys: see add_critical_payload in
-// topology/critical.h. producer.params: {"field": NAME}.
+// topology/critical.h, plus "mesh_components" (io/components.h) with
+// "n_critical_ignored": the critical cells left out on ignored components and
+// stray vertices. producer.params: {"field": NAME}.
+#include <optional>
 #include <string>
 
+#include "io/components.h"
 #include "io/envelope.h"
 #include "topology/critical.h"
 
@@ -20,6 +24,7 @@ void write_critical(const std::string& path, const CriticalResult& result, const
 struct CriticalFile {
   CriticalDocument content;
   json mesh;  // {"n_vertices", "n_faces", "fingerprint"}
+  std::optional<ComponentSummary> components;  // its "mesh_components" (none in older files)
 };
 // Reads a pfc.critical file; when `mesh_path` is not empty, checks its
 // fingerprint against that mesh (read after the file). Throws pfc::Error.

@@ -31,6 +31,7 @@ void write_evaluation(const std::string& path, const EvaluateResult& r, const Ma
                               {"sweeps", r.estimate.sweeps}, {"end_a", r.estimate.end_a},
                               {"end_b", r.estimate.end_b}};
   doc["threshold"] = r.threshold;
+  if (!m.warnings.empty()) doc["warnings"] = m.warnings;  // the matches' own, unchanged
   json pairs = json::array();
   for (size_t i = 0; i < ev.pairs.size(); ++i) {
     const PairEvaluation& pe = ev.pairs[i];

@@ -6,6 +6,7 @@
 //     "geodesic_diameter": mesh units, "threshold",
 //     "diameter_estimate": {"method": "given"} | {"method": "farthest_point_sweeps",
 //                           "start", "sweeps", "end_a", "end_b"},
+//     "warnings": [...] (the matches' warnings, io/matches.h, when there are any),
 //     "pairs": [{"a", "b" (feature indices), "vertex_a", "vertex_b", "truth",
 //                "symmetric", "g_truth", "g_symmetric", "class"}] }
 // producer.params: {"threshold", "geodesic", "diameter_sweeps",

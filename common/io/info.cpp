@@ -75,6 +75,12 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
       if (p.contains("params")) os << "params: " << p["params"].dump() << "\n";
     }
     if (doc.contains("mesh")) os << "mesh: " << doc["mesh"].dump() << "\n";
+    // Warnings first, where a reader sees them (pfc.matches, pfc.evaluation: io/matches.h).
+    if (doc.contains("warnings") && doc["warnings"].is_array())
+      for (const json& w : doc["warnings"])
+        if (w.is_object() && w.contains("message") && w["message"].is_string())
+          os << "warning (" << w.value("severity", std::string("note")) << "): " << w["message"].get<std::string>()
+             << "\n";
   } else {
     os << "JSON document (not a pfc file: no \"format\" key)\n";
   }

@@ -254,6 +254,7 @@ Descriptors read_descriptors(const std::string& path) {
   for (const Feature& x : d.side.features)
     if (x.vertex < 0 || x.vertex >= d.side.mesh.n_vertices)
       bad(path, "feature vertex " + std::to_string(x.vertex) + " out of range");
+  d.components = components_from_document(doc, path);
   return d;
 }
 
@@ -282,7 +283,16 @@ void write_descriptors(const std::string& path, const FeaturePoints& features,
           ? json(nullptr)
           : json{{"n_vertices", result.proxy_n_vertices}, {"n_faces", result.proxy_n_faces}, {"from", result.proxy_from}};
   json doc = make_envelope("pfc.descriptors", 1, producer, &mesh);
-  doc["features"] = features.entries;
+  if (result.n_ignored_features == 0) {
+    doc["features"] = features.entries;
+  } else {
+    json kept = json::array();
+    for (int i : result.feature_index) kept.push_back(features.entries.at(static_cast<size_t>(i)));
+    doc["features"] = kept;
+  }
+  doc["mesh_components"] = to_json(result.components);
+  doc["mesh_components"]["n_features_ignored"] = result.n_ignored_features;
+  doc["mesh_components"]["n_samples_ignored"] = result.n_ignored_samples;
   doc["scale"] = d.scale;
   doc["scale_definition"] = "sqrt_surface_area";
   doc["vectors"] = d.vectors;
@@ -293,7 +303,7 @@ void write_descriptors(const std::string& path, const FeaturePoints& features,
     doc["observer_bearings"] = rows_to_json(d.observer_bearings);
   }
   doc["geodesics_unit"] = "mesh";
-  doc["samples"] = samples.samples;
+  doc["samples"] = result.n_ignored_samples == 0 ? samples.samples : result.samples;
   write_document(path, doc);
 }
 
@@ -319,6 +329,7 @@ json matches_to_json(const Matches& m, const Producer& producer) {
     if (!used_b[i]) un_b.push_back(i);
   doc["unmatched"] = json{{"a", un_a}, {"b", un_b}};
   doc["history"] = m.history;
+  if (!m.warnings.empty()) doc["warnings"] = m.warnings;
   doc["summary"] = m.summary;
   doc["sides"] = json{{"a", side_to_json(m.a)}, {"b", side_to_json(m.b)}};
   return doc;
@@ -360,6 +371,14 @@ Matches read_matches(const std::string& path, const std::string& stage) {
     }
   }
   if (doc.contains("history") && doc["history"].is_object()) m.history = doc["history"];
+  if (doc.contains("warnings")) {
+    const json& w = doc["warnings"];
+    if (!w.is_array()) bad(path, "\"warnings\" is not an array");
+    for (const json& x : w)
+      if (!x.is_object() || !x.contains("message") || !x["message"].is_string())
+        bad(path, "a warning is not an object with a \"message\"");
+    m.warnings = w;
+  }
   std::vector<char> used_a(m.a.features.size(), 0), used_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) {
     if (used_a[p.pair.a] || used_b[p.pair.b])

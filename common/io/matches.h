@@ -10,11 +10,13 @@
 // meshes' fingerprints are in a "meshes" block {a: MeshInfo, b: MeshInfo}
 // (the envelope's standard "mesh" block describes one mesh and is omitted).
 // FORMATS.md-style description: see the comment above write_matches().
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "io/components.h"
 #include "io/envelope.h"
 #include "io/params.h"
 #include "io/persistence.h"
@@ -54,21 +56,26 @@ struct FeatureSide {
 struct Descriptors {
   FeatureSide side;
   std::vector<std::vector<double>> vectors;  // |X| vectors of R values f(x, y_j), non-decreasing
+  std::optional<ComponentSummary> components;  // "mesh_components": what of the mesh was used (none: not recorded)
 };
 
 // Reads a pfc.descriptors file (path or "-"). The payload keys used:
 // "features" [{vertex, type, value, persistence}], "scale", "vectors"
 // (|X| x R), "geodesics" (|X| x |X|; null = unreachable) and the optional
 // "geodesics_unit": "mesh" (default) or "scale" (divided by s; converted here
-// to mesh units). Throws pfc::Error on inconsistent shapes.
+// to mesh units) and "mesh_components" (io/components.h). Throws pfc::Error on
+// inconsistent shapes.
 Descriptors read_descriptors(const std::string& path);
 
 // Writes a pfc.descriptors file (atomically; "-" = stdout): the envelope with
-// `mesh`, "features" = `features.entries` unchanged, "scale",
+// `mesh`, "features" = `features.entries` unchanged or, when
+// result.n_ignored_features > 0, those result.feature_index keeps, "mesh_components" (result.components, with "n_features_ignored" and
+// "n_samples_ignored"), "scale",
 // "scale_definition": "sqrt_surface_area", "vectors", "geodesics",
 // "bearings", "observer_distances" and "observer_bearings" (when there are
 // observers; kUnreachable = null), "geodesics_unit": "mesh" and "samples"
-// (`samples.samples`); adds to producer.params "scale": "sqrt_surface_area"
+// (`samples.samples`, or result.samples when result.n_ignored_samples > 0);
+// adds to producer.params "scale": "sqrt_surface_area"
 // and "proxy": {"n_vertices", "n_faces", "from"} | null.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FeaturesParams, geodesic, observers, proxy_vertices)
 void write_descriptors(const std::string& path, const FeaturePoints& features,
@@ -106,6 +113,12 @@ struct Matches {
   // among which pfc-complete may choose the best verified one (empty: none).
   std::vector<std::vector<MatchPair>> proposals;
   json history = json::object();    // params of the stages that made it: {"assign": {...}, "kernel": {...}, ...}
+  // Why the result may not be trusted, or what of the meshes it ignored:
+  // objects {"code", "mesh": "a"|"b", "severity": "note"|"untrusted",
+  // "message", ...} made by pfc-assign (matching/assign.h) and carried
+  // unchanged by every later stage (they read and write Matches). Written
+  // only when not empty.
+  json warnings = json::array();
   json summary = json::object();    // what the last stage found (counts, eigenvalue, ...), informative
 };
 
@@ -121,6 +134,7 @@ struct Matches {
 //     "proposals": [[...pairs of the same shape...], ...] (sigma2, when the kernel made some),
 //     "unmatched": {"a": [feature indices], "b": [...]},
 //     "history": {"assign": params, "kernel": params, "complete": params},
+//     "warnings": [{"code", "mesh", "severity", "message", ...}] (only when there are any),
 //     "summary": {...what the producing stage found, informative...},
 //     "sides": {"a": {"source": "A.desc.json", "scale": s,
 //                     "features": [{"vertex", "type", "value", "persistence"}],
@@ -130,8 +144,8 @@ json matches_to_json(const Matches& matches, const Producer& producer);
 void write_matches(const std::string& path, const Matches& matches, const Producer& producer);
 
 // Reads a pfc.matches file; refuses another format/major version, indices out
-// of range, a feature used by two pairs and (if `stage` is not empty) a
-// different stage.
+// of range, a feature used by two pairs, "warnings" that is not an array of
+// objects with a string "message" and (if `stage` is not empty) a different stage.
 Matches read_matches(const std::string& path, const std::string& stage = "");
 
 }  // namespace pfc

@@ -20,6 +20,7 @@ void write_samples(const std::string& path, const SampleResult& s, const MeshInf
   doc["samples"] = s.samples;
   doc["covering_radius"] = s.covering_radius;
   if (!proxy.is_null()) doc["proxy"] = proxy;
+  if (s.has_components) doc["mesh_components"] = to_json(s.components);
   write_document(path, doc);
 }
 
@@ -41,6 +42,10 @@ SampleResult read_samples(const std::string& path, const MeshInfo& mesh) {
                   std::to_string(mesh.n_vertices) + ")");
   if (doc.contains("covering_radius") && doc["covering_radius"].is_number())
     s.covering_radius = doc["covering_radius"].get<double>();
+  if (const auto c = components_from_document(doc, path)) {
+    s.components = *c;
+    s.has_components = true;
+  }
   if (doc.contains("proxy")) {
     s.has_proxy = true;
     const json& pj = doc["proxy"];

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "geometry/sample.h"
+#include "io/components.h"
 #include "io/envelope.h"
 #include "io/params.h"
 

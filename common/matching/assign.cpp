@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/error.h"
@@ -156,6 +157,68 @@ json to_json(const AssignParams& params) {
               {"alternatives", params.alternatives}};
 }
 
+namespace {
+
+std::string percent(double share) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g %%", 100.0 * share);
+  return buf;
+}
+
+void add_side_warnings(json& out, const ComponentSummary& s, const std::string& side) {
+  if (!s.restricts()) return;
+  const json numbers{{"n_components", s.n_components},
+                     {"n_stray_vertices", s.n_stray_vertices},
+                     {"area_share_kept", s.area_share_kept},
+                     {"largest_ignored_ratio", s.largest_ignored_ratio}};
+  auto warning = [&](const char* code, const char* severity, const std::string& message) {
+    json w = numbers;
+    w["code"] = code;
+    w["mesh"] = side;
+    w["severity"] = severity;
+    w["message"] = message;
+    return w;
+  };
+  if (s.n_kept == 0) {
+    out.push_back(warning("no_surface", "untrusted", "mesh " + side + " has no face: there is nothing to match"));
+    return;
+  }
+  const int ignored = s.n_components - s.n_kept;
+  std::string what;
+  if (ignored > 0) what = std::to_string(ignored) + (ignored == 1 ? " other component" : " other components");
+  if (s.n_stray_vertices > 0)
+    what += (what.empty() ? "" : " and ") + std::to_string(s.n_stray_vertices) +
+            (s.n_stray_vertices == 1 ? " vertex" : " vertices") + " without faces";
+  out.push_back(warning("components_ignored", "note",
+                        "mesh " + side + ": only its largest component (" + percent(s.area_share_kept) +
+                            " of the area) was matched; " + what + " ignored"));
+  if (ignored > 0 && s.largest_ignored_ratio >= kLargeComponentRatio) {
+    json w = warning("large_component_ignored", "untrusted",
+                     "mesh " + side + ": an ignored component has " + percent(s.largest_ignored_ratio) +
+                         " of the matched one's area (two bodies, or a body in pieces?): the parts matched "
+                         "on a and b may not be the same, the result may not be trusted");
+    w["threshold"] = kLargeComponentRatio;
+    out.push_back(w);
+  }
+}
+
+}  // namespace
+
+json component_warnings(const std::optional<ComponentSummary>& a, const std::optional<ComponentSummary>& b) {
+  json out = json::array();
+  if (a) add_side_warnings(out, *a, "a");
+  if (b) add_side_warnings(out, *b, "b");
+  return out;
+}
+
+int count_untrusted(const json& warnings) {
+  int n = 0;
+  if (warnings.is_array())
+    for (const json& w : warnings)
+      if (w.is_object() && w.value("severity", std::string()) == "untrusted") ++n;
+  return n;
+}
+
 Matches run_assign(const Descriptors& a, const Descriptors& b, const AssignParams& params) {
   check_vectors(a, b);
   const Eigen::MatrixXd psi = psi_matrix(a, b, params);
@@ -166,6 +229,7 @@ Matches run_assign(const Descriptors& a, const Descriptors& b, const AssignParam
   m.pairs = assign_from(psi, a, b, params);
   m.alternatives = alternatives_from(psi, a, b, m.pairs, params);
   m.history = json{{"assign", to_json(params)}};
+  m.warnings = component_warnings(a.components, b.components);
   double total = 0;
   for (const MatchPair& p : m.pairs) total += p.cost;
   m.summary = json{{"n_features_a", a.side.features.size()},

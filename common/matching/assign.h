@@ -44,9 +44,28 @@ struct AssignParams {
 
 // pfc-assign: Σ1 between the features of `a` and `b` (assign_features) and
 // its alternatives (alternative_pairs), as a pfc.matches document of stage
-// "sigma1" with both sides, history {"assign": to_json(params)} and a
-// summary (n_features_a, n_features_b, n_pairs, total_cost = sum of Ψ).
+// "sigma1" with both sides, history {"assign": to_json(params)}, a summary
+// (n_features_a, n_features_b, n_pairs, total_cost = sum of Ψ) and the
+// warnings of component_warnings (Matches::warnings, carried by pfc-kernel and
+// pfc-complete into correspondences.json).
 Matches run_assign(const Descriptors& a, const Descriptors& b, const AssignParams& params = {});
+
+// The warnings of a match from its sides' component records (io/components.h;
+// a side without one gives none), "a" first, then "b":
+//  - {"code": "components_ignored", "severity": "note"}: the side's mesh has
+//    islands or vertices without faces that were ignored (the largest component is matched);
+//  - {"code": "large_component_ignored", "severity": "untrusted"}: an ignored
+//    component has at least kLargeComponentRatio of the kept one's area (two
+//    bodies, a body in pieces): the parts matched on a and b may not be the
+//    same, so the result may not be trusted;
+//  - {"code": "no_surface", "severity": "untrusted"}: the side's mesh has no face.
+// Each with "mesh": "a"|"b", "message" (one sentence) and the numbers it rests
+// on ("n_components", "n_stray_vertices", "area_share_kept",
+// "largest_ignored_ratio", and "threshold" for large_component_ignored).
+json component_warnings(const std::optional<ComponentSummary>& a, const std::optional<ComponentSummary>& b);
+
+// The warnings of `warnings` (Matches::warnings) whose severity is "untrusted".
+int count_untrusted(const json& warnings);
 
 // The parameters as echoed in the output: allow_mixed_types, dissimilarity
 // (its name), area_radius, area_steps, alternatives.

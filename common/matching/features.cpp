@@ -192,11 +192,37 @@ DescriptorResult compute_descriptors(const GeodesicSolver& solver, const Mesh& m
   return out;
 }
 
-FeaturesResult run_features(const Mesh& mesh, const std::vector<int>& features,
-                            const SampleResult& samples, const FeaturesParams& params) {
+FeaturesResult run_features(const Mesh& mesh, const std::vector<int>& input_features,
+                            const SampleResult& input_samples, const FeaturesParams& params) {
   GeodesicParams gp;
   gp.method = params.geodesic;
   FeaturesResult out;
+  const ComponentRestriction restriction = restrict_to_largest_component(mesh);
+  out.components = restriction.summary;
+  const int nv = static_cast<int>(mesh.n_vertices());
+  auto kept = [&](int v) { return v >= 0 && v < nv && restriction.kept[v]; };
+  std::vector<int> features;
+  for (int i = 0; i < static_cast<int>(input_features.size()); ++i)
+    if (kept(input_features[i]) || input_features[i] < 0 || input_features[i] >= nv) {  // bad ids: refused below
+      out.feature_index.push_back(i);
+      features.push_back(input_features[i]);
+    }
+  out.n_ignored_features = static_cast<int>(input_features.size() - features.size());
+  SampleResult kept_samples;
+  const bool restrict_samples = restriction.summary.restricts();
+  if (restrict_samples) {
+    kept_samples = input_samples;
+    kept_samples.samples.clear();
+    for (int v : input_samples.samples)
+      if (kept(v) || v < 0 || v >= nv) kept_samples.samples.push_back(v);
+    out.n_ignored_samples = static_cast<int>(input_samples.samples.size() - kept_samples.samples.size());
+    if (kept_samples.samples.empty())
+      throw Error(input_samples.source + ": no sample lies on the mesh's largest component");
+  }
+  const SampleResult& samples = restrict_samples ? kept_samples : input_samples;
+  out.samples = samples.samples;
+  // s = sqrt(area of the kept component); the same sum as descriptor_scale when all is kept.
+  const double scale = restrict_samples ? std::sqrt(kept_area(mesh, restriction.kept)) : descriptor_scale(mesh);
   if (params.proxy_vertices > 0 && static_cast<int>(mesh.n_vertices()) > params.proxy_vertices) {
     // The proxy pfc-sample made and recorded, or one built here.
     out.proxy_from = samples.has_proxy ? "samples" : "built";
@@ -213,14 +239,16 @@ FeaturesResult run_features(const Mesh& mesh, const std::vector<int>& features,
       return ids;
     };
     DescriptorParams dp = params;
-    dp.scale = descriptor_scale(mesh);
+    dp.scale = scale;
     const GeodesicSolver solver(proxy.mesh, gp);
     out.descriptors = compute_descriptors(solver, proxy.mesh, represent(features), represent(samples.samples), dp);
     out.proxy_n_vertices = static_cast<int>(proxy.mesh.n_vertices());
     out.proxy_n_faces = static_cast<int>(proxy.mesh.n_faces());
   } else {
+    DescriptorParams dp = params;
+    if (restrict_samples && !(params.scale > 0)) dp.scale = scale;
     const GeodesicSolver solver(mesh, gp);
-    out.descriptors = compute_descriptors(solver, mesh, features, samples.samples, params);
+    out.descriptors = compute_descriptors(solver, mesh, features, samples.samples, dp);
   }
   return out;
 }

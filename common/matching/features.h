@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/components.h"
 #include "geometry/geodesic.h"
 #include "core/mesh.h"
 #include "geometry/sample.h"
@@ -69,17 +70,26 @@ struct FeaturesParams : DescriptorParams {
 };
 
 struct FeaturesResult {
-  DescriptorResult descriptors;  // s of the mesh itself, distances on the proxy if one was used
+  DescriptorResult descriptors;  // s of the mesh's kept component, distances on the proxy if one was used
+  // The mesh restricted to its largest component by area (geometry/components.h):
+  std::vector<int> feature_index;  // |X|: index into the input features of each row, increasing
+  std::vector<int> samples;        // R: the input samples on the kept component, in order
+  ComponentSummary components;     // what was kept
+  int n_ignored_features = 0;      // input features elsewhere (islands, stray vertices), left out
+  int n_ignored_samples = 0;       // input samples elsewhere, left out
   int proxy_n_vertices = 0;      // the proxy's size (0 = none used)
   int proxy_n_faces = 0;
   std::string proxy_from;        // "samples" (the one pfc-sample recorded) | "built" | "" (none)
 };
 
 // pfc-features: compute_descriptors of `features` (0-based vertex ids) over
-// `samples.samples`, on the mesh or, on a mesh of more than
+// `samples.samples`, both restricted to the largest component of `mesh` by
+// area (feature points and samples elsewhere are left out, and s is the square
+// root of that component's area), on the mesh or, on a mesh of more than
 // params.proxy_vertices vertices, on the proxy `samples` records (else one
 // built here), each point represented by its proxy vertex. Throws pfc::Error
-// (naming samples.source) on a recorded proxy that does not fit `mesh`.
+// (naming samples.source) on a recorded proxy that does not fit `mesh`, and
+// when no sample is left on the kept component.
 FeaturesResult run_features(const Mesh& mesh, const std::vector<int>& features,
                             const SampleResult& samples, const FeaturesParams& params);
 

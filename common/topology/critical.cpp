@@ -598,10 +598,46 @@ CriticalDocument critical_from_json(const json& doc, const std::string& path) {
   return out;
 }
 
+int restrict_critical_cells(MorseResult& morse, const std::vector<char>& kept) {
+  const int n = static_cast<int>(morse.critical.size());
+  std::vector<int> new_index(static_cast<size_t>(n), -1);
+  std::vector<CriticalCell> cells;
+  for (int i = 0; i < n; ++i) {
+    const int v = morse.critical[i].vertex;
+    if (v >= 0 && v < static_cast<int>(kept.size()) && kept[v]) {
+      new_index[i] = static_cast<int>(cells.size());
+      cells.push_back(morse.critical[i]);
+    }
+  }
+  const int dropped = n - static_cast<int>(cells.size());
+  if (dropped == 0) return 0;
+  auto renumber = [&](int i) {
+    if (i < 0) return i;  // the boundary
+    if (new_index[i] < 0) throw Error("restrict_critical_cells: a kept saddle's gradient path ends on a dropped cell");
+    return new_index[i];
+  };
+  morse.n_minima = morse.n_saddles = morse.n_maxima = 0;
+  for (CriticalCell& c : cells) {
+    if (c.dim == 1)
+      for (int k = 0; k < 2; ++k) {
+        c.down[k] = renumber(c.down[k]);
+        c.up[k] = renumber(c.up[k]);
+      }
+    (c.dim == 0 ? morse.n_minima : c.dim == 1 ? morse.n_saddles : morse.n_maxima)++;
+  }
+  for (int& ci : morse.critical_index)
+    if (ci >= 0) ci = new_index[ci];
+  morse.critical = std::move(cells);
+  return dropped;
+}
+
 CriticalResult run_critical(const Mesh& mesh, const std::vector<double>& field) {
   CriticalResult out;
   out.complex = build_complex(mesh);
   out.morse = process_lower_stars(out.complex, field);
+  const ComponentRestriction keep = restrict_to_largest_component(mesh);
+  out.components = keep.summary;
+  if (keep.summary.restricts()) out.n_ignored_cells = restrict_critical_cells(out.morse, keep.kept);
   return out;
 }
 

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/mesh.h"
+#include "geometry/components.h"
 
 namespace pfc {
 
@@ -97,6 +98,14 @@ MorseResult process_lower_stars(const CellComplex& complex, const std::vector<do
 // Convenience: build_complex(mesh) then the above.
 MorseResult process_lower_stars(const Mesh& mesh, const std::vector<double>& field);
 
+// Keeps of morse.critical only the cells whose highest vertex is `kept` (#V
+// flags, e.g. ComponentRestriction::kept): the saddles' down/up indices and
+// critical_index renumbered, the counts recounted; components, component and
+// the gradient arrays unchanged. A gradient path never leaves its component,
+// so when `kept` holds whole components every kept saddle's ends are kept
+// (throws pfc::Error otherwise). Returns the number of cells dropped.
+int restrict_critical_cells(MorseResult& morse, const std::vector<char>& kept);
+
 // ---- pfc.critical files (format major version 1) --------------------------
 // Payload keys added to an envelope `doc` (see FORMATS.md):
 //   "field": {"name": NAME, "values": [#V numbers]}   the field, for the scale
@@ -132,10 +141,15 @@ struct CriticalParams {
 
 struct CriticalResult {
   CellComplex complex;
-  MorseResult morse;
+  MorseResult morse;            // critical cells of the kept component only
+  ComponentSummary components;  // what was kept (geometry/components.h)
+  int n_ignored_cells = 0;      // critical cells on ignored components and stray vertices
 };
 
-// pfc-critical: build_complex(mesh), then process_lower_stars with `field` (#V values).
+// pfc-critical: build_complex(mesh), then process_lower_stars with `field` (#V
+// values) on the whole mesh, then restrict_critical_cells to its largest
+// component by area (restrict_to_largest_component): islands and stray
+// vertices give no critical cells, so pfc-persistence finds no feature points there.
 CriticalResult run_critical(const Mesh& mesh, const std::vector<double>& field);
 
 }  // namespace pfc

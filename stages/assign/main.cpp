@@ -52,5 +52,6 @@ int main(int argc, char** argv) {
     stage.log(std::to_string(m.pairs.size()) + " pairs from " + std::to_string(m.a.features.size()) + " x " +
               std::to_string(m.b.features.size()) + " features, total Ψ " +
               std::to_string(m.summary["total_cost"].get<double>()));
+    for (const pfc::json& w : m.warnings) stage.log("warning: " + w["message"].get<std::string>());
   });
 }

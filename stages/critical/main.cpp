@@ -13,7 +13,10 @@ int main(int argc, char** argv) {
                    "sorted descending, compared lexicographically. Output (pfc.critical JSON): the\n"
                    "minima (vertices), saddles (edges) and maxima (triangles) with their highest\n"
                    "vertex and value, each saddle's gradient paths to minima and maxima, the\n"
-                   "components' extents and the field values (what pfc-persistence needs).",
+                   "components' extents and the field values (what pfc-persistence needs).\n"
+                   "A mesh of several components (a scan with islands, vertices without faces):\n"
+                   "only the critical cells of its largest component by area are written, and\n"
+                   "\"mesh_components\" records what was kept.",
                    argc, argv);
   std::string input = "-", output = "-";
   pfc::CriticalParams params;
@@ -26,6 +29,9 @@ int main(int argc, char** argv) {
     const pfc::MeshFile file = pfc::read_mesh_file(input);
     const std::vector<double>& field = pfc::require_field(file, params.field, input);
     const pfc::CriticalResult r = pfc::run_critical(file.mesh, field);
+    if (r.components.restricts())
+      stage.log("warning: " + pfc::component_summary_line(r.components) + "; " + std::to_string(r.n_ignored_cells) +
+                " critical cells there left out");
     stage.log(std::to_string(r.morse.n_minima) + " minima, " + std::to_string(r.morse.n_saddles) +
               " saddles, " + std::to_string(r.morse.n_maxima) + " maxima (Euler characteristic " +
               std::to_string(r.complex.euler_characteristic()) + ")");

@@ -58,5 +58,6 @@ int main(int argc, char** argv) {
     const pfc::EvaluateResult r = pfc::run_evaluate(m, mesh, truth, sym, params);
     pfc::write_evaluation(output, r, m, info, stage.producer(params));
     stage.log(pfc::evaluation_summary(r.evaluation));
+    for (const pfc::json& w : m.warnings) stage.log("warning: " + w["message"].get<std::string>());
   });
 }

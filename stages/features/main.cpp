@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
                    "Feature vectors: for each feature point x, f(x, y) = 1 / (1 + g(x, y) / s) over\n"
                    "the samples y, sorted non-decreasing, with s = sqrt(surface area); and the\n"
                    "|X| x |X| geodesic distances between the feature points (mesh units,\n"
-                   "symmetrised, null between components).\n"
+                   "symmetrised, null between components). On a mesh of several components only\n"
+                   "the largest by area is used: feature points and samples elsewhere are left out\n"
+                   "and s is the square root of its area (\"mesh_components\" records it).\n"
                    "Output: pfc.descriptors (\"features\" as in the input, same order; \"scale\";\n"
                    "\"vectors\"; \"geodesics\"; \"geodesics_unit\": \"mesh\"; \"samples\").",
                    argc, argv);
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
     const pfc::FeaturePoints features = pfc::read_feature_points(input, info);
     const pfc::SampleResult samples = pfc::read_samples(samples_path, info);
     const pfc::FeaturesResult r = pfc::run_features(mesh, features.vertices, samples, params);
+    if (r.components.restricts())
+      stage.log("warning: " + pfc::component_summary_line(r.components) + "; " +
+                std::to_string(r.n_ignored_features) + " feature points and " + std::to_string(r.n_ignored_samples) +
+                " samples there left out");
     if (r.proxy_n_vertices > 0)
       stage.debug("distances on a proxy of " + std::to_string(r.proxy_n_vertices) + " vertices");
     pfc::write_descriptors(output, features, samples, r, info, stage.producer(params));

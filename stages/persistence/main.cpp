@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
     stage.log(std::to_string(r.features.size()) + " features (kappa " + std::to_string(params.kappa) +
               " of scale " + std::to_string(r.scale) + ") from " + std::to_string(r.persistence.pairs.size()) +
               " pairs");
-    pfc::write_persistence(output, r, params, crit.content.field_name, crit.mesh, stage.producer(params));
+    pfc::write_persistence(output, r, params, crit.content.field_name, crit.mesh, stage.producer(params),
+                           crit.components);
   });
 }

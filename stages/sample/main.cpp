@@ -7,10 +7,11 @@
 
 int main(int argc, char** argv) {
   pfc::Stage stage("sample",
-                   "Reference points by geodesic farthest-point sampling. The first point of\n"
-                   "each component is the vertex farthest from the one nearest its area centroid;\n"
-                   "every component is sampled (largest first), then each next point is the\n"
-                   "vertex farthest from all points so far (ties: lowest id).\n"
+                   "Reference points by geodesic farthest-point sampling on the largest component\n"
+                   "by area (islands and vertices without faces are ignored; \"mesh_components\"\n"
+                   "records what was kept). The first point is the vertex farthest from the one\n"
+                   "nearest the component's area centroid, then each next\n"
+                   "point is the vertex farthest from all points so far (ties: lowest id).\n"
                    "Output: pfc.samples (\"samples\": R 0-based vertex ids in the order chosen,\n"
                    "\"covering_radius\": largest distance to the nearest sample, mesh units).",
                    argc, argv);
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     params.geodesic = pfc::parse_geodesic_method(method);
     const pfc::Mesh mesh = pfc::read_mesh(input);
     const pfc::SampleResult s = pfc::run_sample(mesh, params);
+    if (s.components.restricts()) stage.log("warning: " + pfc::component_summary_line(s.components));
     if (static_cast<int>(s.samples.size()) < params.count)
       stage.log("only " + std::to_string(s.samples.size()) + " usable vertices: " +
                 std::to_string(s.samples.size()) + " samples");

@@ -21,6 +21,8 @@
 #include "io/mesh_io.h"
 #include "geometry/sample.h"
 #include "test_support.h"
+#include "stages/messy_mesh.h"
+#include "synthetic/shape.h"
 
 namespace {
 
@@ -197,4 +199,37 @@ TEST_CASE("sampling: pfc-sample command line") {
   const pfc::GeodesicSolver solver(pfc::read_mesh(dir + "/patch.off"));
   CHECK(a["samples"].get<std::vector<int>>() ==
         pfc::farthest_point_samples(solver, pfc::read_mesh(dir + "/patch.off"), {20}).samples);
+}
+
+TEST_CASE("sampling: pfc-sample samples only the largest component of a messy mesh") {
+  const Mesh surface = pfc::make_creature(0, 3);
+  pfc_test::MessyParams mp;
+  mp.debris_first = true;
+  const Mesh messy = pfc_test::add_debris(surface, mp);
+  const int offset = pfc_test::surface_offset(mp), ns = static_cast<int>(surface.n_vertices());
+  pfc::SampleParams params;
+  params.count = 200;
+  const pfc::SampleResult clean = pfc::run_sample(surface, params);
+  const pfc::SampleResult r = pfc::run_sample(messy, params);
+  CHECK(clean.has_components);
+  CHECK_FALSE(clean.components.restricts());
+  REQUIRE(r.has_components);
+  CHECK(r.components.n_components == 31);
+  CHECK(r.components.n_stray_vertices == 1000);
+  // The clean surface's samples, ids shifted: islands and stray vertices change nothing.
+  REQUIRE(r.samples.size() == clean.samples.size());
+  for (size_t k = 0; k < r.samples.size(); ++k) CHECK(r.samples[k] == clean.samples[k] + offset);
+  CHECK(r.covering_radius == clean.covering_radius);
+  // On a proxy too (a coarser copy of the messy mesh): every sample on the surface.
+  params.proxy_vertices = 1000;
+  const pfc::SampleResult rp = pfc::run_sample(messy, params);
+  REQUIRE(rp.has_proxy);
+  CHECK(rp.samples.size() == 200u);
+  for (int v : rp.samples) {
+    CHECK(v >= offset);
+    CHECK(v < offset + ns);
+  }
+  // farthest_point_samples with keep flags of the wrong size is refused.
+  const pfc::GeodesicSolver solver(messy);
+  CHECK_THROWS_AS(pfc::farthest_point_samples(solver, messy, {5}, std::vector<char>(3, 1)), pfc::Error);
 }

@@ -16,6 +16,9 @@
 #include "io/mesh_io.h"
 #include "topology/critical.h"
 #include "test_support.h"
+#include "stages/messy_mesh.h"
+#include "synthetic/shape.h"
+#include "topology/persistence.h"
 
 namespace pfc::morse_test {
 
@@ -387,4 +390,94 @@ TEST_CASE("report: morse counts on TOSCA", "[.report]") {
                 std::filesystem::path(path).filename().c_str(), c.n_vertices, c.n_edges(),
                 c.n_triangles(), c.euler_characteristic(), m.n_minima, m.n_saddles, m.n_maxima);
   }
+}
+
+namespace {
+
+// A smooth field with a few extrema on the creature, the same value at a
+// vertex whatever its id: z + 0.3 sin(2x) cos(3y).
+std::vector<double> wavy_field(const pfc::Mesh& mesh) {
+  std::vector<double> f;
+  for (auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    f.push_back(p[2] + 0.3 * std::sin(2 * p[0]) * std::cos(3 * p[1]));
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("morse: on a surface with islands and stray vertices, only the surface's cells are kept", "[morse]") {
+  const pfc::Mesh surface = pfc::make_creature(0, 3);
+  pfc_test::MessyParams mp;
+  mp.debris_first = true;  // the surface's ids shifted by `offset`
+  const pfc::Mesh messy = pfc_test::add_debris(surface, mp);
+  const int offset = pfc_test::surface_offset(mp), ns = static_cast<int>(surface.n_vertices());
+  const pfc::CriticalResult clean = pfc::run_critical(surface, wavy_field(surface));
+  const pfc::CriticalResult r = pfc::run_critical(messy, wavy_field(messy));
+  CHECK(clean.n_ignored_cells == 0);
+  CHECK_FALSE(clean.components.restricts());
+  CHECK(r.components.restricts());
+  CHECK(r.components.n_components == 31);
+  CHECK(r.components.n_stray_vertices == 1000);
+  // Every stray vertex is a minimum and every island has cells: all left out.
+  CHECK(r.n_ignored_cells >= 1000 + 30);
+  // What is left is the clean surface's gradient, ids shifted.
+  REQUIRE(r.morse.critical.size() == clean.morse.critical.size());
+  CHECK(r.morse.n_minima == clean.morse.n_minima);
+  CHECK(r.morse.n_saddles == clean.morse.n_saddles);
+  CHECK(r.morse.n_maxima == clean.morse.n_maxima);
+  for (size_t i = 0; i < r.morse.critical.size(); ++i) {
+    const pfc::CriticalCell &a = r.morse.critical[i], &b = clean.morse.critical[i];
+    CHECK(a.dim == b.dim);
+    CHECK(a.vertex == b.vertex + offset);
+    CHECK(a.vertex >= offset);
+    CHECK(a.vertex < offset + ns);
+    CHECK(a.down == b.down);
+    CHECK(a.up == b.up);
+  }
+  // The persistence pairs (on the Morse complex) are the clean ones.
+  const pfc::PersistenceResult pc = pfc::compute_persistence(clean.morse);
+  const pfc::PersistenceResult pm = pfc::compute_persistence(r.morse);
+  REQUIRE(pm.pairs.size() == pc.pairs.size());
+  for (size_t i = 0; i < pm.pairs.size(); ++i) {
+    CHECK(pm.pairs[i].birth_vertex == pc.pairs[i].birth_vertex + offset);
+    CHECK(pm.pairs[i].persistence == pc.pairs[i].persistence);
+    CHECK(pm.pairs[i].essential == pc.pairs[i].essential);
+  }
+}
+
+TEST_CASE("morse: restrict_critical_cells renumbers and refuses to cut a gradient path", "[morse]") {
+  const pfc::Mesh surface = pfc::make_creature(0, 3);
+  const pfc::Mesh two = pfc_test::two_bodies(surface);
+  const std::vector<double> field = wavy_field(two);
+  const pfc::MorseResult whole = pfc::process_lower_stars(two, field);
+  const int ns = static_cast<int>(surface.n_vertices());
+  // Keep the second body only: its cells, renumbered from 0.
+  std::vector<char> second(two.n_vertices(), 0);
+  for (int v = ns; v < 2 * ns; ++v) second[v] = 1;
+  pfc::MorseResult m = whole;
+  const int dropped = pfc::restrict_critical_cells(m, second);
+  CHECK(dropped > 0);
+  CHECK(dropped + m.critical.size() == whole.critical.size());
+  for (const pfc::CriticalCell& c : m.critical) {
+    CHECK(c.vertex >= ns);
+    if (c.dim != 1) continue;
+    for (int k = 0; k < 2; ++k) {
+      REQUIRE(c.down[k] >= 0);
+      REQUIRE(c.down[k] < static_cast<int>(m.critical.size()));
+      CHECK(m.critical[c.down[k]].dim == 0);
+      if (c.up[k] >= 0) CHECK(m.critical[c.up[k]].dim == 2);
+    }
+  }
+  CHECK(m.n_minima + m.n_saddles + m.n_maxima == static_cast<int>(m.critical.size()));
+  // Keeping nothing but the vertices of one saddle cuts its paths: refused.
+  std::vector<char> cut(two.n_vertices(), 0);
+  for (const pfc::CriticalCell& c : whole.critical)
+    if (c.dim == 1) {
+      cut[c.vertex] = 1;
+      break;
+    }
+  pfc::MorseResult m2 = whole;
+  CHECK_THROWS_AS(pfc::restrict_critical_cells(m2, cut), pfc::Error);
 }
