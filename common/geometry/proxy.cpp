@@ -132,7 +132,9 @@ GeodesicProxy make_geodesic_proxy(const Mesh& mesh, int target_vertices) {
       if (bound < out.target_edge) {
         bound = std::min(out.target_edge, bound * 1.25);
       } else if (collapsed < alive / 200) {
-        if (bound >= max_edge && collapsed < alive / 2000) break;  // (almost) no legal collapse left
+        // (almost) no legal collapse left; at least one per pass (below 2,000 alive vertices
+        // alive / 2000 is 0, and vertices that cannot go, stray ones, islands, looped for ever)
+        if (bound >= max_edge && collapsed < std::max(1, alive / 2000)) break;
         bound = std::min(max_edge, bound * 1.25);
       }
     }
