@@ -141,6 +141,12 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
       if (p.contains("params")) os << "params: " << p["params"].dump() << "\n";
     }
     if (doc.contains("mesh")) os << "mesh: " << doc["mesh"].dump() << "\n";
+    // Warnings first, where a reader sees them (pfc.matches, pfc.evaluation: io/matches.h).
+    if (doc.contains("warnings") && doc["warnings"].is_array())
+      for (const json& w : doc["warnings"])
+        if (w.is_object() && w.contains("message") && w["message"].is_string())
+          os << "warning (" << w.value("severity", std::string("note")) << "): " << w["message"].get<std::string>()
+             << "\n";
     if (doc.contains("summary") && doc["summary"].is_object() && doc["summary"].contains("orientation")) {
       // The orientation record of a Σ3 (matching/orientation_result.h), in one line.
       const json& o = doc["summary"]["orientation"];

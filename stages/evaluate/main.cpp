@@ -109,5 +109,6 @@ int main(int argc, char** argv) {
     }
     pfc::write_evaluation(output, r, m, info, stage.producer(producer_params));
     stage.log(pfc::evaluation_summary(r.evaluation));
+    for (const pfc::json& w : m.warnings) stage.log("warning: " + w["message"].get<std::string>());
   });
 }
