@@ -81,13 +81,15 @@ struct FitGraph {
   bool clustered = false;
 };
 
-// A third of the incident faces' areas per vertex (#V, mesh units²).
-std::vector<double> vertex_areas(const Mesh& mesh) {
+// A third of the incident faces' areas per vertex, in units of `unit` (the
+// mean area per vertex: weights free of the mesh's scale) (#V).
+std::vector<double> vertex_areas(const Mesh& mesh, double unit) {
   std::vector<double> area(mesh.n_vertices(), 0.0);
   for (auto fh : mesh.faces()) {
     auto it = mesh.cfv_iter(fh);
     const auto v0 = *it, v1 = *++it, v2 = *++it;
-    const double a = 0.5 * OpenMesh::cross(mesh.point(v1) - mesh.point(v0), mesh.point(v2) - mesh.point(v0)).norm() / 3.0;
+    const double a =
+        0.5 * OpenMesh::cross(mesh.point(v1) - mesh.point(v0), mesh.point(v2) - mesh.point(v0)).norm() / (3.0 * unit);
     area[static_cast<size_t>(v0.idx())] += a;
     area[static_cast<size_t>(v1.idx())] += a;
     area[static_cast<size_t>(v2.idx())] += a;
@@ -142,7 +144,7 @@ FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points, b
     for (size_t k = 0; k < g.pos.size(); ++k) g.pos[k] /= count[k];
     g.weight.assign(count.begin(), count.end());  // a centroid stands for its members
     if (area_weights) {
-      const std::vector<double> va = vertex_areas(mesh);
+      const std::vector<double> va = vertex_areas(mesh, area > 0 && nv > 0 ? area / nv : 1.0);
       std::fill(g.weight.begin(), g.weight.end(), 0.0);
       for (int i = 0; i < nv; ++i)
         g.weight[static_cast<size_t>(g.node_of_vertex[static_cast<size_t>(i)])] += va[static_cast<size_t>(i)];
@@ -159,7 +161,7 @@ FitGraph build_fit_graph(const Mesh& mesh, double radius, int max_ball_points, b
     g.pos = std::move(vpos);
     g.node_of_vertex.resize(static_cast<size_t>(nv));
     std::iota(g.node_of_vertex.begin(), g.node_of_vertex.end(), 0);
-    if (area_weights) g.weight = vertex_areas(mesh);
+    if (area_weights) g.weight = vertex_areas(mesh, area > 0 && nv > 0 ? area / nv : 1.0);
     for (auto eh : mesh.edges()) {
       auto heh = mesh.halfedge_handle(eh, 0);
       edges.emplace_back(mesh.from_vertex_handle(heh).idx(), mesh.to_vertex_handle(heh).idx());

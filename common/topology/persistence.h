@@ -65,7 +65,7 @@ PersistenceResult compute_persistence(const CellComplex& complex, const std::vec
 PersistenceResult compute_persistence(const MorseResult& morse);
 
 struct PersistenceParams {
-  double kappa = 0.3;                // threshold on persistence / scale (dimensionless); keep > kappa
+  double kappa = 0.1;                // threshold on persistence / scale (dimensionless); keep > kappa
   double scale_low_quantile = 0.01;  // the scale is quantile(high) - quantile(low) of the field values
   double scale_high_quantile = 0.99; // (linear interpolation between order statistics)
   double min_separation = 0.0;       // mesh units; 0 = off: drop a feature closer (Euclidean) than
