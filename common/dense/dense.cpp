@@ -13,6 +13,7 @@
 #include "core/parallel.h"
 #include "dense/functional_map.h"
 #include "dense/laplacian.h"
+#include "geometry/components.h"
 #include "geometry/curvature.h"
 #include "geometry/geodesic.h"
 #include "geometry/proxy.h"
@@ -43,29 +44,6 @@ std::vector<std::vector<int>> vertex_neighbours(int n_vertices, const std::vecto
     l.erase(std::unique(l.begin(), l.end()), l.end());
   }
   return nb;
-}
-
-int count_components(const Mesh& mesh) {
-  const int n = static_cast<int>(mesh.n_vertices());
-  std::vector<char> seen(static_cast<size_t>(n), 0);
-  std::vector<int> stack;
-  int components = 0;
-  for (int s = 0; s < n; ++s) {
-    if (seen[static_cast<size_t>(s)]) continue;
-    ++components;
-    seen[static_cast<size_t>(s)] = 1;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const int v = stack.back();
-      stack.pop_back();
-      for (auto w : mesh.vv_range(mesh.vertex_handle(static_cast<unsigned>(v))))
-        if (!seen[static_cast<size_t>(w.idx())]) {
-          seen[static_cast<size_t>(w.idx())] = 1;
-          stack.push_back(w.idx());
-        }
-    }
-  }
-  return components;
 }
 
 // Sign of the enclosed volume (+1: faces wound counter-clockwise seen from outside).
@@ -340,37 +318,12 @@ json to_json(const DenseParams& p) {
               {"scales", p.scales},       {"commutativity", p.commutativity}};
 }
 
-DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params) {
-  check_params(params);
-  Eigen::initParallel();  // Eigen's matrix products set up static state on first use: before the threads do
-  DenseMap out;
-  out.a = mesh_info(a);
-  out.b = mesh_info(b);
-  for (int side = 0; side < 2; ++side) {
-    const MeshInfo& rec = side == 0 ? m.a.mesh : m.b.mesh;
-    const MeshInfo& got = side == 0 ? out.a : out.b;
-    if (rec.fingerprint != got.fingerprint || rec.n_vertices != got.n_vertices || rec.n_faces != got.n_faces)
-      throw Error(std::string("dense: the correspondences were not made on this mesh ") + (side == 0 ? "a" : "b") +
-                  " (recorded: " + std::to_string(rec.n_vertices) + " vertices, fingerprint " + rec.fingerprint +
-                  "; given: " + std::to_string(got.n_vertices) + " vertices, fingerprint " + got.fingerprint + ")");
-  }
-  if (static_cast<int>(m.pairs.size()) < params.min_pairs)
-    throw Error("dense: " + std::to_string(m.pairs.size()) + " correspondences, the dense map needs at least " +
-                std::to_string(params.min_pairs) + " (--min-pairs)");
-  for (const Mesh* mesh : {&a, &b}) {
-    const int nc = count_components(*mesh);
-    if (nc > 1)
-      throw Error(std::string("dense: mesh ") + (mesh == &a ? "a" : "b") + " has " + std::to_string(nc) +
-                  " connected components (or unused vertices); the dense map needs one");
-    if (static_cast<int>(mesh->n_vertices()) < params.k_end + 2)
-      throw Error(std::string("dense: mesh ") + (mesh == &a ? "a" : "b") + " has " +
-                  std::to_string(mesh->n_vertices()) + " vertices, fewer than --k-end + 2");
-  }
-  std::vector<int> land_a, land_b;
-  for (const MatchPair& p : m.pairs) {
-    land_a.push_back(m.a.features.at(static_cast<size_t>(p.pair.a)).vertex);
-    land_b.push_back(m.b.features.at(static_cast<size_t>(p.pair.b)).vertex);
-  }
+namespace {
+
+// The map between two single-component meshes from the landmark vertex ids
+// land_a / land_b (Σ3's pairs): fills a_to_b, b_to_a, orientation, method.
+void map_meshes(const std::vector<int>& land_a, const std::vector<int>& land_b, const Mesh& a, const Mesh& b,
+                const DenseParams& params, DenseMap& out) {
   const int threads = worker_threads(params.threads, 2);
   Side sa, sb;
   sa.fine = &a;
@@ -463,6 +416,135 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
                     {"a_to_b", direction_json(ab)},
                     {"b_to_a", direction_json(ba)},
                     {"direct_share", json{{"a_to_b", share_ab}, {"b_to_a", share_ba}}}};
+}
+
+// The kept vertices of a mesh as a mesh of their own, renumbered in the
+// input's order, with its faces (those of the kept vertices) in the input's order.
+struct Submesh {
+  Mesh mesh;
+  std::vector<int> vertex_of;  // #V(sub): the input's vertex id of each vertex
+  std::vector<int> face_of;    // #F(sub): the input's face id of each face
+  std::vector<int> sub_of;     // #V(input): the vertex's id in the submesh, -1 = not kept
+};
+
+Submesh make_submesh(const Mesh& mesh, const std::vector<char>& kept, const std::string& what) {
+  Submesh s;
+  const std::vector<Mesh::Point> p = mesh_points(mesh);
+  s.sub_of.assign(p.size(), -1);
+  std::vector<Mesh::Point> points;
+  for (size_t v = 0; v < p.size(); ++v)
+    if (kept[v]) {
+      s.sub_of[v] = static_cast<int>(points.size());
+      s.vertex_of.push_back(static_cast<int>(v));
+      points.push_back(p[v]);
+    }
+  const std::vector<Triangle> tris = mesh_triangles(mesh, what);
+  std::vector<Triangle> sub_tris;
+  for (size_t f = 0; f < tris.size(); ++f) {
+    const Triangle& t = tris[f];
+    if (!kept[static_cast<size_t>(t[0])] || !kept[static_cast<size_t>(t[1])] || !kept[static_cast<size_t>(t[2])]) continue;
+    sub_tris.push_back({s.sub_of[static_cast<size_t>(t[0])], s.sub_of[static_cast<size_t>(t[1])],
+                        s.sub_of[static_cast<size_t>(t[2])]});
+    s.face_of.push_back(static_cast<int>(f));
+  }
+  s.mesh = mesh_from_triangles(points, sub_tris, what);
+  return s;
+}
+
+// `points` (#V(sub source), on the target's submesh) as points of the input
+// meshes: #V(source) entries, "no image" (-1, -1, [0, 0, 0]) outside the kept part.
+std::vector<SurfacePoint> lift_direction(const std::vector<SurfacePoint>& points, const Submesh& src,
+                                         const Submesh& dst) {
+  std::vector<SurfacePoint> out(src.sub_of.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    SurfacePoint sp = points[i];
+    sp.vertex = dst.vertex_of[static_cast<size_t>(sp.vertex)];
+    sp.face = dst.face_of[static_cast<size_t>(sp.face)];
+    out[static_cast<size_t>(src.vertex_of[i])] = sp;
+  }
+  return out;
+}
+
+json components_json(const ComponentSummary& s, int n_without_image) {
+  return json{{"n_components", s.n_components},
+              {"n_stray_vertices", s.n_stray_vertices},
+              {"kept_lowest_vertex", s.kept_lowest_vertex},
+              {"n_vertices_kept", s.n_vertices_kept},
+              {"n_without_image", n_without_image},
+              {"area_share_kept", s.area_share_kept},
+              {"largest_ignored_ratio", s.largest_ignored_ratio}};
+}
+
+void check_size(const Mesh& mesh, const char* side, const DenseParams& params) {
+  if (static_cast<int>(mesh.n_vertices()) < params.k_end + 2)
+    throw Error(std::string("dense: mesh ") + side + " has " + std::to_string(mesh.n_vertices()) +
+                " vertices" + " in its largest component" + ", fewer than --k-end + 2");
+}
+
+}  // namespace
+
+DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params) {
+  check_params(params);
+  Eigen::initParallel();  // Eigen's matrix products set up static state on first use: before the threads do
+  DenseMap out;
+  out.a = mesh_info(a);
+  out.b = mesh_info(b);
+  for (int side = 0; side < 2; ++side) {
+    const MeshInfo& rec = side == 0 ? m.a.mesh : m.b.mesh;
+    const MeshInfo& got = side == 0 ? out.a : out.b;
+    if (rec.fingerprint != got.fingerprint || rec.n_vertices != got.n_vertices || rec.n_faces != got.n_faces)
+      throw Error(std::string("dense: the correspondences were not made on this mesh ") + (side == 0 ? "a" : "b") +
+                  " (recorded: " + std::to_string(rec.n_vertices) + " vertices, fingerprint " + rec.fingerprint +
+                  "; given: " + std::to_string(got.n_vertices) + " vertices, fingerprint " + got.fingerprint + ")");
+  }
+  if (static_cast<int>(m.pairs.size()) < params.min_pairs)
+    throw Error("dense: " + std::to_string(m.pairs.size()) + " correspondences, the dense map needs at least " +
+                std::to_string(params.min_pairs) + " (--min-pairs)");
+  std::vector<int> land_a, land_b;
+  for (const MatchPair& p : m.pairs) {
+    land_a.push_back(m.a.features.at(static_cast<size_t>(p.pair.a)).vertex);
+    land_b.push_back(m.b.features.at(static_cast<size_t>(p.pair.b)).vertex);
+  }
+  const ComponentRestriction ra = restrict_to_largest_component(a), rb = restrict_to_largest_component(b);
+  if (!ra.summary.restricts() && !rb.summary.restricts()) {
+    check_size(a, "a", params);
+    check_size(b, "b", params);
+    map_meshes(land_a, land_b, a, b, params, out);
+    return out;
+  }
+  // Several components or stray vertices: the map of the largest components,
+  // every other vertex without an image.
+  for (const auto* r : {&ra, &rb})
+    if (r->summary.n_kept == 0) throw Error(std::string("dense: mesh ") + (r == &ra ? "a" : "b") + " has no faces");
+  const Submesh sa = make_submesh(a, ra.kept, "dense: mesh a"), sb = make_submesh(b, rb.kept, "dense: mesh b");
+  check_size(sa.mesh, "a", params);
+  check_size(sb.mesh, "b", params);
+  std::vector<int> sub_a, sub_b, outside;
+  for (size_t l = 0; l < land_a.size(); ++l) {
+    const int va = sa.sub_of.at(static_cast<size_t>(land_a[l])), vb = sb.sub_of.at(static_cast<size_t>(land_b[l]));
+    if (va < 0 || vb < 0) {
+      outside.push_back(static_cast<int>(l));
+      continue;
+    }
+    sub_a.push_back(va);
+    sub_b.push_back(vb);
+  }
+  if (static_cast<int>(sub_a.size()) < params.min_pairs)
+    throw Error("dense: " + std::to_string(sub_a.size()) + " correspondences on the largest components (" +
+                std::to_string(outside.size()) + " outside), the dense map needs at least " +
+                std::to_string(params.min_pairs) + " (--min-pairs)");
+  DenseMap sub;
+  map_meshes(sub_a, sub_b, sa.mesh, sb.mesh, params, sub);
+  out.orientation = sub.orientation;
+  out.method = sub.method;
+  out.a_to_b = lift_direction(sub.a_to_b, sa, sb);
+  out.b_to_a = lift_direction(sub.b_to_a, sb, sa);
+  const int without_a = static_cast<int>(a.n_vertices() - sa.mesh.n_vertices());
+  const int without_b = static_cast<int>(b.n_vertices() - sb.mesh.n_vertices());
+  out.method["components"] = json{{"a", components_json(ra.summary, without_a)},
+                                  {"b", components_json(rb.summary, without_b)},
+                                  {"pairs_outside", outside}};
+  out.warnings = m.warnings;
   return out;
 }
 

@@ -42,9 +42,14 @@ struct DenseParams {
   int threads = 0;                 // worker threads, 0 = all cores; the result does not depend on it
 };
 
-// Throws pfc::Error (one line) on fewer than min_pairs pairs, meshes whose
-// fingerprints are not those recorded in `sigma3`, a mesh of several
-// connected components, parameters out of range.
+// A mesh of several connected components or with vertices without faces is
+// mapped on its largest component by area (geometry/components.h): the map is
+// computed on the submesh of its vertices (renumbered) and translated back to
+// the input's ids; every other vertex gets "no image" (io/map.h), the result's
+// method.components says how many, and sigma3's warnings are copied.
+// Throws pfc::Error (one line) on fewer than min_pairs pairs (on the kept
+// components), meshes whose fingerprints are not those recorded in `sigma3`,
+// a largest component of fewer than k_end + 2 vertices, parameters out of range.
 DenseMap run_dense(const Matches& sigma3, const Mesh& a, const Mesh& b, const DenseParams& params);
 
 // The params block echoed into the output (producer.params).

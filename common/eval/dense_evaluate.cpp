@@ -19,6 +19,10 @@ std::vector<int> image_vertices(const std::vector<SurfacePoint>& points, int n_t
   std::vector<int> out(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
     const int v = points[i].vertex;
+    if (!has_image(points[i])) {
+      out[i] = -1;
+      continue;
+    }
     if (v < 0 || v >= n_target)
       throw Error(what + ": image vertex " + std::to_string(v) + " of vertex " + std::to_string(i) +
                   " out of range [0, " + std::to_string(n_target) + ")");
@@ -29,7 +33,8 @@ std::vector<int> image_vertices(const std::vector<SurfacePoint>& points, int n_t
 
 }  // namespace
 
-DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int all_up_to, int samples) {
+DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int all_up_to, int samples,
+                         const std::vector<char>& keep) {
   DenseSubset subset;
   const int nv = static_cast<int>(mesh.n_vertices());
   if (nv <= all_up_to || samples <= 0 || nv <= samples) {
@@ -41,7 +46,7 @@ DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int all
   SamplingParams sp;
   sp.count = samples;
   subset.method = "farthest_point_samples";
-  subset.vertices = farthest_point_samples(solver, mesh, sp).samples;
+  subset.vertices = farthest_point_samples(solver, mesh, sp, keep).samples;
   std::sort(subset.vertices.begin(), subset.vertices.end());
   return subset;
 }
@@ -75,6 +80,10 @@ DenseEvaluation evaluate_dense_errors(const std::vector<int>& image, const std::
   for (int a : subset.vertices) {
     if (a < 0 || a >= na) throw Error("dense evaluation: subset vertex " + std::to_string(a) + " out of range");
     const int b = image[static_cast<size_t>(a)];
+    if (b == -1) {
+      ++ev.n_without_image;
+      continue;
+    }
     int t = b;
     if (!truth.empty()) {
       if (b < 0 || b >= static_cast<int>(truth.size()))
@@ -129,15 +138,22 @@ DenseEvaluation evaluate_dense_errors(const std::vector<int>& image, const std::
   return ev;
 }
 
-double dense_coverage(const std::vector<int>& image, int n_vertices_b) {
+double dense_coverage(const std::vector<int>& image, int n_vertices_b, const std::vector<char>& kept_b) {
   if (n_vertices_b <= 0) return 0;
+  if (!kept_b.empty() && static_cast<int>(kept_b.size()) != n_vertices_b)
+    throw Error("dense coverage: the kept flags do not cover mesh b");
   std::vector<char> hit(static_cast<size_t>(n_vertices_b), 0);
   for (int b : image) {
+    if (b == -1) continue;
     if (b < 0 || b >= n_vertices_b)
       throw Error("dense coverage: image vertex " + std::to_string(b) + " out of range");
     hit[static_cast<size_t>(b)] = 1;
   }
-  return static_cast<double>(std::count(hit.begin(), hit.end(), 1)) / n_vertices_b;
+  if (kept_b.empty()) return static_cast<double>(std::count(hit.begin(), hit.end(), 1)) / n_vertices_b;
+  int n_kept = 0, n_hit = 0;
+  for (int v = 0; v < n_vertices_b; ++v)
+    if (kept_b[static_cast<size_t>(v)]) ++n_kept, n_hit += hit[static_cast<size_t>(v)];
+  return n_kept > 0 ? static_cast<double>(n_hit) / n_kept : 0;
 }
 
 std::pair<int, int> count_torn_edges(const Mesh& mesh_a, const std::vector<int>& image, const Mesh& mesh_b,
@@ -146,8 +162,24 @@ std::pair<int, int> count_torn_edges(const Mesh& mesh_a, const std::vector<int>&
   const int nb = static_cast<int>(mesh_b.n_vertices());
   if (static_cast<int>(image.size()) != na) throw Error("tearing: the map does not cover mesh a");
   if (solver_b.n_vertices() != nb) throw Error("tearing: geodesic solver and mesh b disagree");
-  for (int b : image)
+  bool all_imaged = true;
+  for (int b : image) {
+    if (b == -1) {
+      all_imaged = false;
+      continue;
+    }
     if (b < 0 || b >= nb) throw Error("tearing: image vertex " + std::to_string(b) + " out of range");
+  }
+  int n_edges = static_cast<int>(mesh_a.n_edges());
+  if (!all_imaged) {
+    n_edges = 0;
+    for (auto e : mesh_a.edges()) {
+      const auto h = mesh_a.halfedge_handle(e, 0);
+      if (image[static_cast<size_t>(mesh_a.from_vertex_handle(h).idx())] >= 0 &&
+          image[static_cast<size_t>(mesh_a.to_vertex_handle(h).idx())] >= 0)
+        ++n_edges;
+    }
+  }
   const int nthreads = worker_threads(threads, static_cast<size_t>(std::max(na, 1)));
   std::vector<int> torn_of(static_cast<size_t>(nthreads), 0);
   // Per vertex u of a: the edges (u, v) with v > u; their images' distance from
@@ -159,6 +191,7 @@ std::pair<int, int> count_torn_edges(const Mesh& mesh_a, const std::vector<int>&
     int torn = 0;
     for (int u = t; u < na; u += nthreads) {
       const int bu = image[static_cast<size_t>(u)];
+      if (bu == -1) continue;
       const auto pu = mesh_b.point(Mesh::VertexHandle(bu));
       pending.clear();
       double far = 0;
@@ -166,7 +199,7 @@ std::pair<int, int> count_torn_edges(const Mesh& mesh_a, const std::vector<int>&
         const int v = vh.idx();
         if (v <= u) continue;
         const int bv = image[static_cast<size_t>(v)];
-        if (bv == bu) continue;
+        if (bv == bu || bv == -1) continue;
         const double straight = (mesh_b.point(Mesh::VertexHandle(bv)) - pu).norm();
         if (straight >= threshold) {
           ++torn;
@@ -195,7 +228,7 @@ std::pair<int, int> count_torn_edges(const Mesh& mesh_a, const std::vector<int>&
   });
   int torn = 0;
   for (int c : torn_of) torn += c;
-  return {torn, static_cast<int>(mesh_a.n_edges())};
+  return {torn, n_edges};
 }
 
 DenseEvaluation run_dense_evaluate(const DenseMap& map, const std::string& map_path, const Mesh& mesh_a,
@@ -218,10 +251,19 @@ DenseEvaluation run_dense_evaluate(const DenseMap& map, const std::string& map_p
   const TargetDistances to_targets = [&](int s, const std::vector<int>& targets) {
     return distances_to_targets(solver, mesh_a, s, targets);
   };
-  const DenseSubset subset = dense_subset(solver, mesh_a, params.all_up_to, params.samples);
+  // The vertices with an image (all, but for pfc-dense's largest-component fallback).
+  std::vector<char> kept_a, kept_b;
+  if (std::count(image.begin(), image.end(), -1) > 0)
+    for (int v : image) kept_a.push_back(v >= 0 ? 1 : 0);
+  for (const SurfacePoint& p : map.b_to_a)
+    if (!has_image(p)) {
+      for (const SurfacePoint& q : map.b_to_a) kept_b.push_back(has_image(q) ? 1 : 0);
+      break;
+    }
+  const DenseSubset subset = dense_subset(solver, mesh_a, params.all_up_to, params.samples, kept_a);
   DenseEvaluation ev =
       evaluate_dense_errors(image, truth, sym, subset, diameter, surface_area(mesh_a), to_targets, params);
-  ev.coverage = dense_coverage(image, map.b.n_vertices);
+  ev.coverage = dense_coverage(image, map.b.n_vertices, kept_b);
   ev.tear_threshold = params.tear_threshold;
   ev.n_edges = static_cast<int>(mesh_a.n_edges());
   if (mesh_b) {
@@ -230,6 +272,7 @@ DenseEvaluation run_dense_evaluate(const DenseMap& map, const std::string& map_p
                                        params.threads);
     ev.has_tearing = true;
     ev.n_torn = torn.first;
+    ev.n_edges = torn.second;
     ev.tearing = torn.second > 0 ? static_cast<double>(torn.first) / torn.second : 0;
   }
   return ev;
@@ -242,6 +285,7 @@ std::string dense_evaluation_summary(const DenseEvaluation& ev) {
                 ev.n_evaluated, ev.subset.method.c_str(), ev.C, ev.orientation.c_str(), ev.within_threshold,
                 100 * ev.within, 100 * ev.coverage);
   std::string msg = line;
+  if (ev.n_without_image > 0) msg += ", " + std::to_string(ev.n_without_image) + " without an image";
   if (ev.has_tearing) {
     std::snprintf(line, sizeof(line), ", tearing %.2f %%", 100 * ev.tearing);
     msg += line;

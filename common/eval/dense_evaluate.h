@@ -16,6 +16,11 @@
 // coverage = share of S~'s vertices that are the image of some vertex of S
 // (all of S's vertices, evaluated or not). tearing = share of S's edges whose
 // endpoints' images lie >= tear_threshold d_g apart, geodesically on S~.
+// A map of meshes with several components (pfc-dense's fallback) leaves the
+// vertices outside the largest component without an image (vertex -1): the
+// vertices of S without one are not evaluated (n_without_image counts those of
+// the subset), coverage counts only S~'s vertices that have an image themselves
+// (the kept part), and tearing only the edges of S whose two ends have one.
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,24 +60,27 @@ struct DenseEvaluation {
   double geodesic_diameter = 0;     // d_g of S, mesh units
   int n_evaluated = 0;              // vertices of the subset with ground truth
   int n_no_truth = 0;               // vertices of the subset whose image has no ground truth
+  int n_without_image = 0;          // vertices of the subset without an image (vertex -1), not evaluated
   double within = 0;                // share of evaluated vertices with error < within_threshold d_g
   double within_threshold = 0.05;   // fraction of d_g
-  double coverage = 0;              // share of S~'s vertices that are some vertex of S's image
+  double coverage = 0;              // share of S~'s vertices (those with an image) that are some vertex of S's image
   std::vector<std::pair<double, double>> cumulative;  // (threshold, fraction of d_g; share with error <= it)
   DenseSubset subset;
   bool has_tearing = false;         // S~ was given: tearing measured
   double tearing = 0;               // share of S's edges that tear
   double tear_threshold = 0.05;     // fraction of d_g
-  int n_edges = 0;                  // edges of S
+  int n_edges = 0;                  // edges of S (with tearing: those whose two ends have an image)
   int n_torn = 0;                   // of them torn
 };
 
 // The subset of S evaluated: every vertex when #V(S) <= all_up_to or samples
-// <= 0 or #V(S) <= samples, else `samples` farthest-point samples (deterministic).
-DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int all_up_to, int samples);
+// <= 0 or #V(S) <= samples, else `samples` farthest-point samples (deterministic)
+// of the components whose vertices are `keep` (#V flags, empty = all).
+DenseSubset dense_subset(const GeodesicSolver& solver, const Mesh& mesh, int all_up_to, int samples,
+                         const std::vector<char>& keep = {});
 
 // The error part of the evaluation, as a pure function: `image` #V(S)
-// vertices of S~ (0-based), `truth` #V(S~) vertices of S or -1 (empty =
+// vertices of S~ (0-based; -1 = no image, skipped), `truth` #V(S~) vertices of S or -1 (empty =
 // identity), `sym` #V(S) vertices of S or -1 (empty = none), `vertices` the
 // subset of S evaluated, `diameter` d_g > 0, `area` of S > 0, `distances` on S.
 // Fills everything but coverage and tearing. Throws pfc::Error on ids out of range.
@@ -81,12 +89,15 @@ DenseEvaluation evaluate_dense_errors(const std::vector<int>& image, const std::
                                       double diameter, double area, const TargetDistances& distances,
                                       const DenseEvaluationParams& params = {});
 
-// Share of the n_vertices_b vertices of S~ that are in `image` (ids out of range: pfc::Error).
-double dense_coverage(const std::vector<int>& image, int n_vertices_b);
+// Share of the n_vertices_b vertices of S~ that are in `image` (-1 entries
+// skipped; other ids out of range: pfc::Error). With `kept_b` (#V(S~) flags,
+// empty = all) only the kept vertices count, in the numerator and the denominator.
+double dense_coverage(const std::vector<int>& image, int n_vertices_b, const std::vector<char>& kept_b = {});
 
 // Edges of `mesh_a` (S) whose endpoints' images (`image`, #V(S) vertices of
 // `mesh_b`) are at least `threshold` (mesh units of S~) apart geodesically on
-// mesh_b (`solver_b`): the count and the number of edges.
+// mesh_b (`solver_b`): the count and the number of edges (those whose two
+// ends have an image, i.e. not -1).
 std::pair<int, int> count_torn_edges(const Mesh& mesh_a, const std::vector<int>& image, const Mesh& mesh_b,
                                      const GeodesicSolver& solver_b, double threshold, int threads);
 

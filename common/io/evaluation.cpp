@@ -36,6 +36,7 @@ json dense_evaluation_json(const DenseEvaluation& ev, const DenseEvaluationParam
   d["area_a"] = ev.area;
   d["n_evaluated"] = ev.n_evaluated;
   d["n_no_truth"] = ev.n_no_truth;
+  if (ev.n_without_image > 0) d["n_without_image"] = ev.n_without_image;
   d[within_key(ev.within_threshold)] = ev.within;
   d["within_threshold"] = ev.within_threshold;
   d["coverage"] = ev.coverage;

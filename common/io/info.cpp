@@ -53,7 +53,8 @@ void summarize(const json& v, const std::string& key, int depth, std::ostringstr
 }
 
 // pfc.map: per direction the number of points, the coverage (share of the
-// target's vertices that are the nearest vertex of some image) and the method's
+// target's vertices that are the nearest vertex of some image), the count of
+// vertices without an image (vertex -1, when there are any) and the method's
 // summary, instead of the raw arrays.
 void describe_map(const json& doc, std::ostringstream& os) {
   os << "orientation: " << doc.value("orientation", json("?")).dump() << "\n";
@@ -73,15 +74,18 @@ void describe_map(const json& doc, std::ostringstream& os) {
     const std::string target = std::string(dir) == "a_to_b" ? "b" : "a";
     long n_target = meshes.contains(target) ? meshes[target].value("n_vertices", 0L) : 0L;
     std::vector<char> hit(static_cast<size_t>(std::max(0L, n_target)), 0);
-    long n_hit = 0;
+    long n_hit = 0, n_none = 0;
     for (const auto& x : v)
       if (x.is_number_integer()) {
         long id = x.get<long>();
+        if (id == -1) ++n_none;
         if (id >= 0 && id < n_target && !hit[static_cast<size_t>(id)]) hit[static_cast<size_t>(id)] = 1, ++n_hit;
       }
     os << dir << ": " << v.size() << " points, coverage " << std::setprecision(4)
        << (n_target > 0 ? static_cast<double>(n_hit) / static_cast<double>(n_target) : 0.0) << " (" << n_hit
-       << " of " << n_target << " vertices of " << target << " are an image)\n";
+       << " of " << n_target << " vertices of " << target << " are an image)";
+    if (n_none > 0) os << ", " << n_none << " vertices without an image";
+    os << "\n";
   }
 }
 

@@ -60,13 +60,19 @@ std::vector<SurfacePoint> direction_from_json(const json& d, const std::string& 
     const std::string at = key + "[" + std::to_string(i) + "]";
     p.vertex = integer(vertex[i], key + ".vertex", path);
     p.face = integer(face[i], key + ".face", path);
+    const json& b = bary[i];
+    if (p.vertex == -1 || p.face == -1) {  // no image: only as the triple -1, -1, [0, 0, 0]
+      if (p.vertex != -1 || p.face != -1 || b != json::array({0, 0, 0}))
+        bad(path, at + ": a point without an image must be vertex -1, face -1, barycentric [0, 0, 0]");
+      p.bary = {0, 0, 0};
+      continue;
+    }
     if (p.vertex < 0 || p.vertex >= target.n_vertices)
       bad(path, at + ": vertex " + std::to_string(p.vertex) + " out of range [0, " +
                     std::to_string(target.n_vertices) + ")");
     if (p.face < 0 || p.face >= target.n_faces)
       bad(path, at + ": face " + std::to_string(p.face) + " out of range [0, " + std::to_string(target.n_faces) +
                     ")");
-    const json& b = bary[i];
     if (!b.is_array() || b.size() != 3) bad(path, at + ": \"barycentric\" must be [u, v, w]");
     double sum = 0;
     for (int k = 0; k < 3; ++k) {
@@ -89,6 +95,7 @@ json map_to_json(const DenseMap& map, const Producer& producer) {
   doc["method"] = map.method;
   doc["a_to_b"] = direction_to_json(map.a_to_b);
   doc["b_to_a"] = direction_to_json(map.b_to_a);
+  if (!map.warnings.empty()) doc["warnings"] = map.warnings;
   return doc;
 }
 
@@ -115,6 +122,10 @@ DenseMap read_map(const std::string& path) {
   if (doc.contains("method")) map.method = doc["method"];
   map.a_to_b = direction_from_json(require(doc, "a_to_b", path), "a_to_b", map.a.n_vertices, map.b, path);
   map.b_to_a = direction_from_json(require(doc, "b_to_a", path), "b_to_a", map.b.n_vertices, map.a, path);
+  if (doc.contains("warnings")) {
+    if (!doc["warnings"].is_array()) bad(path, "\"warnings\" is not an array");
+    map.warnings = doc["warnings"];
+  }
   return map;
 }
 

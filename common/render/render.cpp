@@ -915,6 +915,10 @@ std::vector<Eigen::Vector3d> coordinates_through_map(const std::vector<Eigen::Ve
   out.reserve(b_to_a.size());
   for (size_t j = 0; j < b_to_a.size(); ++j) {
     const SurfacePoint& sp = b_to_a[j];
+    if (!has_image(sp)) {  // no image: NaN, coloured grey by run_render_transfer
+      out.push_back(Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+      continue;
+    }
     if (sp.face < 0 || sp.face >= static_cast<int>(faces_a.size()))
       throw Error("transfer: face " + std::to_string(sp.face) + " of vertex " + std::to_string(j) +
                   " out of range [0, " + std::to_string(faces_a.size()) + ")");
@@ -942,7 +946,8 @@ Scene run_render_transfer(const DenseMap& map, const std::string& map_path, cons
   Scene scene;
   SceneMesh a{&mesh_a, {}, {}}, b{&mesh_b, {}, {}};
   for (const Vec3& u : ua) a.colors.push_back(pattern_color(u, pattern));
-  for (const Vec3& u : ub) b.colors.push_back(pattern_color(u, pattern));
+  // B's vertices without an image (outside the largest component the map covers): grey.
+  for (const Vec3& u : ub) b.colors.push_back(u.allFinite() ? pattern_color(u, pattern) : Color{0.5f, 0.5f, 0.5f});
   scene.meshes.push_back(std::move(a));
   scene.meshes.push_back(std::move(b));
   return scene;

@@ -21,9 +21,11 @@ int main(int argc, char** argv) {
                    "--k-end eigenfunctions; each vertex goes to the nearest point of the other mesh's\n"
                    "spectral embedding. Meshes above --coarse-vertices vertices are computed on a\n"
                    "coarse proxy and lifted to the full mesh (nearest surface point). The orientation\n"
-                   "(direct | mirrored) is the map's own, so it follows Σ3. Refuses fewer than\n"
-                   "--min-pairs pairs, meshes the matches were not made on, several connected\n"
-                   "components. Output: pfc.map JSON (FORMATS.md).",
+                   "(direct | mirrored) is the map's own, so it follows Σ3. A mesh of several\n"
+                   "connected components or with vertices without faces is mapped on its largest\n"
+                   "component by area; its other vertices get no image (-1). Refuses fewer than\n"
+                   "--min-pairs pairs, meshes the matches were not made on. Output: pfc.map JSON\n"
+                   "(FORMATS.md).",
                    argc, argv);
   std::string input = "-", output = "-", mesh_a, mesh_b, text;
   pfc::DenseParams params;
@@ -35,7 +37,7 @@ int main(int argc, char** argv) {
       ->required()->type_name("FILE");
   stage.app().add_option("--text", text,
                          "also write the vertex map A -> B as text: line i = 0-based vertex of B nearest\n"
-                         "to the image of vertex i of A")
+                         "to the image of vertex i of A, -1 when it has none")
       ->type_name("FILE");
   stage.app().add_option("--min-pairs", params.min_pairs, "INT >= 1: fewest Σ3 pairs accepted")
       ->capture_default_str()->check(CLI::Range(1, 100000));
@@ -86,6 +88,11 @@ int main(int argc, char** argv) {
       pfc::write_file_atomic(text, bytes);
     }
     pfc::write_map(output, map, stage.producer(pfc::to_json(params)));
+    if (map.method.contains("components"))
+      stage.log("largest components only: " +
+                std::to_string(map.method["components"]["a"]["n_without_image"].get<int>()) + " vertices of a and " +
+                std::to_string(map.method["components"]["b"]["n_without_image"].get<int>()) +
+                " of b without an image");
     stage.log(std::to_string(map.a_to_b.size()) + " + " + std::to_string(map.b_to_a.size()) +
               " vertices mapped from " + std::to_string(m.pairs.size()) + " pairs, orientation " + map.orientation);
   });

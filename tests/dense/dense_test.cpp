@@ -2,8 +2,9 @@
 // map is the identity (synthetic/shape.h's creature, pose 0 against pose 1):
 // the map is close to the identity both ways and direct; against the mirror
 // image of pose 1 it is close to the identity and mirrored; the same result
-// on 1 and 2 threads; the refusals (too few pairs, another mesh, several
-// components); and the coarse proxy route (lifted to the full mesh).
+// on 1 and 2 threads; the refusals (too few pairs, another mesh, a largest
+// component too small); the coarse proxy route (lifted to the full mesh); and
+// meshes with islands and stray vertices, mapped on their largest component.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -139,15 +140,109 @@ TEST_CASE("dense: refusals", "[dense]") {
   const pfc::Mesh other = pfc::make_creature(2, 3);
   CHECK(contains(pfc_test::error_of([&] { pfc::run_dense(m, a, other, params); }),
                  "not made on this mesh b"));
-  // Two connected components.
+  // A largest component with too few vertices.
   std::vector<pfc::Mesh::Point> p = pfc::mesh_points(a);
-  std::vector<pfc::Triangle> t = pfc::mesh_triangles(a);
-  const int n = static_cast<int>(p.size());
-  for (int i = 0; i < n; ++i) p.push_back(p[static_cast<size_t>(i)] + pfc::Mesh::Point(100, 0, 0));
-  const size_t nt = t.size();
-  for (size_t f = 0; f < nt; ++f) t.push_back({t[f][0] + n, t[f][1] + n, t[f][2] + n});
-  const pfc::Mesh twice = pfc::mesh_from_triangles(p, t, "two");
-  const pfc::Matches mt = identity_matches(twice, b, spread_vertices(a, 8));
-  CHECK(contains(pfc_test::error_of([&] { pfc::run_dense(mt, twice, b, params); }),
-                 "mesh a has 2 connected components"));
+  p.push_back({0, 0, 0});  // a stray vertex
+  const pfc::Mesh stray = pfc::mesh_from_triangles(p, pfc::mesh_triangles(a), "stray");
+  pfc::DenseParams big = params;
+  big.k_end = static_cast<int>(a.n_vertices());
+  big.k_start = 20;
+  big.coarse_vertices = big.k_end + 2;
+  const pfc::Matches ms = identity_matches(stray, b, spread_vertices(a, 8));
+  CHECK(contains(pfc_test::error_of([&] { pfc::run_dense(ms, stray, b, big); }),
+                 "mesh a has " + std::to_string(a.n_vertices()) + " vertices in its largest component"));
+}
+
+namespace {
+
+// `surface` with a small island (a tetrahedron far away, 4 vertices, 4 faces)
+// and a stray vertex (no face): island first (the surface's ids shifted by 4)
+// or after the surface; the stray vertex last.
+pfc::Mesh with_island(const pfc::Mesh& surface, bool island_first) {
+  const std::vector<pfc::Mesh::Point> sp = pfc::mesh_points(surface);
+  const std::vector<pfc::Triangle> st = pfc::mesh_triangles(surface);
+  std::vector<pfc::Mesh::Point> p;
+  std::vector<pfc::Triangle> t;
+  auto add_surface = [&] {
+    const int o = static_cast<int>(p.size());
+    p.insert(p.end(), sp.begin(), sp.end());
+    for (const auto& f : st) t.push_back({f[0] + o, f[1] + o, f[2] + o});
+  };
+  auto add_island = [&] {
+    const int o = static_cast<int>(p.size());
+    const double s = 0.05;
+    for (const pfc::Mesh::Point& q : {pfc::Mesh::Point(0, 0, 0), pfc::Mesh::Point(s, 0, 0),
+                                      pfc::Mesh::Point(0, s, 0), pfc::Mesh::Point(0, 0, s)})
+      p.push_back(q + pfc::Mesh::Point(10, 10, 10));
+    for (const pfc::Triangle& f : {pfc::Triangle{0, 2, 1}, pfc::Triangle{0, 1, 3}, pfc::Triangle{0, 3, 2},
+                                   pfc::Triangle{1, 2, 3}})
+      t.push_back({f[0] + o, f[1] + o, f[2] + o});
+  };
+  if (island_first) add_island();
+  add_surface();
+  if (!island_first) add_island();
+  p.push_back({-10, -10, -10});  // the stray vertex
+  return pfc::mesh_from_triangles(p, t, "with_island");
+}
+
+bool same_point(const pfc::SurfacePoint& x, const pfc::SurfacePoint& y, int vertex_offset, int face_offset) {
+  return x.vertex == y.vertex + vertex_offset && x.face == y.face + face_offset && x.bary == y.bary;
+}
+
+}  // namespace
+
+TEST_CASE("dense: islands and a stray vertex: the largest component mapped as the clean one, the rest without image",
+          "[dense]") {
+  const pfc::Mesh ca = pfc::make_creature(0, 4), cb = pfc::make_creature(1, 4);
+  const std::vector<int> land = spread_vertices(ca, 12);
+  pfc::DenseParams params = small_params();
+  const pfc::DenseMap clean = pfc::run_dense(identity_matches(ca, cb, land), ca, cb, params);
+  // a: island first (the surface from vertex 4, face 4); b: island after the surface.
+  const pfc::Mesh a = with_island(ca, true), b = with_island(cb, false);
+  const int nca = static_cast<int>(ca.n_vertices()), ncb = static_cast<int>(cb.n_vertices());
+  pfc::Matches m;
+  m.stage = "sigma3";
+  m.a.mesh = pfc::mesh_info(a);
+  m.b.mesh = pfc::mesh_info(b);
+  for (size_t i = 0; i < land.size(); ++i) {
+    m.a.features.push_back({land[i] + 4, pfc::FeatureType::Max, 0, 0});
+    m.b.features.push_back({land[i], pfc::FeatureType::Max, 0, 0});
+    m.pairs.push_back({{static_cast<int>(i), static_cast<int>(i)}, 0, pfc::PairOrigin::Assignment, -1});
+  }
+  m.warnings = pfc::json::array({pfc::json{{"code", "components"}, {"mesh", "a"}, {"message", "note"}}});
+  const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
+  REQUIRE(map.a_to_b.size() == a.n_vertices());
+  REQUIRE(map.b_to_a.size() == b.n_vertices());
+  CHECK(map.orientation == clean.orientation);
+  // The kept part: exactly the clean map, in the input's ids.
+  bool same_ab = true, same_ba = true;
+  for (int v = 0; v < nca; ++v) same_ab = same_ab && same_point(map.a_to_b[static_cast<size_t>(v + 4)], clean.a_to_b[static_cast<size_t>(v)], 0, 0);
+  for (int v = 0; v < ncb; ++v) same_ba = same_ba && same_point(map.b_to_a[static_cast<size_t>(v)], clean.b_to_a[static_cast<size_t>(v)], 4, 4);
+  CHECK(same_ab);
+  CHECK(same_ba);
+  // The island and the stray vertex: no image.
+  for (int v : {0, 1, 2, 3, nca + 4}) {
+    INFO("a vertex " << v);
+    CHECK_FALSE(pfc::has_image(map.a_to_b[static_cast<size_t>(v)]));
+    CHECK(map.a_to_b[static_cast<size_t>(v)].face == -1);
+    CHECK(map.a_to_b[static_cast<size_t>(v)].bary == std::array<double, 3>{0, 0, 0});
+  }
+  for (int v : {ncb, ncb + 1, ncb + 2, ncb + 3, ncb + 4}) CHECK_FALSE(pfc::has_image(map.b_to_a[static_cast<size_t>(v)]));
+  // No image lands on the island or the stray vertex.
+  for (const pfc::SurfacePoint& sp : map.a_to_b)
+    if (pfc::has_image(sp)) CHECK(sp.vertex < ncb);
+  // Recorded in the method, the warnings copied.
+  REQUIRE(map.method.contains("components"));
+  const pfc::json& c = map.method["components"];
+  CHECK(c["a"]["n_without_image"] == 5);
+  CHECK(c["b"]["n_without_image"] == 5);
+  CHECK(c["a"]["n_components"] == 2);
+  CHECK(c["a"]["n_stray_vertices"] == 1);
+  CHECK(c["a"]["kept_lowest_vertex"] == 4);
+  CHECK(c["a"]["area_share_kept"].get<double>() < 1);
+  CHECK(c["a"]["area_share_kept"].get<double>() > 0.99);
+  CHECK(c["pairs_outside"].empty());
+  CHECK(map.warnings == m.warnings);
+  CHECK_FALSE(clean.method.contains("components"));
+  CHECK(clean.warnings.empty());
 }

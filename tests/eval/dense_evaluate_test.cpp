@@ -207,3 +207,49 @@ TEST_CASE("dense evaluation: refuses a map made for other meshes", "[dense]") {
                                           pfc::GeodesicMethod::FastMarching, {}),
                   pfc::Error);
 }
+
+TEST_CASE("dense evaluation: vertices without an image are skipped, coverage counts the kept part", "[dense]") {
+  const Surface s;
+  // Mesh: the ellipsoid and a small copy of it far away (an island); the map
+  // (as pfc-dense's largest-component fallback writes it) is the identity on
+  // the ellipsoid and "no image" on the island, both ways.
+  std::vector<pfc::Mesh::Point> p = pfc::mesh_points(s.mesh);
+  std::vector<pfc::Triangle> t = pfc::mesh_triangles(s.mesh);
+  const int n = s.n();
+  for (int i = 0; i < n; ++i) p.push_back(0.1 * p[static_cast<size_t>(i)] + pfc::Mesh::Point(20, 0, 0));
+  const size_t nt = t.size();
+  for (size_t f = 0; f < nt; ++f) t.push_back({t[f][0] + n, t[f][1] + n, t[f][2] + n});
+  const pfc::Mesh mesh = pfc::mesh_from_triangles(p, t, "island");
+  std::vector<int> image = identity(n);
+  image.resize(static_cast<size_t>(2 * n), -1);
+  pfc::DenseMap m = map_of(mesh, mesh, image);
+  for (int v = n; v < 2 * n; ++v) {
+    m.a_to_b[static_cast<size_t>(v)] = pfc::SurfacePoint{};
+    m.b_to_a[static_cast<size_t>(v)] = pfc::SurfacePoint{};
+  }
+  pfc::DenseEvaluationParams params;
+  params.samples = 0;
+  const pfc::DenseEvaluation ev =
+      pfc::run_dense_evaluate(m, "m.json", mesh, &mesh, {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, params);
+  CHECK(ev.subset.method == "all");
+  CHECK(ev.n_evaluated == n);
+  CHECK(ev.n_without_image == n);
+  CHECK(ev.C == 0.0);
+  CHECK(ev.coverage == 1.0);  // all kept vertices of b are an image; the island does not count
+  CHECK(ev.n_edges == static_cast<int>(s.mesh.n_edges()));
+  CHECK(ev.n_torn == 0);
+  CHECK(pfc::dense_evaluation_summary(ev).find(std::to_string(n) + " without an image") != std::string::npos);
+  // Farthest-point samples come from the part with an image only.
+  params.all_up_to = 0;
+  params.samples = 50;
+  const pfc::DenseEvaluation sampled =
+      pfc::run_dense_evaluate(m, "m.json", mesh, nullptr, {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, params);
+  CHECK(sampled.subset.vertices.size() == 50);
+  CHECK(sampled.n_evaluated == 50);
+  CHECK(sampled.n_without_image == 0);
+  // The pure functions.
+  CHECK(pfc::dense_coverage({0, -1, 1}, 4) == 0.5);
+  CHECK(pfc::dense_coverage({0, -1, 1}, 4, {1, 1, 0, 0}) == 1.0);
+  CHECK(pfc::dense_coverage({0, -1}, 4, {1, 1, 1, 0}) == Approx(1.0 / 3));
+  CHECK_THROWS_AS(pfc::dense_coverage({-2}, 4), pfc::Error);
+}

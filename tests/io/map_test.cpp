@@ -103,3 +103,51 @@ TEST_CASE("map: pfc.map refusals", "[io][map]") {
   CHECK(contains(error_of([&] { pfc::write_map(dir.path + "/x.json", m, producer()); }), "one point per vertex"));
   CHECK_FALSE(pfc_test::fs::exists(dir.path + "/x.json"));
 }
+
+TEST_CASE("map: vertices without an image (-1, -1, [0, 0, 0]) and warnings round trip", "[io][map]") {
+  TempDir dir;
+  const std::string path = dir.path + "/map.json";
+  pfc::DenseMap m = make_map();
+  m.a_to_b[1] = pfc::SurfacePoint{};  // no image
+  m.b_to_a[3] = pfc::SurfacePoint{};
+  m.warnings = json::array({json{{"code", "components"}, {"mesh", "a"}, {"message", "only its largest"}}});
+  pfc::write_map(path, m, producer());
+  const json doc = json::parse(slurp(path));
+  CHECK(doc["a_to_b"]["vertex"] == json::array({0, -1, 2}));
+  CHECK(doc["a_to_b"]["face"][1] == -1);
+  CHECK(doc["a_to_b"]["barycentric"][1] == json::array({0, 0, 0}));
+  CHECK(doc["warnings"] == m.warnings);
+  const pfc::DenseMap r = pfc::read_map(path);
+  CHECK_FALSE(pfc::has_image(r.a_to_b[1]));
+  CHECK(r.a_to_b[1].face == -1);
+  CHECK(r.a_to_b[1].bary == std::array<double, 3>{0, 0, 0});
+  CHECK(pfc::has_image(r.a_to_b[2]));
+  CHECK_FALSE(pfc::has_image(r.b_to_a[3]));
+  CHECK(r.warnings == m.warnings);
+  // Without warnings the key is absent (a clean map's bytes are unchanged).
+  pfc::write_map(path, make_map(), producer());
+  CHECK_FALSE(json::parse(slurp(path)).contains("warnings"));
+  CHECK(pfc::read_map(path).warnings.empty());
+  // -1 only as the whole triple.
+  pfc::write_map(path, m, producer());
+  const json good = json::parse(slurp(path));
+  auto refusal = [&](const json& d) {
+    spit(path, d.dump());
+    return error_of([&] { pfc::read_map(path); });
+  };
+  json d = good;
+  d["a_to_b"]["face"][1] = 0;
+  CHECK(contains(refusal(d), "a_to_b[1]: a point without an image must be vertex -1, face -1, barycentric [0, 0, 0]"));
+  d = good;
+  d["a_to_b"]["barycentric"][1] = json::array({1, 0, 0});
+  CHECK(contains(refusal(d), "without an image"));
+  d = good;
+  d["b_to_a"]["vertex"][0] = -1;
+  CHECK(contains(refusal(d), "b_to_a[0]: a point without an image"));
+  d = good;
+  d["a_to_b"]["vertex"][0] = -2;
+  CHECK(contains(refusal(d), "vertex -2 out of range"));
+  d = good;
+  d["warnings"] = 3;
+  CHECK(contains(refusal(d), "\"warnings\" is not an array"));
+}
