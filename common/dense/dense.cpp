@@ -77,6 +77,34 @@ std::vector<int> farthest_points(const std::vector<Mesh::Point>& p, int count) {
   return out;
 }
 
+// Wave kernel signatures (Aubry et al. 2011) of a basis at `n` log-energies
+// spread evenly over [e_lo, e_hi]: column j = sum_i phi_i^2 g_ij / sum_i g_ij,
+// g_ij = exp(-(e_j - log lambda_i)^2 / (2 sigma^2)), sigma = 7 x the energy
+// step; the constant eigenfunction (lambda ~ 0) is left out. #V x n.
+Eigen::MatrixXd wave_kernel_signatures(const Eigenbasis& basis, int n, double e_lo, double e_hi) {
+  const Eigen::Index k = basis.vectors.cols();
+  const double step = (e_hi - e_lo) / std::max(1, n);
+  const double sigma = 7 * step;
+  Eigen::MatrixXd g(k, n);
+  for (Eigen::Index i = 0; i < k; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double lam = basis.values[i];
+      const double e = e_lo + step * (j + 0.5);
+      g(i, j) = (i == 0 || !(lam > 0)) ? 0 : std::exp(-std::pow(e - std::log(lam), 2) / (2 * sigma * sigma));
+    }
+  for (int j = 0; j < n; ++j) {
+    const double sum = g.col(j).sum();
+    if (sum > 0) g.col(j) /= sum;
+  }
+  return basis.vectors.cwiseAbs2() * g;
+}
+
+// A feature point not in Σ3 (fine vertex id, its type): a landmark the map may add.
+struct Candidate {
+  int vertex = -1;
+  FeatureType type = FeatureType::Min;
+};
+
 // One mesh as the method sees it.
 struct Side {
   const Mesh* fine = nullptr;
@@ -95,10 +123,13 @@ struct Side {
   Eigen::MatrixXd coef;                 // k_start x D: landmark functions' coefficients
   Eigen::MatrixXd functions;            // #Vc x D: the landmark functions
   std::vector<int> targets;             // coarse ids the initial map may reach (farthest points)
+  std::unique_ptr<GeodesicSolver> solver;  // on the coarse mesh
 };
 
 const Mesh& coarse_mesh(const Side& s) { return s.proxied ? s.proxy.mesh : *s.fine; }
 int coarse_id_of_fine(const Side& s, int v) { return s.proxied ? s.proxy.represent[static_cast<size_t>(v)] : v; }
+
+void set_landmarks(Side& s, const std::vector<int>& landmarks_fine, const DenseParams& params);
 
 void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams& params) {
   const Mesh& mesh = *s.fine;
@@ -140,8 +171,17 @@ void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams&
   EigenbasisParams ep;
   ep.k = params.k_end;
   s.basis = laplacian_eigenbasis(cotangent_laplacian(c, 1 / s.sqrt_area), ep);
-  // Landmark functions on the coarse mesh.
-  const GeodesicSolver solver(c);
+  s.targets = farthest_points(s.points, params.init_targets);
+  set_landmarks(s, landmarks_fine, params);
+}
+
+// The landmark functions of `landmarks_fine` (fine vertex ids) on the coarse
+// mesh, and their coefficients in the first k_start eigenfunctions.
+void set_landmarks(Side& s, const std::vector<int>& landmarks_fine, const DenseParams& params) {
+  const Mesh& c = coarse_mesh(s);
+  const int nc = static_cast<int>(s.points.size());
+  if (!s.solver) s.solver = std::make_unique<GeodesicSolver>(c);
+  const GeodesicSolver& solver = *s.solver;
   const int n_scales = static_cast<int>(params.scales.size());
   Eigen::MatrixXd f(nc, static_cast<Eigen::Index>(landmarks_fine.size()) * n_scales);
   for (size_t l = 0; l < landmarks_fine.size(); ++l) {
@@ -154,7 +194,6 @@ void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams&
   }
   s.coef = s.basis.vectors.leftCols(params.k_start).transpose() * s.basis.mass.asDiagonal() * f;
   s.functions = std::move(f);
-  s.targets = farthest_points(s.points, params.init_targets);
 }
 
 // What one direction of the map found.
@@ -277,6 +316,37 @@ double direct_share(const Side& src, const Side& dst, const std::vector<SurfaceP
   return total > 0 ? agree / total : 0.5;
 }
 
+// For each candidate of A the nearest candidate of B of its type to its
+// image, and back: the pairs that choose each other, both within
+// radius x sqrt(area) of the image (indices into cand_a, cand_b).
+std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side& sb,
+                                                      const std::vector<SurfacePoint>& a_to_b,
+                                                      const std::vector<SurfacePoint>& b_to_a,
+                                                      const std::vector<Candidate>& cand_a,
+                                                      const std::vector<Candidate>& cand_b, double radius) {
+  auto nearest = [](const Side& dst, const Mesh::Point& p, FeatureType type, const std::vector<Candidate>& cand,
+                    double limit) {
+    int best = -1;
+    double best_d = limit * limit;
+    for (size_t j = 0; j < cand.size(); ++j) {
+      if (cand[j].type != type) continue;
+      const double d = (dst.fine_points[static_cast<size_t>(cand[j].vertex)] - p).sqrnorm();
+      if (d <= best_d) best_d = d, best = static_cast<int>(j);
+    }
+    return best;
+  };
+  const double ra = radius * std::sqrt(surface_area(*sa.fine)), rb = radius * std::sqrt(surface_area(*sb.fine));
+  std::vector<std::pair<int, int>> out;
+  for (size_t i = 0; i < cand_a.size(); ++i) {
+    const int j = nearest(sb, image_point(sb, a_to_b[static_cast<size_t>(cand_a[i].vertex)]), cand_a[i].type, cand_b, rb);
+    if (j < 0) continue;
+    const int back = nearest(sa, image_point(sa, b_to_a[static_cast<size_t>(cand_b[static_cast<size_t>(j)].vertex)]),
+                             cand_b[static_cast<size_t>(j)].type, cand_a, ra);
+    if (back == static_cast<int>(i)) out.emplace_back(static_cast<int>(i), j);
+  }
+  return out;
+}
+
 json direction_json(const Direction& d) {
   json steps = json::array();
   for (const ZoomOutStep& s : d.zoom.steps) steps.push_back(json{{"k", s.k}, {"energy", s.energy}});
@@ -308,6 +378,10 @@ void check_params(const DenseParams& p) {
   if (p.init_targets < 1) throw Error("dense: --init-targets must be >= 1");
   if (!(p.guide >= 0)) throw Error("dense: --guide must be >= 0");
   if (!(p.commutativity >= 0)) throw Error("dense: --commutativity must be >= 0");
+  if (p.augment_rounds < 0) throw Error("dense: --augment-rounds must be >= 0");
+  if (!(p.augment_radius > 0)) throw Error("dense: --augment-radius must be > 0");
+  if (p.descriptors < 0) throw Error("dense: --descriptors must be >= 0");
+  if (!(p.descriptor_weight >= 0)) throw Error("dense: --descriptor-weight must be >= 0");
 }
 
 }  // namespace
@@ -315,15 +389,17 @@ void check_params(const DenseParams& p) {
 json to_json(const DenseParams& p) {
   return json{{"min_pairs", p.min_pairs}, {"coarse_vertices", p.coarse_vertices}, {"k_start", p.k_start},
               {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide}, {"reject", p.reject},
-              {"scales", p.scales},       {"commutativity", p.commutativity}};
+              {"scales", p.scales},       {"commutativity", p.commutativity},
+              {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
+              {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius}};
 }
 
 namespace {
 
 // The map between two single-component meshes from the landmark vertex ids
 // land_a / land_b (Σ3's pairs): fills a_to_b, b_to_a, orientation, method.
-void map_meshes(const std::vector<int>& land_a, const std::vector<int>& land_b, const Mesh& a, const Mesh& b,
-                const DenseParams& params, DenseMap& out) {
+void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Candidate> cand_a,
+                std::vector<Candidate> cand_b, const Mesh& a, const Mesh& b, const DenseParams& params, DenseMap& out) {
   const int threads = worker_threads(params.threads, 2);
   Side sa, sb;
   sa.fine = &a;
@@ -336,8 +412,39 @@ void map_meshes(const std::vector<int>& land_a, const std::vector<int>& land_b, 
   const double unit = std::max(1e-12, sa.basis.values[params.k_start - 1]);
   const Eigen::VectorXd la = sa.basis.values.head(params.k_start) / unit;
   const Eigen::VectorXd lb = sb.basis.values.head(params.k_start) / unit;
-  double mu = params.commutativity * sa.coef.squaredNorm() / params.k_start;
+  // Descriptors: wave kernel signatures at energies both spectra cover, each
+  // scaled to the mean M-norm of A's landmark functions times the weight.
+  Eigen::MatrixXd desc_a, desc_b;  // k_start x n coefficients
+  if (params.descriptors > 0) {
+    const Eigen::Index kk = sa.basis.values.size();
+    const double e_lo = std::log(std::max({sa.basis.values[1], sb.basis.values[1], 1e-12}));
+    const double e_hi = std::log(std::max(std::min(sa.basis.values[kk - 1], sb.basis.values[kk - 1]), 2e-12));
+    double norm = 0;
+    for (Eigen::Index j = 0; j < sa.functions.cols(); ++j)
+      norm += std::sqrt(sa.functions.col(j).cwiseAbs2().dot(sa.basis.mass));
+    norm = (sa.functions.cols() > 0 ? norm / static_cast<double>(sa.functions.cols()) : 1) * params.descriptor_weight;
+    for (Side* side : {&sa, &sb}) {
+      Eigen::MatrixXd w = wave_kernel_signatures(side->basis, params.descriptors, e_lo, e_hi);
+      for (Eigen::Index j = 0; j < w.cols(); ++j) {
+        const double n = std::sqrt(w.col(j).cwiseAbs2().dot(side->basis.mass));
+        if (n > 0) w.col(j) *= norm / n;
+      }
+      (side == &sa ? desc_a : desc_b) =
+          side->basis.vectors.leftCols(params.k_start).transpose() * side->basis.mass.asDiagonal() * w;
+    }
+  }
+  auto with_descriptors = [](const Eigen::MatrixXd& coef, const Eigen::MatrixXd& desc) {
+    if (desc.cols() == 0) return coef;
+    Eigen::MatrixXd all(coef.rows(), coef.cols() + desc.cols());
+    all << coef, desc;
+    return all;
+  };
+  Eigen::MatrixXd fit_a = with_descriptors(sa.coef, desc_a), fit_b = with_descriptors(sb.coef, desc_b);
+  double mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
   Direction ab, ba;
+  // With augmentation the landmark functions guide ZoomOut's search only once
+  // landmarks were added (Σ3 alone may cover one part of the shape).
+  double guide = params.augment_rounds > 0 ? 0 : params.guide;
   const ZoomOutParams zp{params.k_start, params.k_end, params.k_step};
   auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
                        Direction& d) {
@@ -347,7 +454,9 @@ void map_meshes(const std::vector<int>& land_a, const std::vector<int>& land_b, 
     std::vector<double> d2;
     const Eigen::Index nt = static_cast<Eigen::Index>(dst.targets.size());
     if (params.init == "fit") {
-      const Eigen::MatrixXd c0 = fit_functional_map(src.coef, dst.coef, ls, ld, mu, nullptr);
+      const bool forward = &src == &sa;
+      const Eigen::MatrixXd c0 =
+          fit_functional_map(forward ? fit_a : fit_b, forward ? fit_b : fit_a, ls, ld, mu, nullptr);
       Eigen::MatrixXd t(nt, params.k_start);
       for (Eigen::Index i = 0; i < nt; ++i)
         t.row(i) = dst.basis.vectors.row(dst.targets[static_cast<size_t>(i)]).leftCols(params.k_start);
@@ -362,7 +471,7 @@ void map_meshes(const std::vector<int>& land_a, const std::vector<int>& land_b, 
     for (double x : d2) sum += x;
     d.fit_residual = sum / std::max<size_t>(1, d2.size());
     d.zoom = zoomout(src.basis.vectors, src.basis.mass, dst.basis.vectors, src.neighbours, dst.neighbours, image0, zp,
-                     &src.functions, &dst.functions, params.guide / std::max<Eigen::Index>(1, src.functions.cols()));
+                     &src.functions, &dst.functions, guide / std::max<Eigen::Index>(1, src.functions.cols()));
   };
   run_threads(threads, [&](int t) {
     if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
@@ -392,7 +501,9 @@ void map_meshes(const std::vector<int>& land_a, const std::vector<int>& land_b, 
         side->coef = std::move(coef);
         side->functions = std::move(fun);
       }
-      mu = params.commutativity * sa.coef.squaredNorm() / params.k_start;
+      fit_a = with_descriptors(sa.coef, desc_a);
+      fit_b = with_descriptors(sb.coef, desc_b);
+      mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
       run_threads(threads, [&](int t) {
         if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
         if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
@@ -404,13 +515,53 @@ void map_meshes(const std::vector<int>& land_a, const std::vector<int>& land_b, 
   const int vertex_threads = worker_threads(params.threads, a.n_vertices() + b.n_vertices());
   out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads);
   out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads);
+  // Rounds of landmarks added from the features the map pairs mutually.
+  json rounds = json::array();
+  for (int round = 0; round < params.augment_rounds; ++round) {
+    const std::vector<std::pair<int, int>> added =
+        mutual_feature_pairs(sa, sb, out.a_to_b, out.b_to_a, cand_a, cand_b, params.augment_radius);
+    json pairs = json::array();
+    for (const auto& [i, j] : added) pairs.push_back(json::array({cand_a[static_cast<size_t>(i)].vertex, cand_b[static_cast<size_t>(j)].vertex}));
+    rounds.push_back(json{{"added", pairs}});
+    if (added.empty()) break;
+    std::vector<char> used_a(cand_a.size(), 0), used_b(cand_b.size(), 0);
+    for (const auto& [i, j] : added) {
+      land_a.push_back(cand_a[static_cast<size_t>(i)].vertex);
+      land_b.push_back(cand_b[static_cast<size_t>(j)].vertex);
+      used_a[static_cast<size_t>(i)] = used_b[static_cast<size_t>(j)] = 1;
+    }
+    auto keep = [](std::vector<Candidate>& c, const std::vector<char>& used) {
+      std::vector<Candidate> rest;
+      for (size_t i = 0; i < c.size(); ++i)
+        if (!used[i]) rest.push_back(c[i]);
+      c.swap(rest);
+    };
+    keep(cand_a, used_a);
+    keep(cand_b, used_b);
+    run_threads(threads, [&](int t) {
+      if (threads == 1 || t == 0) set_landmarks(sa, land_a, params);
+      if (threads == 1 || t == 1) set_landmarks(sb, land_b, params);
+    });
+    fit_a = with_descriptors(sa.coef, desc_a);
+    fit_b = with_descriptors(sb.coef, desc_b);
+    mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
+    guide = params.guide;
+    run_threads(threads, [&](int t) {
+      if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
+      if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
+    });
+    out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads);
+    out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads);
+  }
   const double share_ab = direct_share(sa, sb, out.a_to_b);
   const double share_ba = direct_share(sb, sa, out.b_to_a);
   out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";
   out.method = json{{"name", "functional map + zoomout"},
                     {"n_landmarks", land_a.size()},
                     {"dropped_pairs", dropped},
+                    {"augment_rounds", rounds},
                     {"n_functions", static_cast<int>(sa.coef.cols())},
+                    {"n_descriptors", static_cast<int>(desc_a.cols())},
                     {"params", to_json(params)},
                     {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},
                     {"a_to_b", direction_json(ab)},
@@ -501,15 +652,22 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     throw Error("dense: " + std::to_string(m.pairs.size()) + " correspondences, the dense map needs at least " +
                 std::to_string(params.min_pairs) + " (--min-pairs)");
   std::vector<int> land_a, land_b;
+  std::vector<char> in_a(m.a.features.size(), 0), in_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) {
     land_a.push_back(m.a.features.at(static_cast<size_t>(p.pair.a)).vertex);
     land_b.push_back(m.b.features.at(static_cast<size_t>(p.pair.b)).vertex);
+    in_a[static_cast<size_t>(p.pair.a)] = in_b[static_cast<size_t>(p.pair.b)] = 1;
   }
+  std::vector<Candidate> cand_a, cand_b;
+  for (size_t i = 0; i < m.a.features.size(); ++i)
+    if (!in_a[i]) cand_a.push_back({m.a.features[i].vertex, m.a.features[i].type});
+  for (size_t i = 0; i < m.b.features.size(); ++i)
+    if (!in_b[i]) cand_b.push_back({m.b.features[i].vertex, m.b.features[i].type});
   const ComponentRestriction ra = restrict_to_largest_component(a), rb = restrict_to_largest_component(b);
   if (!ra.summary.restricts() && !rb.summary.restricts()) {
     check_size(a, "a", params);
     check_size(b, "b", params);
-    map_meshes(land_a, land_b, a, b, params, out);
+    map_meshes(land_a, land_b, cand_a, cand_b, a, b, params, out);
     return out;
   }
   // Several components or stray vertices: the map of the largest components,
@@ -533,8 +691,14 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     throw Error("dense: " + std::to_string(sub_a.size()) + " correspondences on the largest components (" +
                 std::to_string(outside.size()) + " outside), the dense map needs at least " +
                 std::to_string(params.min_pairs) + " (--min-pairs)");
+  auto sub_candidates = [](const std::vector<Candidate>& c, const Submesh& s) {
+    std::vector<Candidate> kept;
+    for (const Candidate& x : c)
+      if (s.sub_of.at(static_cast<size_t>(x.vertex)) >= 0) kept.push_back({s.sub_of[static_cast<size_t>(x.vertex)], x.type});
+    return kept;
+  };
   DenseMap sub;
-  map_meshes(sub_a, sub_b, sa.mesh, sb.mesh, params, sub);
+  map_meshes(sub_a, sub_b, sub_candidates(cand_a, sa), sub_candidates(cand_b, sb), sa.mesh, sb.mesh, params, sub);
   out.orientation = sub.orientation;
   out.method = sub.method;
   out.a_to_b = lift_direction(sub.a_to_b, sa, sb);

@@ -36,9 +36,14 @@ struct DenseParams {
   std::string init = "fit";        // initial pointwise map: "functions" (nearest landmark-function vector) | "fit" (fitted functional map)
   std::vector<double> scales{0.05, 0.2};  // landmark function scales, fractions of sqrt(area)
   double commutativity = 0.1;      // mu: weight of the Laplacian commutativity term (eigenvalues / lambda_k_start)
+  int augment_rounds = 3;          // rounds of landmarks added from feature pairs the map makes mutually
+  double augment_radius = 0.12;    // how near a feature must be to the image, x sqrt(area)
+  int descriptors = 0;             // wave kernel signatures added to the fit (energies; 0 = none)
+  double descriptor_weight = 1;    // their weight against the landmark functions (per function, equal M-norms)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh
   double reject = 0;               // drop the Σ3 pairs the first map sends farther apart than this x sqrt(area) and map again (0: off)
-  double guide = 0;                // weight of the landmark functions in ZoomOut's search (per function mean)
+  double guide = 3000;             // weight of the landmark functions in ZoomOut's search (per function mean; with
+                                   // augmentation only once landmarks were added)
   int threads = 0;                 // worker threads, 0 = all cores; the result does not depend on it
 };
 

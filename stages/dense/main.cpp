@@ -60,6 +60,23 @@ int main(int argc, char** argv) {
   stage.app().add_option("--commutativity", params.commutativity,
                          "REAL >= 0: weight of the Laplacian commutativity term")
       ->capture_default_str()->check(CLI::Range(0.0, 1e12));
+  stage.app()
+      .add_option("--augment-rounds", params.augment_rounds,
+                  "INT >= 0: rounds that add, as landmarks, the feature points not in Σ3 that the map\n"
+                  "pairs mutually (nearest feature of its type to the image, both ways), then map again")
+      ->capture_default_str();
+  stage.app()
+      .add_option("--augment-radius", params.augment_radius,
+                  "REAL > 0: a feature farther than this x sqrt(area) from the image is not paired")
+      ->capture_default_str();
+  stage.app()
+      .add_option("--descriptors", params.descriptors,
+                  "INT >= 0: wave kernel signatures (energies) added to the fitted map's functions; 0 = none")
+      ->capture_default_str();
+  stage.app()
+      .add_option("--descriptor-weight", params.descriptor_weight,
+                  "REAL >= 0: their weight against the landmark functions (each scaled to their mean M-norm)")
+      ->capture_default_str();
   stage.app().add_option("--init-targets", params.init_targets,
                          "INT >= 1: the initial map reaches this many farthest points of the target\n"
                          "(the first ZoomOut step moves each image to its nearest vertex)")
@@ -70,7 +87,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   stage.app().add_option("--guide", params.guide,
                          "REAL >= 0: weight of the landmark functions beside the spectral embedding in\n"
-                         "ZoomOut's nearest-point search (mean squared difference per function)")
+                         "ZoomOut's nearest-point search (mean squared difference per function); with\n"
+                         "--augment-rounds > 0 only once feature pairs were added")
       ->capture_default_str()->check(CLI::Range(0.0, 1e12));
   stage.app().add_option("--threads", params.threads, "INT >= 0: threads, 0 = all cores (same result)")
       ->capture_default_str()->check(CLI::Range(0, 1024));
