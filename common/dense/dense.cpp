@@ -124,6 +124,7 @@ struct Side {
   Eigen::MatrixXd functions;            // #Vc x D: the landmark functions
   std::vector<int> targets;             // coarse ids the initial map may reach (farthest points)
   std::unique_ptr<GeodesicSolver> solver;  // on the coarse mesh
+  std::vector<int> landmarks;           // fine ids of the landmarks of `functions`, in their order
 };
 
 const Mesh& coarse_mesh(const Side& s) { return s.proxied ? s.proxy.mesh : *s.fine; }
@@ -182,11 +183,15 @@ void set_landmarks(Side& s, const std::vector<int>& landmarks_fine, const DenseP
   const int nc = static_cast<int>(s.points.size());
   if (!s.solver) s.solver = std::make_unique<GeodesicSolver>(c);
   const GeodesicSolver& solver = *s.solver;
-  const int n_scales = static_cast<int>(params.scales.size());
+  const Eigen::Index n_scales = static_cast<Eigen::Index>(params.scales.size());
+  // The functions of the landmarks already there are kept (augmentation appends).
+  size_t kept = 0;
+  while (kept < s.landmarks.size() && kept < landmarks_fine.size() && s.landmarks[kept] == landmarks_fine[kept]) ++kept;
   Eigen::MatrixXd f(nc, static_cast<Eigen::Index>(landmarks_fine.size()) * n_scales);
-  for (size_t l = 0; l < landmarks_fine.size(); ++l) {
+  if (kept > 0) f.leftCols(static_cast<Eigen::Index>(kept) * n_scales) = s.functions.leftCols(static_cast<Eigen::Index>(kept) * n_scales);
+  for (size_t l = kept; l < landmarks_fine.size(); ++l) {
     const std::vector<double> d = solver.distances({coarse_id_of_fine(s, landmarks_fine[l])});
-    for (int k = 0; k < n_scales; ++k) {
+    for (Eigen::Index k = 0; k < n_scales; ++k) {
       const double scale = params.scales[static_cast<size_t>(k)] * s.sqrt_area;
       for (int i = 0; i < nc; ++i)
         f(i, static_cast<Eigen::Index>(l) * n_scales + k) = 1 / (1 + d[static_cast<size_t>(i)] / scale);
@@ -194,6 +199,7 @@ void set_landmarks(Side& s, const std::vector<int>& landmarks_fine, const DenseP
   }
   s.coef = s.basis.vectors.leftCols(params.k_start).transpose() * s.basis.mass.asDiagonal() * f;
   s.functions = std::move(f);
+  s.landmarks = landmarks_fine;
 }
 
 // What one direction of the map found.
@@ -205,7 +211,8 @@ struct Direction {
 
 // The map src -> dst for every fine vertex of src, from ZoomOut's result
 // (C: k_end x k_end, Phi_src C ~ Pi Phi_dst; the coarse pointwise map).
-std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const ZoomOutResult& zoom, int threads) {
+std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const ZoomOutResult& zoom, int threads,
+                                    const std::vector<int>* only = nullptr) {
   const Eigen::MatrixXd& c = zoom.c;
   const std::vector<int>& coarse_image = zoom.image;
   const int k = static_cast<int>(c.cols());
@@ -226,9 +233,10 @@ std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const Zoom
     fine_index.reset(new RowIndex(pts, 3));
     fine_faces_of = vertex_faces(static_cast<int>(dst.fine_points.size()), dst.fine_tris);
   }
-  const size_t n = src.fine_points.size();
-  std::vector<SurfacePoint> out(n);
-  parallel_strided(n, threads, [&](size_t v) {
+  std::vector<SurfacePoint> out(src.fine_points.size());
+  const size_t n = only ? only->size() : out.size();
+  parallel_strided(n, threads, [&](size_t job) {
+    const size_t v = only ? static_cast<size_t>((*only)[job]) : job;
     // The query: the fine vertex's point of the embedding, and where to start looking.
     std::vector<double> x(static_cast<size_t>(k));
     std::array<int, 3> starts{};
@@ -401,6 +409,7 @@ namespace {
 void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Candidate> cand_a,
                 std::vector<Candidate> cand_b, const Mesh& a, const Mesh& b, const DenseParams& params, DenseMap& out) {
   const int threads = worker_threads(params.threads, 2);
+  const size_t n_sigma3 = land_a.size();
   Side sa, sb;
   sa.fine = &a;
   sb.fine = &b;
@@ -501,6 +510,12 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
         side->coef = std::move(coef);
         side->functions = std::move(fun);
       }
+      std::vector<int> kept_a, kept_b;
+      for (int l : kept) kept_a.push_back(land_a[static_cast<size_t>(l)]), kept_b.push_back(land_b[static_cast<size_t>(l)]);
+      land_a.swap(kept_a);
+      land_b.swap(kept_b);
+      sa.landmarks = land_a;
+      sb.landmarks = land_b;
       fit_a = with_descriptors(sa.coef, desc_a);
       fit_b = with_descriptors(sb.coef, desc_b);
       mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
@@ -513,8 +528,17 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     }
   }
   const int vertex_threads = worker_threads(params.threads, a.n_vertices() + b.n_vertices());
-  out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads);
-  out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads);
+  // Every vertex's image once the map is final; before, only the candidates'.
+  bool mapped_all = false;
+  auto map_points = [&](bool all) {
+    std::vector<int> va, vb;
+    for (const Candidate& c : cand_a) va.push_back(c.vertex);
+    for (const Candidate& c : cand_b) vb.push_back(c.vertex);
+    out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads, all ? nullptr : &va);
+    out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads, all ? nullptr : &vb);
+    mapped_all = all;
+  };
+  map_points(params.augment_rounds == 0);
   // Rounds of landmarks added from the features the map pairs mutually.
   json rounds = json::array();
   for (int round = 0; round < params.augment_rounds; ++round) {
@@ -550,14 +574,15 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
       if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
     });
-    out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads);
-    out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads);
+    map_points(round + 1 == params.augment_rounds);
   }
+  if (!mapped_all) map_points(true);
   const double share_ab = direct_share(sa, sb, out.a_to_b);
   const double share_ba = direct_share(sb, sa, out.b_to_a);
   out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";
   out.method = json{{"name", "functional map + zoomout"},
-                    {"n_landmarks", land_a.size()},
+                    {"n_landmarks", n_sigma3},
+                    {"n_landmarks_final", land_a.size()},
                     {"dropped_pairs", dropped},
                     {"augment_rounds", rounds},
                     {"n_functions", static_cast<int>(sa.coef.cols())},

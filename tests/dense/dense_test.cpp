@@ -4,7 +4,9 @@
 // image of pose 1 it is close to the identity and mirrored; the same result
 // on 1 and 2 threads; the refusals (too few pairs, another mesh, a largest
 // component too small); the coarse proxy route (lifted to the full mesh); and
-// meshes with islands and stray vertices, mapped on their largest component.
+// meshes with islands and stray vertices, mapped on their largest component;
+// Σ3 on one part of the shape grown by the feature points the map pairs.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -106,6 +108,41 @@ TEST_CASE("dense: creature pose 0 -> pose 1, the map is near the identity and di
   for (size_t i = 0; i < map.a_to_b.size(); ++i)
     same = same && two.a_to_b[i].vertex == map.a_to_b[i].vertex && two.a_to_b[i].bary == map.a_to_b[i].bary;
   CHECK(same);
+}
+
+TEST_CASE("dense: Σ3 on one end of the shape, the feature pairs the map makes are added and correct", "[dense]") {
+  const pfc::Mesh a = pfc::make_creature(0, 4), b = pfc::make_creature(1, 4);
+  // Σ3: the 6 vertices nearest to vertex 0; the other features: 40 spread
+  // vertices, in the same order on both sides (the true map is the identity).
+  const std::vector<pfc::Mesh::Point> p = pfc::mesh_points(a);
+  std::vector<int> order(p.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int x, int y) {
+    return (p[static_cast<size_t>(x)] - p[0]).sqrnorm() < (p[static_cast<size_t>(y)] - p[0]).sqrnorm();
+  });
+  pfc::Matches m = identity_matches(a, b, std::vector<int>(order.begin(), order.begin() + 6));
+  for (int v : spread_vertices(a, 40)) {
+    if (std::find(order.begin(), order.begin() + 6, v) != order.begin() + 6) continue;
+    m.a.features.push_back({v, pfc::FeatureType::Max, 0, 0});
+    m.b.features.push_back({v, pfc::FeatureType::Max, 0, 0});
+  }
+  pfc::DenseParams params = small_params();
+  params.augment_rounds = 0;
+  const double e_plain = identity_error(a, pfc::run_dense(m, a, b, params).a_to_b);
+  params.augment_rounds = 3;
+  const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
+  const double e_grown = identity_error(a, map.a_to_b);
+  INFO("mean error without added pairs " << e_plain << ", with " << e_grown);
+  int added = 0, wrong = 0;
+  for (const auto& round : map.method["augment_rounds"])
+    for (const auto& pair : round["added"]) {
+      ++added;
+      if (pair[0].get<int>() != pair[1].get<int>()) ++wrong;
+    }
+  CHECK(added >= 20);
+  CHECK(wrong == 0);
+  CHECK(e_grown < 0.01);
+  CHECK(map.orientation == "direct");
 }
 
 TEST_CASE("dense: against the mirror image the map follows Σ3 and is mirrored", "[dense]") {

@@ -1,7 +1,7 @@
 // pfc-dense as a user meets it: --help, a bad flag (2), a missing file and
 // meshes the matches were not made on (1, one line, no file left), stdin
 // equal to a file input, --text; and one real pair (tosca_5k cat0 against
-// cat1 through pipelines/match.mk) checked against its ground truth.
+// cat2 through pipelines/match.mk) checked against its ground truth.
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -96,19 +96,19 @@ TEST_CASE("pfc-dense: help, usage errors, refusals, stdin, --text", "[stages][de
   CHECK(piped_doc == file_doc);
 }
 
-TEST_CASE("pfc-dense: tosca_5k cat0 -> cat1 through match.mk, dense error against the truth", "[stages][dense][slow]") {
+TEST_CASE("pfc-dense: tosca_5k cat0 -> cat2 through match.mk, dense error against the truth", "[stages][dense][slow]") {
   const std::string data = pfc_test::data_path("tosca_5k/");
-  if (!pfc_test::data_available({data + "cat0.off", data + "cat1.off", data + "cat1.truth.txt"})) return;
+  if (!pfc_test::data_available({data + "cat0.off", data + "cat2.off", data + "cat2.truth.txt"})) return;
   TempDir dir;
   const std::string cmd = std::string("make -s -f ") + PFC_SOURCE_DIR + "/pipelines/match.mk BIN=" + PFC_BIN_DIR +
-                          " A=" + data + "cat0.off B=" + data + "cat1.off OUT=" + dir.path +
+                          " A=" + data + "cat0.off B=" + data + "cat2.off OUT=" + dir.path +
                           " RENDER=0 -j2 >" + dir.path + "/make.log 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   const pfc::DenseMap map = pfc::read_map(dir.path + "/map.json");
   CHECK(map.orientation == "direct");
   // The stages read the smoothed meshes, whose vertex ids are those of the inputs.
   const pfc::Mesh a = pfc::read_mesh(data + "cat0.off");
-  const std::vector<int> truth = pfc::read_vertex_map(data + "cat1.truth.txt", map.b.n_vertices, map.a.n_vertices);
+  const std::vector<int> truth = pfc::read_vertex_map(data + "cat2.truth.txt", map.b.n_vertices, map.a.n_vertices);
   const std::vector<pfc::Mesh::Point> p = pfc::mesh_points(a);
   pfc::Mesh::Point lo = p[0], hi = p[0];
   for (const auto& x : p) lo.minimize(x), hi.maximize(x);
@@ -122,7 +122,7 @@ TEST_CASE("pfc-dense: tosca_5k cat0 -> cat1 through match.mk, dense error agains
   }
   const double mean = sum / n / (hi - lo).norm();  // Euclidean, / bounding-box diagonal
   INFO("mean Euclidean error / diagonal " << mean);
-  // Measured 0.027 (Σ3 has 9 pairs, 8 of them within 30 of 206 mesh units
-  // on one paw: the hard case); a broken fit or ZoomOut gives 0.05-0.2.
+  // Measured 0.025 (Σ3 has 15 pairs, all on the head: the hard case); 0.059
+  // without the feature pairs the map adds (--augment-rounds 0).
   CHECK(mean < 0.035);
 }
