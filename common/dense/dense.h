@@ -42,7 +42,7 @@ struct DenseParams {
   double descriptor_weight = 1;    // their weight against the landmark functions (per function, equal M-norms)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh
   double reject = 0;               // drop the Σ3 pairs the first map sends farther apart than this x sqrt(area) and map again (0: off)
-  double guide = 3000;             // weight of the landmark functions in ZoomOut's search (per function mean; with
+  double guide = 1000;             // weight of the landmark functions in ZoomOut's search (per function mean; with
                                    // augmentation only once landmarks were added)
   int threads = 0;                 // worker threads, 0 = all cores; the result does not depend on it
 };
