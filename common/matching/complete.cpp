@@ -272,6 +272,7 @@ json params_json(const CompletionParams& c, const CompleteStageParams& params) {
           {"slack", c.slack},
           {"select", params.selection.select},
           {"select_margin", params.selection.margin},
+          {"select_agreement", params.selection.agreement},
           {"verify", v.enabled},
           {"verify_exclusion", v.exclusion},
           {"verify_ratio", v.ratio},
@@ -311,6 +312,7 @@ Matches run_complete(Matches m, const CompleteStageParams& params) {
   m.history["complete"] = params_json(c, params);
   m.summary = json{{"n_sigma2", n_sigma2},
                    {"kernel_chosen", sel.chosen},
+                   {"kernel_chosen_by_size", sel.chosen_by_size},
                    {"n_kernel", best.n_kernel},
                    {"n_added", best.n_added},
                    {"n_completed", best.n_completed},

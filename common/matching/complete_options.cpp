@@ -35,6 +35,11 @@ void add_selection_options(CLI::App& app, SelectionParams& params) {
                  "REAL >= 1: a later kernel replaces the one chosen so far only when it ends with\n"
                  "more than this times as many pairs")
       ->capture_default_str()->check(CLI::Range(1.0, 1000.0));
+  app.add_flag("--select-agreement,!--no-select-agreement", params.agreement,
+               "when a result within --select-margin of the chosen one's size contradicts it (a pair\n"
+               "near at one end, far at the other: --verify-exclusion), keep the result of comparable\n"
+               "size the others confirm most (common/matching/selection.h)")
+      ->capture_default_str();
   auto set_scale = [&params](const std::string& name) { params.scale = parse_scale_mode(name); };
   app.add_option_function<std::string>("--scale", set_scale,
                  "the s of f = 1/(1 + g/s) in the completion and verification: own = each side\n"

@@ -60,6 +60,66 @@ int choose_outcome(const std::vector<KernelOutcome>& outcomes, double margin) {
 
 namespace {
 
+// How `o` relates to the pair p: +1 it has a pair near p at both ends, -1 a
+// pair near p at one end and far at the other, 0 neither.
+int relation(const FeaturePair& p, const KernelOutcome& o, const FeatureSide& a, const FeatureSide& b,
+             double exclusion_a, double exclusion_b) {
+  bool contradicts = false;
+  for (const MatchPair& q : o.pairs) {
+    const bool near_a = a.geodesics(p.a, q.pair.a) <= exclusion_a;
+    const bool near_b = b.geodesics(p.b, q.pair.b) <= exclusion_b;
+    if (near_a && near_b) return 1;
+    if (near_a != near_b) contradicts = true;
+  }
+  return contradicts ? -1 : 0;
+}
+
+}  // namespace
+
+int choose_by_agreement(const std::vector<KernelOutcome>& outcomes, int chosen, double margin,
+                        const FeatureSide& a, const FeatureSide& b, double exclusion_a, double exclusion_b) {
+  if (chosen < 0 || chosen >= static_cast<int>(outcomes.size())) return chosen;
+  const KernelOutcome& c = outcomes[chosen];
+  std::vector<int> peers;  // the comparable outcomes, the chosen one included
+  for (size_t k = 0; k < outcomes.size(); ++k) {
+    const KernelOutcome& o = outcomes[k];
+    if (margin * static_cast<double>(o.pairs.size()) >= static_cast<double>(c.pairs.size()) &&
+        (!o.unverified || c.unverified))
+      peers.push_back(static_cast<int>(k));
+  }
+  auto rel = [&](const MatchPair& p, int k) {
+    return relation(p.pair, outcomes[k], a, b, exclusion_a, exclusion_b);
+  };
+  bool contradicted = false;
+  for (int k : peers) {
+    if (k == chosen) continue;
+    for (const MatchPair& p : c.pairs)
+      if (rel(p, k) < 0) {
+        contradicted = true;
+        break;
+      }
+    if (contradicted) break;
+  }
+  if (!contradicted) return chosen;
+  int best = chosen;
+  long best_score = 0;
+  bool first = true;
+  for (int k : peers) {
+    long score = 0;
+    for (int j : peers)
+      if (j != k)
+        for (const MatchPair& p : outcomes[k].pairs) score += rel(p, j);
+    if (first || score > best_score || (score == best_score && k == chosen)) {
+      best = k;
+      best_score = score;
+      first = false;
+    }
+  }
+  return best;
+}
+
+namespace {
+
 // Every kernel completed and verified with the sides' scales as given.
 std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair>>& kernels,
                                          const FeatureSide& a, const FeatureSide& b,
@@ -127,7 +187,10 @@ SelectionResult complete_and_select(const Matches& m, const CompletionParams& co
     SelectionResult r;
     r.scale_used = scale;
     for (const KernelOutcome& o : outcomes) r.sizes.push_back(o.pairs.size());
-    r.chosen = choose_outcome(outcomes, params.margin);
+    r.chosen = r.chosen_by_size = choose_outcome(outcomes, params.margin);
+    if (params.agreement)
+      r.chosen = choose_by_agreement(outcomes, r.chosen, params.margin, a, b, verification.exclusion * a.scale,
+                                     verification.exclusion * b.scale);
     if (r.chosen >= 0) r.best = std::move(outcomes[r.chosen]);
     return r;
   };

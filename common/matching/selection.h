@@ -10,6 +10,19 @@
 // verification stopped at the floor with pairs still contradicted) and the
 // later one is verified with at least as many pairs.
 //
+// Conflicting results of comparable size (`agreement`): the size rule cannot
+// tell two results apart whose sizes lie within `margin` of each other, and
+// on a nearly symmetric shape a kernel with a wrong seed (one hind paw matched
+// to the other) completes to a group of pairs that agree among themselves in
+// distances and orientation. So when a result comparable to the chosen one
+// (at least 1/margin its size, verified unless the chosen one is not)
+// contradicts it, the comparable result the others confirm most is kept:
+// each of its pairs (x, x̃) scores, against each other comparable result, +1
+// when that result has a pair within e of both x and x̃, -1 when it has a pair
+// within e of one of them and farther than e from the other, else 0
+// (e = the verification's exclusion · s of each side); ties keep the
+// size rule's choice.
+//
 // The scale s of the vectors f = 1/(1 + g/s) in the completion and the
 // verification: each side's own sqrt(area) (Own), the mean of the two
 // (Common: the kernel's tau test compares raw geodesic lengths too, and a
@@ -37,6 +50,7 @@ struct SelectionParams {
   double margin = 1.25;    // >= 1, see above
   ScaleMode scale = ScaleMode::Own;
   int threads = 0;         // kernels completed at once; 0 = all cores (the result does not depend on it)
+  bool agreement = true;   // among contradicting results of comparable size, keep the most confirmed (above)
   // Each verified result judged as a whole and its minority orientation
   // dropped (matching/orientation_result.h) before the choice, so that the
   // kernels are ranked by their orientation-consistent size.
@@ -57,6 +71,7 @@ struct SelectionResult {
   KernelOutcome best;
   int chosen = -1;             // index into the kernels tried (0 = Σ2)
   std::vector<size_t> sizes;   // pairs each kernel tried ended with (at the scale used)
+  int chosen_by_size = -1;     // the size rule's choice (differs from chosen when agreement overruled it)
   ScaleMode scale_used = ScaleMode::Own;
 };
 
@@ -68,6 +83,13 @@ std::vector<std::vector<MatchPair>> kernels_to_try(const std::vector<MatchPair>&
 
 // The index of the outcome kept by the rule above; -1 if `outcomes` is empty.
 int choose_outcome(const std::vector<KernelOutcome>& outcomes, double margin);
+
+// The outcome kept among `outcomes` when the size rule chose `chosen` (see
+// "Conflicting results" above; `exclusion_a`/`_b` in mesh units, the sides'
+// geodesics give the distances between feature points). Returns `chosen`
+// when no comparable outcome contradicts it or when `chosen` < 0.
+int choose_by_agreement(const std::vector<KernelOutcome>& outcomes, int chosen, double margin,
+                        const FeatureSide& a, const FeatureSide& b, double exclusion_a, double exclusion_b);
 
 // Completes, verifies and chooses; `m` holds Σ2 (pairs), its proposals and
 // both sides. Throws pfc::Error on bad parameters.

@@ -1,4 +1,6 @@
 // The choice among completed kernels (common/matching/selection.h).
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
@@ -65,4 +67,59 @@ TEST_CASE("selection: scale mode names", "[selection]") {
   for (auto mode : {pfc::ScaleMode::Own, pfc::ScaleMode::Common, pfc::ScaleMode::Auto})
     CHECK(pfc::parse_scale_mode(pfc::to_string(mode)) == mode);
   CHECK_THROWS_AS(pfc::parse_scale_mode("mine"), pfc::Error);
+}
+
+namespace {
+
+// n feature points on a line, 10 mesh units apart (s = 100, so the
+// verification's exclusion 0.05 s = 5 units: only a point itself is near).
+pfc::FeatureSide line_side(int n) {
+  pfc::FeatureSide s;
+  s.scale = 100;
+  s.geodesics.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    s.features.push_back({i, pfc::FeatureType::Max, 0.0, 1.0});
+    for (int j = 0; j < n; ++j) s.geodesics(i, j) = 10.0 * std::abs(i - j);
+  }
+  return s;
+}
+
+pfc::KernelOutcome outcome_of(std::initializer_list<std::pair<int, int>> ab, bool unverified = false) {
+  pfc::KernelOutcome o;
+  o.pairs = kernel(ab);
+  o.unverified = unverified;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("selection: among contradicting results of comparable size, the one the others confirm is kept",
+          "[selection]") {
+  const pfc::FeatureSide a = line_side(10), b = line_side(10);
+  const double e = 5;
+  // The first and largest result: right on 0..5, and a group 6..9 sent
+  // reversed onto itself (consistent among itself, as a hind paw matched to
+  // the other one is); two results of 9 pairs, right, contradict it there.
+  const pfc::KernelOutcome swapped =
+      outcome_of({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {6, 9}, {7, 8}, {8, 7}, {9, 6}});
+  const pfc::KernelOutcome right1 = outcome_of({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {6, 6}, {7, 7}, {8, 8}});
+  const pfc::KernelOutcome right2 = outcome_of({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {7, 7}, {8, 8}, {9, 9}});
+  const std::vector<pfc::KernelOutcome> outcomes{swapped, right1, right2};
+  // The size rule keeps the first (9 is not more than 1.25 x 10) ...
+  REQUIRE(pfc::choose_outcome(outcomes, 1.25) == 0);
+  // ... the agreement rule the one both others confirm most (ties: the earlier).
+  CHECK(pfc::choose_by_agreement(outcomes, 0, 1.25, a, b, e, e) == 1);
+
+  // Not contradicted (a subset that agrees): the size rule's choice stays.
+  const std::vector<pfc::KernelOutcome> agreeing{right1, outcome_of({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {6, 6}, {7, 7}})};
+  CHECK(pfc::choose_by_agreement(agreeing, 0, 1.25, a, b, e, e) == 0);
+  // Results too small to compare (below 1/margin of the chosen size) or
+  // unverified ones do not overrule a verified choice.
+  const std::vector<pfc::KernelOutcome> small{swapped, outcome_of({{0, 0}, {1, 1}, {6, 6}, {7, 7}}),
+                                              outcome_of({{0, 0}, {1, 1}, {2, 2}, {8, 8}, {9, 9}})};
+  CHECK(pfc::choose_by_agreement(small, 0, 1.25, a, b, e, e) == 0);
+  const std::vector<pfc::KernelOutcome> unverified{swapped, outcome_of({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {6, 6}, {7, 7}, {8, 8}}, true),
+                                                   outcome_of({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {7, 7}, {8, 8}, {9, 9}}, true)};
+  CHECK(pfc::choose_by_agreement(unverified, 0, 1.25, a, b, e, e) == 0);
+  CHECK(pfc::choose_by_agreement(outcomes, -1, 1.25, a, b, e, e) == -1);
 }
