@@ -84,64 +84,94 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Feature
 
 namespace {
 
-// M as sparse rows (CSR, columns ascending, the unit diagonal in its place)
-// and `ok`, whether two pairs may share a kernel (consistent at tau, not too
-// near), one byte a cell. M is mostly zeros: a pair agrees with few others at tau.
+// The part of M every weight shares: `ok`, whether two pairs may share a
+// kernel (consistent at tau, not too near), one bit a cell, and the upper
+// triangle of M's sparse pattern (CSR, columns ascending) with c_ij of each
+// stored entry. M is mostly zeros: a pair agrees with a fraction of the
+// others at tau.
+struct ConsistencyPattern {
+  int n = 0;                        // pairs
+  int words = 0;                    // 64-bit words a row of ok
+  std::vector<std::uint64_t> ok;    // n x words, bit j of row i: (i, j) consistent; 0 on the diagonal
+  std::vector<int> upper_first;     // n + 1 entries: row i's entries j > i are [upper_first[i], upper_first[i+1])
+  std::vector<int> cols;            // column j of each stored (i, j), i < j
+  std::vector<double> c;            // c_ij of each stored (i, j)
+
+  const std::uint64_t* ok_row(int i) const { return ok.data() + static_cast<size_t>(i) * words; }
+};
+
+// M of one weight over the shared pattern (M_ii = 1).
 struct Consistency {
-  int n = 0;                     // pairs
-  std::vector<std::uint8_t> ok;  // n x n, row-major, 0 on the diagonal
-  std::vector<int> row_first;    // n + 1 entries: row i is [row_first[i], row_first[i+1])
-  std::vector<int> cols;         // column of each stored entry
-  std::vector<double> vals;      // M of each stored entry
+  const ConsistencyPattern* p = nullptr;
+  int n = 0;
+  const std::vector<double>* vals = nullptr;  // M_ij of each stored (i, j), i < j
+  std::vector<double> own_vals;               // the storage of vals when it is not the pattern's c
 
-  bool consistent(int i, int j) const { return ok[static_cast<size_t>(i) * n + j] != 0; }
-
-  Eigen::VectorXd times(const Eigen::VectorXd& x) const {  // M x
-    Eigen::VectorXd y(n);
+  // M x. Row i of M x is summed in the order of its columns, ascending, the
+  // diagonal in its place (as a full CSR row product would): the entries
+  // j < i arrive from the rows before (scattered while those are visited,
+  // i.e. by ascending j), then the diagonal, then the upper entries.
+  Eigen::VectorXd times(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+    const int* cols = p->cols.data();
+    const double* v = vals->data();
     for (int i = 0; i < n; ++i) {
-      double acc = 0;
-      for (int k = row_first[i]; k < row_first[i + 1]; ++k) acc += vals[k] * x[cols[k]];
+      double acc = y[i] + x[i];  // (M_ii = 1: 1 * x_i is x_i)
+      const double xi = x[i];
+      for (int k = p->upper_first[i]; k < p->upper_first[i + 1]; ++k) {
+        const int j = cols[k];
+        acc += v[k] * x[j];
+        y[j] += v[k] * xi;
+      }
       y[i] = acc;
     }
     return y;
   }
 };
 
-// M and `ok` of `pairs`; `slack` and `sep` in mesh units (sep 0: no separation).
-Consistency build_consistency(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
-                              const Eigen::MatrixXd& geo_b, const KernelParams& params, double slack,
-                              double sep) {
+// The pattern of `pairs` at `tau`; `slack` and `sep` in mesh units (sep 0:
+// no separation). c_ij is computed once, for i < j (as consistency_matrix does).
+ConsistencyPattern build_pattern(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                                 const Eigen::MatrixXd& geo_b, double tau, double slack, double sep) {
   const int n = static_cast<int>(pairs.size());
-  auto near = [&](int i, int j) {
-    return sep > 0 && (geo_a(pairs[i].a, pairs[j].a) < sep || geo_b(pairs[i].b, pairs[j].b) < sep);
-  };
-  auto cons = [&](int i, int j) {  // i < j, as consistency_matrix computes it
-    return pair_consistency(geo_a(pairs[i].a, pairs[j].a), geo_b(pairs[i].b, pairs[j].b), slack);
-  };
-  Consistency m;
+  ConsistencyPattern m;
   m.n = n;
-  m.ok.assign(static_cast<size_t>(n) * n, 0);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      if (cons(i, j) < params.tau || near(i, j)) continue;
-      m.ok[static_cast<size_t>(i) * n + j] = m.ok[static_cast<size_t>(j) * n + i] = 1;
-    }
-  m.row_first.assign(n + 1, 0);
+  m.words = (n + 63) / 64;
+  m.ok.assign(static_cast<size_t>(n) * m.words, 0);
+  m.upper_first.assign(n + 1, 0);
+  // Room for every (i, j): only the pages written are ever touched.
+  const size_t most = static_cast<size_t>(n) * (n - 1) / 2;
+  m.cols.reserve(most);
+  m.c.reserve(most);
   for (int i = 0; i < n; ++i) {
-    const std::uint8_t* oki = m.ok.data() + static_cast<size_t>(i) * n;
-    for (int j = 0; j < n; ++j) {
-      if (j == i) {
-        m.cols.push_back(i);
-        m.vals.push_back(1.0);
-        continue;
-      }
-      if (!oki[j]) continue;
-      const double cij = cons(std::min(i, j), std::max(i, j));
+    const int ai = pairs[i].a, bi = pairs[i].b;
+    std::uint64_t* oki = m.ok.data() + static_cast<size_t>(i) * m.words;
+    for (int j = i + 1; j < n; ++j) {
+      const double d_a = geo_a(ai, pairs[j].a), d_b = geo_b(bi, pairs[j].b);
+      const double cij = pair_consistency(d_a, d_b, slack);
+      if (cij < tau || (sep > 0 && (d_a < sep || d_b < sep))) continue;
+      oki[j >> 6] |= std::uint64_t{1} << (j & 63);
+      m.ok[static_cast<size_t>(j) * m.words + (i >> 6)] |= std::uint64_t{1} << (i & 63);
       m.cols.push_back(j);
-      m.vals.push_back(params.weight == KernelWeight::Ratio ? cij : (cij - params.tau) / (1 - params.tau));
+      m.c.push_back(cij);
     }
-    m.row_first[i + 1] = static_cast<int>(m.cols.size());
+    m.upper_first[i + 1] = static_cast<int>(m.cols.size());
   }
+  return m;
+}
+
+// M for `weight` on pattern `p` (tau as the pattern's).
+Consistency weigh(const ConsistencyPattern& p, KernelWeight weight, double tau) {
+  Consistency m;
+  m.p = &p;
+  m.n = p.n;
+  if (weight == KernelWeight::Ratio) {
+    m.vals = &p.c;
+    return m;
+  }
+  m.own_vals.resize(p.c.size());
+  for (size_t k = 0; k < p.c.size(); ++k) m.own_vals[k] = (p.c[k] - tau) / (1 - tau);
+  m.vals = &m.own_vals;
   return m;
 }
 
@@ -173,11 +203,25 @@ void principal_eigenvector(const Consistency& m, const KernelParams& params, Ker
 //
 // Every test of a pair is a function of the pair and the kept set, which
 // only grows during a run. So a pair refused for a used point or a failed
-// consistency stays refused (`dead`), and one the orientation or observers
+// consistency stays refused (`dead`; a pair inconsistent with a kept one is
+// marked dead when that one is kept), and one the orientation or observers
 // refused is refused again until the kept set grows (`refused_at`, the
 // kept size then): skipping those repeats leaves every run's result as it was.
 class GreedyKernel {
  public:
+  struct Run {
+    std::vector<int> accepted;
+    std::vector<FeaturePair> kept;  // pairs_[accepted[t]]
+    std::vector<char> used_a, used_b;
+    ObserverCheck check;
+    std::vector<std::uint64_t> dead;  // bit i: pair i refused for good (a used point, inconsistent)
+    std::vector<int> refused_at;
+  };
+  // The runs of one thread, their storage reused from run to run.
+  struct Workspace {
+    std::vector<Run> runs;  // 0: the run, 1: its redo (rejudge)
+  };
+
   GreedyKernel(const std::vector<FeaturePair>& pairs, const Consistency& m, std::vector<int> order,
                const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b, int n_a, int n_b,
                const FeatureSide& side_a, const FeatureSide& side_b, const KernelParams& params,
@@ -188,52 +232,54 @@ class GreedyKernel {
         blank_(side_a, side_b, observers) {}
 
   // The kernel of the run that first accepts order[first], in acceptance order.
-  std::vector<int> run(int first) const {
-    Run run = new_run();
+  std::vector<int> run(int first, Workspace& ws) const {
+    while (ws.runs.size() < 2) ws.runs.push_back(new_run());
+    Run& run = ws.runs[0];
+    reset(run);
     try_add(run, order_[first]);
     passes(run);
     if (!params_.rejudge) return run.accepted;
     const std::vector<int> drop = early_refused(run);
     if (drop.empty()) return run.accepted;
-    Run again = new_run();
-    for (int i : drop) again.dead[i] = 1;
+    Run& again = ws.runs[1];
+    reset(again);
+    for (int i : drop) kill(again, i);
     for (int i : run.accepted) try_add(again, i);
     passes(again);
     return again.accepted;
   }
 
  private:
-  struct Run {
-    std::vector<int> accepted;
-    std::vector<char> used_a, used_b;
-    ObserverCheck check;
-    std::vector<char> dead;
-    std::vector<int> refused_at;
-  };
-
   Run new_run() const {
-    Run run{{}, std::vector<char>(n_a_, 0), std::vector<char>(n_b_, 0), blank_,
-            std::vector<char>(m_.n, 0), std::vector<int>(m_.n, -1)};
+    Run run{{}, {}, std::vector<char>(n_a_, 0), std::vector<char>(n_b_, 0), blank_,
+            std::vector<std::uint64_t>(m_.p->words, 0), std::vector<int>(m_.n, -1)};
     return run;
   }
 
+  static void reset(Run& run) {
+    run.accepted.clear();
+    run.kept.clear();
+    std::fill(run.used_a.begin(), run.used_a.end(), 0);
+    std::fill(run.used_b.begin(), run.used_b.end(), 0);
+    run.check.clear();
+    std::fill(run.dead.begin(), run.dead.end(), 0);
+    std::fill(run.refused_at.begin(), run.refused_at.end(), -1);
+  }
+
+  static bool is_dead(const Run& run, int i) { return (run.dead[i >> 6] >> (i & 63)) & 1; }
+  static void kill(Run& run, int i) { run.dead[i >> 6] |= std::uint64_t{1} << (i & 63); }
+
   void try_add(Run& run, int i) const {
-    if (run.dead[i]) return;
+    if (is_dead(run, i)) return;
     if (run.used_a[pairs_[i].a] || run.used_b[pairs_[i].b]) {
-      run.dead[i] = 1;
+      kill(run, i);
       return;
     }
-    for (int k : run.accepted)
-      if (!m_.consistent(i, k)) {
-        run.dead[i] = 1;
-        return;
-      }
+    // (consistent with every kept pair: an inconsistent one is dead)
     const int kept = static_cast<int>(run.accepted.size());
     if (run.refused_at[i] == kept) return;
     if (orient_on_ && run.accepted.size() >= 2) {
-      std::vector<FeaturePair> kept_pairs;
-      for (int k : run.accepted) kept_pairs.push_back(pairs_[k]);
-      if (orientation_rejects(orientation_votes(pairs_[i], kept_pairs, bear_a_, bear_b_, orientation_),
+      if (orientation_rejects(orientation_votes(pairs_[i], run.kept, bear_a_, bear_b_, orientation_),
                               orientation_)) {
         run.refused_at[i] = kept;
         return;
@@ -244,8 +290,12 @@ class GreedyKernel {
       return;
     }
     run.accepted.push_back(i);
+    run.kept.push_back(pairs_[i]);
     run.check.add(pairs_[i]);
     run.used_a[pairs_[i].a] = run.used_b[pairs_[i].b] = 1;
+    const std::uint64_t* ok = m_.p->ok_row(i);
+    std::uint64_t* dead = run.dead.data();
+    for (int w = 0; w < m_.p->words; ++w) dead[w] |= ~ok[w];
   }
 
   // Passes over the order until one adds nothing: a pair refused while the
@@ -309,15 +359,14 @@ std::vector<int> by_decreasing(const Eigen::VectorXd& x) {
   return order;
 }
 
-// Runs 0 .. restarts-1 (at most n): the largest kernel into result.accepted
-// (ties: first run), the distinct ones into result.proposals (by decreasing
-// size, ties: earlier run; at most params.proposals).
-void greedy_runs(const GreedyKernel& greedy, int n, const KernelParams& params, KernelResult& result) {
-  const int runs = std::max(1, std::min(params.restarts, n));
+// The greedy runs' kernels (run 0 .. restarts-1, at most n) combined: the
+// largest into result.accepted (ties: first run), the distinct ones into
+// result.proposals (by decreasing size, ties: earlier run; at most
+// params.proposals).
+void combine_runs(std::vector<std::vector<int>> kernels, const KernelParams& params, KernelResult& result) {
   std::vector<std::vector<int>> found;  // distinct kernels, in run order
   DistinctSets<int> seen;
-  for (int r = 0; r < runs; ++r) {
-    std::vector<int> acc = greedy.run(r);
+  for (std::vector<int>& acc : kernels) {
     if (acc.size() > result.accepted.size()) result.accepted = acc;
     if (params.proposals > 0 && !acc.empty() && seen.insert(acc)) found.push_back(std::move(acc));
   }
@@ -327,6 +376,73 @@ void greedy_runs(const GreedyKernel& greedy, int n, const KernelParams& params, 
   result.proposals = std::move(found);
 }
 
+// extract_kernel for each of `runs` (KernelParams that differ in weight only:
+// the pattern of M is shared), the greedy runs of all on `threads` threads
+// (the result does not depend on their number).
+std::vector<KernelResult> extract_kernels(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
+                                          const Eigen::MatrixXd& geo_b, const Eigen::MatrixXd& bear_a,
+                                          const Eigen::MatrixXd& bear_b, const FeatureSide& side_a,
+                                          const FeatureSide& side_b, const std::vector<KernelParams>& runs,
+                                          const OrientationParams& orientation,
+                                          const ObserverParams& observers, int threads) {
+  std::vector<KernelResult> results(runs.size());
+  if (runs.empty()) return results;
+  const KernelParams& first = runs.front();
+  if (!(first.tau > 0 && first.tau < 1))
+    throw Error("kernel: tau must lie in (0, 1), got " + std::to_string(first.tau));
+  const int n = static_cast<int>(pairs.size());
+  for (KernelResult& r : results) r.eigenvector = Eigen::VectorXd::Zero(n);
+  if (n == 0) return results;
+  if (!(first.slack >= 0)) throw Error("kernel: slack must be >= 0");
+  if (!(first.separation >= 0)) throw Error("kernel: separation must be >= 0");
+  for (const KernelParams& r : runs)
+    if (r.tau != first.tau || r.slack != first.slack || r.separation != first.separation)
+      throw Error("kernel: runs sharing M must share tau, slack and separation");
+  check_pair_indices(pairs, geo_a, geo_b);
+  const double unit = 0.5 * (side_a.scale + side_b.scale);
+  const ConsistencyPattern pattern =
+      build_pattern(pairs, geo_a, geo_b, first.tau, first.slack * unit, first.separation * unit);
+  std::vector<Consistency> ms;
+  std::vector<GreedyKernel> greedy;
+  ms.reserve(runs.size());
+  greedy.reserve(runs.size());
+  for (size_t w = 0; w < runs.size(); ++w) {
+    ms.push_back(weigh(pattern, runs[w].weight, runs[w].tau));
+    principal_eigenvector(ms.back(), runs[w], results[w]);
+    greedy.emplace_back(pairs, ms.back(), by_decreasing(results[w].eigenvector), bear_a, bear_b,
+                        static_cast<int>(geo_a.rows()), static_cast<int>(geo_b.rows()), side_a, side_b,
+                        runs[w], orientation, observers);
+  }
+  // Every (run, restart) is independent: job = its index in run-major order.
+  std::vector<int> restarts(runs.size());
+  std::vector<size_t> job_first(runs.size() + 1, 0);
+  for (size_t w = 0; w < runs.size(); ++w) {
+    restarts[w] = std::max(1, std::min(runs[w].restarts, n));
+    job_first[w + 1] = job_first[w] + static_cast<size_t>(restarts[w]);
+  }
+  const size_t jobs = job_first.back();
+  std::vector<std::vector<int>> kernels(jobs);
+  const int workers = worker_threads(threads, jobs);
+  parallel_strided(static_cast<size_t>(workers), workers, [&](std::size_t t) {
+    GreedyKernel::Workspace ws;
+    size_t w = 0;
+    for (size_t job = t; job < jobs; job += static_cast<size_t>(workers)) {
+      while (job >= job_first[w + 1]) ++w;
+      kernels[job] = greedy[w].run(static_cast<int>(job - job_first[w]), ws);
+    }
+  });
+  for (size_t w = 0; w < runs.size(); ++w) {
+    KernelResult& result = results[w];
+    combine_runs(std::vector<std::vector<int>>(kernels.begin() + job_first[w], kernels.begin() + job_first[w + 1]),
+                 runs[w], result);
+    std::vector<char> kept(n, 0);
+    for (int i : result.accepted) kept[i] = 1;
+    for (int i = 0; i < n; ++i)
+      if (!kept[i]) result.rejected.push_back(i);
+  }
+  return results;
+}
+
 }  // namespace
 
 KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::MatrixXd& geo_a,
@@ -334,29 +450,9 @@ KernelResult extract_kernel(const std::vector<FeaturePair>& pairs, const Eigen::
                             const Eigen::MatrixXd& bear_b, const FeatureSide& side_a,
                             const FeatureSide& side_b, const KernelParams& params,
                             const OrientationParams& orientation, const ObserverParams& observers) {
-  if (!(params.tau > 0 && params.tau < 1))
-    throw Error("kernel: tau must lie in (0, 1), got " + std::to_string(params.tau));
-  const int n = static_cast<int>(pairs.size());
-  KernelResult result;
-  result.eigenvector = Eigen::VectorXd::Zero(n);
-  if (n == 0) return result;
-
-  if (!(params.slack >= 0)) throw Error("kernel: slack must be >= 0");
-  if (!(params.separation >= 0)) throw Error("kernel: separation must be >= 0");
-  check_pair_indices(pairs, geo_a, geo_b);
-  const double unit = 0.5 * (side_a.scale + side_b.scale);
-  const Consistency m = build_consistency(pairs, geo_a, geo_b, params, params.slack * unit,
-                                          params.separation * unit);
-  principal_eigenvector(m, params, result);
-  const GreedyKernel greedy(pairs, m, by_decreasing(result.eigenvector), bear_a, bear_b,
-                            static_cast<int>(geo_a.rows()), static_cast<int>(geo_b.rows()), side_a, side_b,
-                            params, orientation, observers);
-  greedy_runs(greedy, n, params, result);
-  std::vector<char> kept(n, 0);
-  for (int i : result.accepted) kept[i] = 1;
-  for (int i = 0; i < n; ++i)
-    if (!kept[i]) result.rejected.push_back(i);
-  return result;
+  return extract_kernels(pairs, geo_a, geo_b, bear_a, bear_b, side_a, side_b, {params}, orientation, observers,
+                         1)
+      .front();
 }
 
 json to_json(const KernelStageParams& params) {
@@ -420,10 +516,9 @@ Matches run_kernel(Matches m, const KernelStageParams& params) {
   for (const MatchPair& p : pool) pairs.push_back(p.pair);
   // The runs are independent: on threads, same result on any thread count.
   const std::vector<KernelParams> runs = kernel_runs(params);
-  std::vector<KernelResult> results(runs.size());
-  parallel_strided(runs.size(), worker_threads(params.threads, runs.size()), [&](std::size_t i) {
-    results[i] = extract_kernel(pairs, m.a, m.b, runs[i], params.orientation, params.observers);
-  });
+  const std::vector<KernelResult> results =
+      extract_kernels(pairs, m.a.geodesics, m.b.geodesics, m.a.bearings, m.b.bearings, m.a, m.b, runs,
+                      params.orientation, params.observers, params.threads);
   const KernelResult& main_run = results.front();
   // Proposals: the main run's distinct kernels, then those of the other
   // weights that are new.

@@ -1,5 +1,6 @@
 #include "matching/orientation_observers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,14 +24,73 @@ double wrap_angle(double x) {
   return y - M_PI;
 }
 
-double circular_median(const std::vector<double>& angles) {
+namespace {
+
+// The cost of `t` as circular_median defines it: the summed wrapped distance
+// to every angle, in their order.
+double circular_cost(const std::vector<double>& angles, double t) {
+  double cost = 0;
+  for (double u : angles) cost += std::abs(wrap_angle(u - t));
+  return cost;
+}
+
+double circular_median_direct(const std::vector<double>& angles) {
   double best = 0, best_cost = std::numeric_limits<double>::infinity();
   for (double t : angles) {
-    double cost = 0;
-    for (double u : angles) cost += std::abs(wrap_angle(u - t));
+    const double cost = circular_cost(angles, t);
     if (cost < best_cost) {
       best_cost = cost;
       best = t;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double circular_median(const std::vector<double>& angles) {
+  // Below this many angles the direct n^2 sum is as fast.
+  constexpr size_t kDirectBelow = 16;
+  const size_t n = angles.size();
+  if (n < kDirectBelow) return circular_median_direct(angles);
+  for (double t : angles)
+    if (!(t >= -M_PI && t <= M_PI)) return circular_median_direct(angles);
+  // The same answer in n log n: every cost approximated from the sorted
+  // angles' prefix sums (for t, the angles within pi of t add |u - t|, the
+  // others 2 pi - |u - t|), and the exact cost (the direct sum, bit for bit)
+  // computed only for the angles whose approximation lies within `margin`
+  // of the least. Both the approximation and the direct sum are within
+  // ~50 n^2 pi eps of the true cost (n terms <= pi, prefix sums <= n pi), so
+  // the first angle of least exact cost is among those, and taking the
+  // first of least exact cost among them in the input order is the direct
+  // loop's choice.
+  std::vector<double> s(angles);
+  std::sort(s.begin(), s.end());
+  std::vector<double> prefix(n + 1, 0.0);  // prefix[i] = s[0] + ... + s[i-1]
+  for (size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + s[i];
+  const double two_pi = 2 * M_PI, nd = static_cast<double>(n);
+  std::vector<double> approx(n);
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const double t = angles[i];
+    const size_t lo = std::lower_bound(s.begin(), s.end(), t - M_PI) - s.begin();  // first u >= t - pi
+    const size_t mid = std::upper_bound(s.begin(), s.end(), t) - s.begin();       // first u > t
+    const size_t hi = std::upper_bound(s.begin(), s.end(), t + M_PI) - s.begin();  // first u > t + pi
+    const double below = static_cast<double>(lo) * (two_pi - t) + prefix[lo];
+    const double near_low = static_cast<double>(mid - lo) * t - (prefix[mid] - prefix[lo]);
+    const double near_high = (prefix[hi] - prefix[mid]) - static_cast<double>(hi - mid) * t;
+    const double above = static_cast<double>(n - hi) * (two_pi + t) - (prefix[n] - prefix[hi]);
+    approx[i] = below + near_low + near_high + above;
+    least = std::min(least, approx[i]);
+  }
+  const double margin = 1e-12 * (nd * nd + 1);  // >> 2 x 50 n^2 pi eps
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    if (!(approx[i] <= least + margin)) continue;
+    const double cost = circular_cost(angles, angles[i]);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = angles[i];
     }
   }
   return best;
@@ -81,6 +141,15 @@ void ObserverCheck::add(const FeaturePair& pair) {
       ++count_(q, k);
     }
   }
+}
+
+void ObserverCheck::clear() {
+  located_ = false;
+  if (available_ && !kept_.empty()) sum_.setZero();
+  if (partial_) count_.setZero();  // (count_ changes only on a partial pair)
+  kept_.clear();
+  partial_ = false;
+  full_count_ = 0;
 }
 
 void ObserverCheck::locate() {

@@ -64,6 +64,8 @@ class ObserverCheck {
   bool available() const { return available_; }
   // Adds a pair to K (indices into the two feature lists).
   void add(const FeaturePair& pair);
+  // Empties K: the check as constructed, its storage kept (for reuse).
+  void clear();
   const std::vector<FeaturePair>& kept() const { return kept_; }
 
   // The views of `cand` against K (none while K has fewer than min_kept pairs).

@@ -3,6 +3,8 @@
 // and bearings are the directions of the straight lines, in frames turned by
 // an arbitrary angle at each observer.
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -52,6 +54,52 @@ TEST_CASE("observers: wrapped angles and the circular median", "[observers]") {
   CHECK(pfc::circular_median({3.0, -3.0, 3.1}) == Approx(3.1));
   CHECK(pfc::circular_median({0.1, 0.2, 2.5}) == Approx(0.2));
   CHECK(pfc::circular_median({}) == 0);
+}
+
+namespace {
+
+// The definition of the circular median, summed directly (n^2).
+double direct_circular_median(const std::vector<double>& angles) {
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  for (double t : angles) {
+    double cost = 0;
+    for (double u : angles) cost += std::abs(pfc::wrap_angle(u - t));
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = t;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("observers: the circular median is the direct sum's choice, bit for bit", "[observers]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> any(-M_PI, M_PI), near(-0.3, 0.3);
+  std::uniform_int_distribution<int> size(1, 120);
+  int checked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = size(rng);
+    std::vector<double> angles;
+    const int kind = trial % 6;
+    for (int i = 0; i < n; ++i) {
+      double x = kind == 0 ? any(rng) : pfc::wrap_angle(2.9 + near(rng));  // spread, or across the cut at pi
+      if (kind == 2) x = std::round(x * 4) / 4;                              // many exact repeats (ties)
+      if (kind == 3) x = (i % 2 ? 1.0 : -1.0) * (M_PI / 2);                  // two antipodes, equal costs
+      if (kind == 4 && i % 3 == 0) x = M_PI;                                 // the cut itself
+      if (kind == 5) x = (i % 4) * (M_PI / 2) - M_PI + (i % 4 == 0 ? 0 : 0); // four equal points: -pi..pi/2
+      angles.push_back(x);
+    }
+    const double fast = pfc::circular_median(angles), direct = direct_circular_median(angles);
+    CHECK(std::memcmp(&fast, &direct, sizeof fast) == 0);
+    ++checked;
+  }
+  CHECK(checked == 3000);
+  // Outside [-pi, pi] (the direct definition applies as it stands).
+  std::vector<double> wide;
+  for (int i = 0; i < 40; ++i) wide.push_back(any(rng) * 3);
+  CHECK(pfc::circular_median(wide) == direct_circular_median(wide));
 }
 
 TEST_CASE("observers: located by trilateration, true pairs seen right, mirrored pairs refused", "[observers]") {
