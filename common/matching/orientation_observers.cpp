@@ -26,18 +26,30 @@ double wrap_angle(double x) {
 
 namespace {
 
+// |wrap_angle(u - t)| for u, t in [-pi, pi], bit for bit: u - t lies in
+// [-2 pi, 2 pi], and shifting it by 2 pi is exact there (Sterbenz), so
+// wrap_angle takes one of these three branches.
+inline double abs_wrapped_difference(double u, double t) {
+  const double d = u - t;
+  double r = d > M_PI ? d - 2 * M_PI : d;
+  r = d <= -M_PI ? d + 2 * M_PI : r;
+  return std::abs(r);
+}
+
 // The cost of `t` as circular_median defines it: the summed wrapped distance
-// to every angle, in their order.
+// to every angle, in their order (angles and t in [-pi, pi]).
 double circular_cost(const std::vector<double>& angles, double t) {
   double cost = 0;
-  for (double u : angles) cost += std::abs(wrap_angle(u - t));
+  for (double u : angles) cost += abs_wrapped_difference(u, t);
   return cost;
 }
 
-double circular_median_direct(const std::vector<double>& angles) {
+// The direct definition for any finite or infinite angles.
+double circular_median_any(const std::vector<double>& angles) {
   double best = 0, best_cost = std::numeric_limits<double>::infinity();
   for (double t : angles) {
-    const double cost = circular_cost(angles, t);
+    double cost = 0;
+    for (double u : angles) cost += std::abs(wrap_angle(u - t));
     if (cost < best_cost) {
       best_cost = cost;
       best = t;
@@ -46,15 +58,47 @@ double circular_median_direct(const std::vector<double>& angles) {
   return best;
 }
 
+// The direct definition for angles in [-pi, pi], the costs of four angles
+// summed side by side (four independent sums, each in the angles' order).
+double circular_median_direct(const std::vector<double>& angles) {
+  const size_t n = angles.size();
+  const double* a = angles.data();
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  auto consider = [&](double t, double cost) {
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = t;
+    }
+  };
+  size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const double t0 = a[i], t1 = a[i + 1], t2 = a[i + 2], t3 = a[i + 3];
+    double c0 = 0, c1 = 0, c2 = 0, c3 = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const double u = a[k];
+      c0 += abs_wrapped_difference(u, t0);
+      c1 += abs_wrapped_difference(u, t1);
+      c2 += abs_wrapped_difference(u, t2);
+      c3 += abs_wrapped_difference(u, t3);
+    }
+    consider(t0, c0);
+    consider(t1, c1);
+    consider(t2, c2);
+    consider(t3, c3);
+  }
+  for (; i < n; ++i) consider(a[i], circular_cost(angles, a[i]));
+  return best;
+}
+
 }  // namespace
 
 double circular_median(const std::vector<double>& angles) {
-  // Below this many angles the direct n^2 sum is as fast.
-  constexpr size_t kDirectBelow = 16;
   const size_t n = angles.size();
-  if (n < kDirectBelow) return circular_median_direct(angles);
   for (double t : angles)
-    if (!(t >= -M_PI && t <= M_PI)) return circular_median_direct(angles);
+    if (!(t >= -M_PI && t <= M_PI)) return circular_median_any(angles);
+  // Below this many angles the direct n^2 sums are as fast.
+  constexpr size_t kDirectBelow = 160;
+  if (n < kDirectBelow) return circular_median_direct(angles);
   // The same answer in n log n: every cost approximated from the sorted
   // angles' prefix sums (for t, the angles within pi of t add |u - t|, the
   // others 2 pi - |u - t|), and the exact cost (the direct sum, bit for bit)
@@ -148,6 +192,7 @@ void ObserverCheck::clear() {
   if (available_ && !kept_.empty()) sum_.setZero();
   if (partial_) count_.setZero();  // (count_ changes only on a partial pair)
   kept_.clear();
+  for (MedianState& m : median_) m.partner = -1;
   partial_ = false;
   full_count_ = 0;
 }
@@ -157,8 +202,8 @@ void ObserverCheck::locate() {
   const Eigen::Index ma = sum_.cols(), mb = sum_.rows();
   partner_.assign(ma, -1);
   theta_.assign(ma, 0.0);
+  if (median_.size() != static_cast<size_t>(ma)) median_.assign(ma, MedianState());
   const int n = static_cast<int>(kept_.size());
-  std::vector<double> diffs;
   for (Eigen::Index k = 0; k < ma; ++k) {
     double best = std::numeric_limits<double>::infinity();
     int best_q = -1;
@@ -192,14 +237,34 @@ void ObserverCheck::locate() {
       }
     }
     if (best_q < 0) continue;
-    diffs.clear();
-    for (const FeaturePair& p : kept_) {
-      const double x = t_->bear_a(k, p.a), y = t_->bear_b(best_q, p.b);
-      if (std::isfinite(x) && std::isfinite(y)) diffs.push_back(wrap_angle(y - x));
+    MedianState& st = median_[k];
+    if (st.partner != best_q || st.covered > kept_.size()) {
+      st.partner = best_q;
+      st.covered = 0;
+      st.diffs.clear();
+      st.costs.clear();
     }
-    if (static_cast<int>(diffs.size()) < params_.min_kept) continue;
+    for (; st.covered < kept_.size(); ++st.covered) {
+      const FeaturePair& p = kept_[st.covered];
+      const double x = t_->bear_a(k, p.a), y = t_->bear_b(best_q, p.b);
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      const double d = wrap_angle(y - x);
+      for (size_t j = 0; j < st.diffs.size(); ++j) st.costs[j] += std::abs(wrap_angle(d - st.diffs[j]));
+      st.diffs.push_back(d);
+      double cost = 0;
+      for (double u : st.diffs) cost += std::abs(wrap_angle(u - d));
+      st.costs.push_back(cost);
+    }
+    if (static_cast<int>(st.diffs.size()) < params_.min_kept) continue;
+    // circular_median(st.diffs): the first of least cost.
+    double theta = 0, least = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < st.diffs.size(); ++j)
+      if (st.costs[j] < least) {
+        least = st.costs[j];
+        theta = st.diffs[j];
+      }
     partner_[k] = best_q;
-    theta_[k] = circular_median(diffs);
+    theta_[k] = theta;
   }
 }
 

@@ -106,6 +106,17 @@ class ObserverCheck {
   bool located_ = false;
   std::vector<int> partner_;
   std::vector<double> theta_;
+  // Per observer of S, its circular median for one partner over kept_[0, covered):
+  // the finite angle differences in kept_'s order and the cost of each (the
+  // summed wrapped distances, added in that order). K grows by appending, so
+  // while the partner stays a locate adds the new pairs' terms in O(|K|) and
+  // the median (the first of least cost) is circular_median's, bit for bit.
+  struct MedianState {
+    int partner = -1;  // -1: none
+    size_t covered = 0;
+    std::vector<double> diffs, costs;
+  };
+  std::vector<MedianState> median_;
 };
 
 // The angle x wrapped into (-pi, pi].

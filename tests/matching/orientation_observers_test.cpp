@@ -2,6 +2,7 @@
 // features and observers are points of the plane, distances are Euclidean
 // and bearings are the directions of the straight lines, in frames turned by
 // an arbitrary angle at each observer.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -77,7 +78,7 @@ double direct_circular_median(const std::vector<double>& angles) {
 TEST_CASE("observers: the circular median is the direct sum's choice, bit for bit", "[observers]") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> any(-M_PI, M_PI), near(-0.3, 0.3);
-  std::uniform_int_distribution<int> size(1, 120);
+  std::uniform_int_distribution<int> size(1, 400);
   int checked = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const int n = size(rng);
@@ -257,4 +258,59 @@ TEST_CASE("observers: the partner is the first observer of S~ with the least mea
       CHECK(c2.partner(k) == best_q);
     }
   }
+}
+
+TEST_CASE("observers: the rotations of a growing K are the circular medians of their differences, bit for bit",
+          "[observers]") {
+  // Noisy bearings (partners and medians move as K grows), a check located
+  // after every added pair, emptied and grown again: each rotation must be
+  // circular_median of that observer's differences over the whole K.
+  std::mt19937 rng(5);
+  const int n = 40, m = 30;
+  const World w = random_world(n, m, rng);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), noise(-0.6, 0.6);
+  std::vector<double> turn_a(m), turn_b(m);
+  for (int k = 0; k < m; ++k) {
+    turn_a[k] = angle(rng);
+    turn_b[k] = angle(rng);
+  }
+  std::vector<int> identity(m);
+  for (int k = 0; k < m; ++k) identity[k] = k;
+  const pfc::FeatureSide a = side_of(w, turn_a, identity);
+  pfc::FeatureSide b = side_of(w, turn_b, identity);
+  for (int i = 0; i < n; ++i)
+    for (int q = 0; q < m; ++q) {
+      b.observer_bearings(i, q) = pfc::wrap_angle(b.observer_bearings(i, q) + noise(rng));
+      b.observer_distances(i, q) *= 1 + 0.3 * noise(rng);
+    }
+  b.observer_bearings(3, 2) = std::numeric_limits<double>::quiet_NaN();  // a bearing left out
+  pfc::ObserverParams params;
+  pfc::ObserverCheck check(a, b, params);
+  REQUIRE(check.available());
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  int compared = 0;
+  for (int round = 0; round < 2; ++round) {
+    std::shuffle(order.begin(), order.end(), rng);
+    check.clear();
+    std::vector<pfc::FeaturePair> kept;
+    for (int i : order) {
+      check.add({i, i});
+      kept.push_back({i, i});
+      if (static_cast<int>(kept.size()) < params.min_kept) continue;
+      for (int k = 0; k < m; ++k) {
+        const int q = check.partner(k);
+        if (q < 0) continue;
+        std::vector<double> diffs;
+        for (const pfc::FeaturePair& p : kept) {
+          const double x = a.observer_bearings(p.a, k), y = b.observer_bearings(p.b, q);
+          if (std::isfinite(x) && std::isfinite(y)) diffs.push_back(pfc::wrap_angle(y - x));
+        }
+        const double want = pfc::circular_median(diffs), got = check.rotation(k);
+        CHECK(std::memcmp(&want, &got, sizeof want) == 0);
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared > 1000);
 }
