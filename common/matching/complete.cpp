@@ -129,7 +129,9 @@ class Completion {
              const OrientationParams& orientation, ObserverCheck& check)
       : a_(a), b_(b), bear_a_(bear_a), bear_b_(bear_b), params_(params), orientation_(orientation),
         check_(check), slack_(params.slack * 0.5 * (a.scale + b.scale)),
-        matched_a_(a.geo.rows(), 0), matched_b_(b.geo.rows(), 0), kept_(sigma2) {
+        matched_a_(a.geo.rows(), 0), matched_b_(b.geo.rows(), 0), kept_(sigma2),
+        votes_(static_cast<size_t>(a.geo.rows()) * static_cast<size_t>(b.geo.rows())),
+        votes_upto_(votes_.size(), 0) {
     for (const FeaturePair& p : sigma2) {
       if (p.a < 0 || p.a >= a.geo.rows() || p.b < 0 || p.b >= b.geo.rows())
         throw Error("complete: pair index out of range");
@@ -159,8 +161,15 @@ class Completion {
     if (matched_a_[cand.pair.a] || matched_b_[cand.pair.b]) return;
     for (const FeaturePair& p : kept_)
       if (pair_consistency(a_.geo(cand.pair.a, p.a), b_.geo(cand.pair.b, p.b), slack_) < params_.tau) return;
-    if (orientation_rejects(orientation_votes(cand.pair, kept_, bear_a_, bear_b_, orientation_), orientation_))
-      return;
+    // orientation_votes(cand.pair, kept_), from the pairs kept since this candidate was last voted on.
+    const size_t key = static_cast<size_t>(cand.pair.a) * static_cast<size_t>(b_.geo.rows()) + cand.pair.b;
+    OrientationVotes& v = votes_[key];
+    const OrientationVotes more =
+        orientation_votes_from(cand.pair, kept_, votes_upto_[key], bear_a_, bear_b_, orientation_);
+    v.agree += more.agree;
+    v.disagree += more.disagree;
+    votes_upto_[key] = kept_.size();
+    if (orientation_rejects(v, orientation_)) return;
     if (check_.available() && check_.rejects(cand.pair)) return;
     kept_.push_back(cand.pair);
     check_.add(cand.pair);
@@ -178,6 +187,9 @@ class Completion {
   std::vector<char> matched_a_, matched_b_;
   std::vector<FeaturePair> kept_;  // Σ2, then the added pairs
   std::vector<CompletionPair> added_;
+  // Per candidate (a, b) (index a |X~| + b): its orientation votes against kept_[0, votes_upto_).
+  std::vector<OrientationVotes> votes_;
+  std::vector<size_t> votes_upto_;
 };
 
 std::vector<CompletionPair> complete_impl(

@@ -216,6 +216,9 @@ class GreedyKernel {
     ObserverCheck check;
     std::vector<std::uint64_t> dead;  // bit i: pair i refused for good (a used point, inconsistent)
     std::vector<int> refused_at;
+    // The orientation votes of each pair against kept[0, votes_upto[i]) (0: none yet).
+    std::vector<OrientationVotes> votes;
+    std::vector<int> votes_upto;
   };
   // The runs of one thread, their storage reused from run to run.
   struct Workspace {
@@ -252,7 +255,8 @@ class GreedyKernel {
  private:
   Run new_run() const {
     Run run{{}, {}, std::vector<char>(n_a_, 0), std::vector<char>(n_b_, 0), blank_,
-            std::vector<std::uint64_t>(m_.p->words, 0), std::vector<int>(m_.n, -1)};
+            std::vector<std::uint64_t>(m_.p->words, 0), std::vector<int>(m_.n, -1),
+            std::vector<OrientationVotes>(m_.n), std::vector<int>(m_.n, 0)};
     return run;
   }
 
@@ -264,6 +268,7 @@ class GreedyKernel {
     run.check.clear();
     std::fill(run.dead.begin(), run.dead.end(), 0);
     std::fill(run.refused_at.begin(), run.refused_at.end(), -1);
+    std::fill(run.votes_upto.begin(), run.votes_upto.end(), 0);
   }
 
   static bool is_dead(const Run& run, int i) { return (run.dead[i >> 6] >> (i & 63)) & 1; }
@@ -279,8 +284,15 @@ class GreedyKernel {
     const int kept = static_cast<int>(run.accepted.size());
     if (run.refused_at[i] == kept) return;
     if (orient_on_ && run.accepted.size() >= 2) {
-      if (orientation_rejects(orientation_votes(pairs_[i], run.kept, bear_a_, bear_b_, orientation_),
-                              orientation_)) {
+      // orientation_votes(pairs_[i], run.kept), from the new kept pairs only.
+      OrientationVotes& v = run.votes[i];
+      if (run.votes_upto[i] == 0) v = OrientationVotes();
+      const OrientationVotes more =
+          orientation_votes_from(pairs_[i], run.kept, run.votes_upto[i], bear_a_, bear_b_, orientation_);
+      v.agree += more.agree;
+      v.disagree += more.disagree;
+      run.votes_upto[i] = kept;
+      if (orientation_rejects(v, orientation_)) {
         run.refused_at[i] = kept;
         return;
       }

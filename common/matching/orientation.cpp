@@ -1,5 +1,6 @@
 #include "matching/orientation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -63,6 +64,21 @@ OrientationVotes orientation_votes(const FeaturePair& cand, const std::vector<Fe
   const Arcs arcs(params.min_sin);
   for (size_t i = 0; i < kept.size(); ++i)
     for (size_t j = i + 1; j < kept.size(); ++j) {
+      vote(bear_a, bear_b, cand, kept[i], kept[j], arcs, v);
+      vote(bear_a, bear_b, kept[i], kept[j], cand, arcs, v);
+      vote(bear_a, bear_b, kept[j], cand, kept[i], arcs, v);
+    }
+  return v;
+}
+
+OrientationVotes orientation_votes_from(const FeaturePair& cand, const std::vector<FeaturePair>& kept,
+                                        size_t first, const Eigen::MatrixXd& bear_a,
+                                        const Eigen::MatrixXd& bear_b, const OrientationParams& params) {
+  OrientationVotes v;
+  if (!params.enabled || bear_a.size() == 0 || bear_b.size() == 0) return v;
+  const Arcs arcs(params.min_sin);
+  for (size_t j = std::max<size_t>(first, 1); j < kept.size(); ++j)
+    for (size_t i = 0; i < j; ++i) {
       vote(bear_a, bear_b, cand, kept[i], kept[j], arcs, v);
       vote(bear_a, bear_b, kept[i], kept[j], cand, arcs, v);
       vote(bear_a, bear_b, kept[j], cand, kept[i], arcs, v);

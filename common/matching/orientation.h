@@ -37,6 +37,14 @@ OrientationVotes orientation_votes(const FeaturePair& cand, const std::vector<Fe
                                    const Eigen::MatrixXd& bear_a, const Eigen::MatrixXd& bear_b,
                                    const OrientationParams& params);
 
+// The votes of `cand` against the two pairs of `kept` whose later one lies
+// at index >= `first`: orientation_votes(cand, kept) is the sum of
+// orientation_votes(cand, kept[0, first)) and these (a kept set grown by
+// appending updates its votes from the new pairs only).
+OrientationVotes orientation_votes_from(const FeaturePair& cand, const std::vector<FeaturePair>& kept,
+                                        size_t first, const Eigen::MatrixXd& bear_a,
+                                        const Eigen::MatrixXd& bear_b, const OrientationParams& params);
+
 // Whether `votes` reject a candidate under `params`.
 bool orientation_rejects(const OrientationVotes& votes, const OrientationParams& params);
 
