@@ -1,6 +1,7 @@
 // Tests of common/matching/orientation.h: the cyclic order of bearings votes for an
 // orientation-preserving map and against a mirror, and the votes are those
 // of the sine itself, also where its value sits on the decision's edges.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -157,4 +158,44 @@ TEST_CASE("orientation: one anchor's vote is the sine's for angles a few ulps ar
       }
   }
   CHECK(checked == 6 * 9 * 2 * 120);
+}
+
+TEST_CASE("orientation: votes from the later pairs add up to the votes against the whole kept set",
+          "[orientation]") {
+  // A noisy partly mirrored world (both agreeing and disagreeing votes), some
+  // bearings undefined: for every split point, votes(kept[0, first)) +
+  // votes_from(kept, first) = votes(kept), and votes_from(kept, 0) = votes(kept).
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> uni(-10.0, 10.0), angle(-M_PI, M_PI), noise(-1.0, 1.0);
+  const int n = 14;
+  std::vector<Eigen::Vector2d> p, q;
+  std::vector<double> turn_a(n), turn_b(n);
+  for (int i = 0; i < n; ++i) {
+    p.emplace_back(uni(rng), uni(rng));
+    q.emplace_back(i % 3 ? p.back().x() : -p.back().x(), p.back().y());
+    turn_a[i] = angle(rng);
+    turn_b[i] = angle(rng);
+  }
+  const Eigen::MatrixXd ba = planar_bearings(p, turn_a);
+  Eigen::MatrixXd bb = planar_bearings(q, turn_b);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j) bb(i, j) += 0.3 * noise(rng);
+  bb(2, 5) = std::numeric_limits<double>::quiet_NaN();
+  pfc::OrientationParams params;
+  std::vector<pfc::FeaturePair> kept;
+  for (int i = 1; i < n; ++i) kept.push_back({i, i});
+  const pfc::FeaturePair cand{0, 0};
+  const pfc::OrientationVotes all = pfc::orientation_votes(cand, kept, ba, bb, params);
+  CHECK(all.agree > 0);
+  CHECK(all.disagree > 0);
+  for (size_t first = 0; first <= kept.size() + 1; ++first) {
+    const std::vector<pfc::FeaturePair> head(kept.begin(), kept.begin() + std::min(first, kept.size()));
+    const pfc::OrientationVotes a = pfc::orientation_votes(cand, head, ba, bb, params);
+    const pfc::OrientationVotes b = pfc::orientation_votes_from(cand, kept, first, ba, bb, params);
+    CHECK(a.agree + b.agree == all.agree);
+    CHECK(a.disagree + b.disagree == all.disagree);
+  }
+  params.enabled = false;
+  CHECK(pfc::orientation_votes_from(cand, kept, 0, ba, bb, params).agree == 0);
 }
