@@ -1,5 +1,6 @@
 #include "matching/orientation_observers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,7 +24,28 @@ double wrap_angle(double x) {
   return y - M_PI;
 }
 
-double circular_median(const std::vector<double>& angles) {
+namespace {
+
+// |wrap_angle(u - t)| for u, t in [-pi, pi], bit for bit: u - t lies in
+// [-2 pi, 2 pi], and shifting it by 2 pi is exact there (Sterbenz), so
+// wrap_angle takes one of these three branches.
+inline double abs_wrapped_difference(double u, double t) {
+  const double d = u - t;
+  double r = d > M_PI ? d - 2 * M_PI : d;
+  r = d <= -M_PI ? d + 2 * M_PI : r;
+  return std::abs(r);
+}
+
+// The cost of `t` as circular_median defines it: the summed wrapped distance
+// to every angle, in their order (angles and t in [-pi, pi]).
+double circular_cost(const std::vector<double>& angles, double t) {
+  double cost = 0;
+  for (double u : angles) cost += abs_wrapped_difference(u, t);
+  return cost;
+}
+
+// The direct definition for any finite or infinite angles.
+double circular_median_any(const std::vector<double>& angles) {
   double best = 0, best_cost = std::numeric_limits<double>::infinity();
   for (double t : angles) {
     double cost = 0;
@@ -31,6 +53,88 @@ double circular_median(const std::vector<double>& angles) {
     if (cost < best_cost) {
       best_cost = cost;
       best = t;
+    }
+  }
+  return best;
+}
+
+// The direct definition for angles in [-pi, pi], the costs of four angles
+// summed side by side (four independent sums, each in the angles' order).
+double circular_median_direct(const std::vector<double>& angles) {
+  const size_t n = angles.size();
+  const double* a = angles.data();
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  auto consider = [&](double t, double cost) {
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = t;
+    }
+  };
+  size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const double t0 = a[i], t1 = a[i + 1], t2 = a[i + 2], t3 = a[i + 3];
+    double c0 = 0, c1 = 0, c2 = 0, c3 = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const double u = a[k];
+      c0 += abs_wrapped_difference(u, t0);
+      c1 += abs_wrapped_difference(u, t1);
+      c2 += abs_wrapped_difference(u, t2);
+      c3 += abs_wrapped_difference(u, t3);
+    }
+    consider(t0, c0);
+    consider(t1, c1);
+    consider(t2, c2);
+    consider(t3, c3);
+  }
+  for (; i < n; ++i) consider(a[i], circular_cost(angles, a[i]));
+  return best;
+}
+
+}  // namespace
+
+double circular_median(const std::vector<double>& angles) {
+  const size_t n = angles.size();
+  for (double t : angles)
+    if (!(t >= -M_PI && t <= M_PI)) return circular_median_any(angles);
+  // Below this many angles the direct n^2 sums are as fast.
+  constexpr size_t kDirectBelow = 160;
+  if (n < kDirectBelow) return circular_median_direct(angles);
+  // The same answer in n log n: every cost approximated from the sorted
+  // angles' prefix sums (for t, the angles within pi of t add |u - t|, the
+  // others 2 pi - |u - t|), and the exact cost (the direct sum, bit for bit)
+  // computed only for the angles whose approximation lies within `margin`
+  // of the least. Both the approximation and the direct sum are within
+  // ~50 n^2 pi eps of the true cost (n terms <= pi, prefix sums <= n pi), so
+  // the first angle of least exact cost is among those, and taking the
+  // first of least exact cost among them in the input order is the direct
+  // loop's choice.
+  std::vector<double> s(angles);
+  std::sort(s.begin(), s.end());
+  std::vector<double> prefix(n + 1, 0.0);  // prefix[i] = s[0] + ... + s[i-1]
+  for (size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + s[i];
+  const double two_pi = 2 * M_PI, nd = static_cast<double>(n);
+  std::vector<double> approx(n);
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const double t = angles[i];
+    const size_t lo = std::lower_bound(s.begin(), s.end(), t - M_PI) - s.begin();  // first u >= t - pi
+    const size_t mid = std::upper_bound(s.begin(), s.end(), t) - s.begin();       // first u > t
+    const size_t hi = std::upper_bound(s.begin(), s.end(), t + M_PI) - s.begin();  // first u > t + pi
+    const double below = static_cast<double>(lo) * (two_pi - t) + prefix[lo];
+    const double near_low = static_cast<double>(mid - lo) * t - (prefix[mid] - prefix[lo]);
+    const double near_high = (prefix[hi] - prefix[mid]) - static_cast<double>(hi - mid) * t;
+    const double above = static_cast<double>(n - hi) * (two_pi + t) - (prefix[n] - prefix[hi]);
+    approx[i] = below + near_low + near_high + above;
+    least = std::min(least, approx[i]);
+  }
+  const double margin = 1e-12 * (nd * nd + 1);  // >> 2 x 50 n^2 pi eps
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    if (!(approx[i] <= least + margin)) continue;
+    const double cost = circular_cost(angles, angles[i]);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = angles[i];
     }
   }
   return best;
@@ -83,13 +187,23 @@ void ObserverCheck::add(const FeaturePair& pair) {
   }
 }
 
+void ObserverCheck::clear() {
+  located_ = false;
+  if (available_ && !kept_.empty()) sum_.setZero();
+  if (partial_) count_.setZero();  // (count_ changes only on a partial pair)
+  kept_.clear();
+  for (MedianState& m : median_) m.partner = -1;
+  partial_ = false;
+  full_count_ = 0;
+}
+
 void ObserverCheck::locate() {
   located_ = true;
   const Eigen::Index ma = sum_.cols(), mb = sum_.rows();
   partner_.assign(ma, -1);
   theta_.assign(ma, 0.0);
+  if (median_.size() != static_cast<size_t>(ma)) median_.assign(ma, MedianState());
   const int n = static_cast<int>(kept_.size());
-  std::vector<double> diffs;
   for (Eigen::Index k = 0; k < ma; ++k) {
     double best = std::numeric_limits<double>::infinity();
     int best_q = -1;
@@ -123,14 +237,34 @@ void ObserverCheck::locate() {
       }
     }
     if (best_q < 0) continue;
-    diffs.clear();
-    for (const FeaturePair& p : kept_) {
-      const double x = t_->bear_a(k, p.a), y = t_->bear_b(best_q, p.b);
-      if (std::isfinite(x) && std::isfinite(y)) diffs.push_back(wrap_angle(y - x));
+    MedianState& st = median_[k];
+    if (st.partner != best_q || st.covered > kept_.size()) {
+      st.partner = best_q;
+      st.covered = 0;
+      st.diffs.clear();
+      st.costs.clear();
     }
-    if (static_cast<int>(diffs.size()) < params_.min_kept) continue;
+    for (; st.covered < kept_.size(); ++st.covered) {
+      const FeaturePair& p = kept_[st.covered];
+      const double x = t_->bear_a(k, p.a), y = t_->bear_b(best_q, p.b);
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      const double d = wrap_angle(y - x);
+      for (size_t j = 0; j < st.diffs.size(); ++j) st.costs[j] += std::abs(wrap_angle(d - st.diffs[j]));
+      st.diffs.push_back(d);
+      double cost = 0;
+      for (double u : st.diffs) cost += std::abs(wrap_angle(u - d));
+      st.costs.push_back(cost);
+    }
+    if (static_cast<int>(st.diffs.size()) < params_.min_kept) continue;
+    // circular_median(st.diffs): the first of least cost.
+    double theta = 0, least = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < st.diffs.size(); ++j)
+      if (st.costs[j] < least) {
+        least = st.costs[j];
+        theta = st.diffs[j];
+      }
     partner_[k] = best_q;
-    theta_[k] = circular_median(diffs);
+    theta_[k] = theta;
   }
 }
 

@@ -2,7 +2,10 @@
 // features and observers are points of the plane, distances are Euclidean
 // and bearings are the directions of the straight lines, in frames turned by
 // an arbitrary angle at each observer.
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -52,6 +55,52 @@ TEST_CASE("observers: wrapped angles and the circular median", "[observers]") {
   CHECK(pfc::circular_median({3.0, -3.0, 3.1}) == Approx(3.1));
   CHECK(pfc::circular_median({0.1, 0.2, 2.5}) == Approx(0.2));
   CHECK(pfc::circular_median({}) == 0);
+}
+
+namespace {
+
+// The definition of the circular median, summed directly (n^2).
+double direct_circular_median(const std::vector<double>& angles) {
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  for (double t : angles) {
+    double cost = 0;
+    for (double u : angles) cost += std::abs(pfc::wrap_angle(u - t));
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = t;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("observers: the circular median is the direct sum's choice, bit for bit", "[observers]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> any(-M_PI, M_PI), near(-0.3, 0.3);
+  std::uniform_int_distribution<int> size(1, 400);
+  int checked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = size(rng);
+    std::vector<double> angles;
+    const int kind = trial % 6;
+    for (int i = 0; i < n; ++i) {
+      double x = kind == 0 ? any(rng) : pfc::wrap_angle(2.9 + near(rng));  // spread, or across the cut at pi
+      if (kind == 2) x = std::round(x * 4) / 4;                              // many exact repeats (ties)
+      if (kind == 3) x = (i % 2 ? 1.0 : -1.0) * (M_PI / 2);                  // two antipodes, equal costs
+      if (kind == 4 && i % 3 == 0) x = M_PI;                                 // the cut itself
+      if (kind == 5) x = (i % 4) * (M_PI / 2) - M_PI + (i % 4 == 0 ? 0 : 0); // four equal points: -pi..pi/2
+      angles.push_back(x);
+    }
+    const double fast = pfc::circular_median(angles), direct = direct_circular_median(angles);
+    CHECK(std::memcmp(&fast, &direct, sizeof fast) == 0);
+    ++checked;
+  }
+  CHECK(checked == 3000);
+  // Outside [-pi, pi] (the direct definition applies as it stands).
+  std::vector<double> wide;
+  for (int i = 0; i < 40; ++i) wide.push_back(any(rng) * 3);
+  CHECK(pfc::circular_median(wide) == direct_circular_median(wide));
 }
 
 TEST_CASE("observers: located by trilateration, true pairs seen right, mirrored pairs refused", "[observers]") {
@@ -209,4 +258,59 @@ TEST_CASE("observers: the partner is the first observer of S~ with the least mea
       CHECK(c2.partner(k) == best_q);
     }
   }
+}
+
+TEST_CASE("observers: the rotations of a growing K are the circular medians of their differences, bit for bit",
+          "[observers]") {
+  // Noisy bearings (partners and medians move as K grows), a check located
+  // after every added pair, emptied and grown again: each rotation must be
+  // circular_median of that observer's differences over the whole K.
+  std::mt19937 rng(5);
+  const int n = 40, m = 30;
+  const World w = random_world(n, m, rng);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), noise(-0.6, 0.6);
+  std::vector<double> turn_a(m), turn_b(m);
+  for (int k = 0; k < m; ++k) {
+    turn_a[k] = angle(rng);
+    turn_b[k] = angle(rng);
+  }
+  std::vector<int> identity(m);
+  for (int k = 0; k < m; ++k) identity[k] = k;
+  const pfc::FeatureSide a = side_of(w, turn_a, identity);
+  pfc::FeatureSide b = side_of(w, turn_b, identity);
+  for (int i = 0; i < n; ++i)
+    for (int q = 0; q < m; ++q) {
+      b.observer_bearings(i, q) = pfc::wrap_angle(b.observer_bearings(i, q) + noise(rng));
+      b.observer_distances(i, q) *= 1 + 0.3 * noise(rng);
+    }
+  b.observer_bearings(3, 2) = std::numeric_limits<double>::quiet_NaN();  // a bearing left out
+  pfc::ObserverParams params;
+  pfc::ObserverCheck check(a, b, params);
+  REQUIRE(check.available());
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  int compared = 0;
+  for (int round = 0; round < 2; ++round) {
+    std::shuffle(order.begin(), order.end(), rng);
+    check.clear();
+    std::vector<pfc::FeaturePair> kept;
+    for (int i : order) {
+      check.add({i, i});
+      kept.push_back({i, i});
+      if (static_cast<int>(kept.size()) < params.min_kept) continue;
+      for (int k = 0; k < m; ++k) {
+        const int q = check.partner(k);
+        if (q < 0) continue;
+        std::vector<double> diffs;
+        for (const pfc::FeaturePair& p : kept) {
+          const double x = a.observer_bearings(p.a, k), y = b.observer_bearings(p.b, q);
+          if (std::isfinite(x) && std::isfinite(y)) diffs.push_back(pfc::wrap_angle(y - x));
+        }
+        const double want = pfc::circular_median(diffs), got = check.rotation(k);
+        CHECK(std::memcmp(&want, &got, sizeof want) == 0);
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared > 1000);
 }
