@@ -91,11 +91,14 @@ def stage_commands(bin_dir, mesh, name, out, params, threads):
     ]
 
 
-def pair_commands(bin_dir, mesh_a, name_a, name_b, out, params, threads, sym=None, truth=None):
+def pair_commands(bin_dir, mesh_a, mesh_b, name_a, name_b, out, params, threads, sym=None, truth=None):
     t = [] if threads == 0 else ["--threads", str(threads)]
     d = lambda s: os.path.join(out, s)
+    dense = os.environ.get("DENSE", "1") != "0"  # as match.mk: the dense map, and its evaluation
     ev = [bin_dir + "/pfc-evaluate", "-q", "--geodesic", params["GEODESIC"], *t, d("correspondences.json"),
           "--mesh-a", mesh_a, "-o", d("evaluation.json")]
+    if dense:
+        ev += ["--map", d("map.json"), "--mesh-b", mesh_b]
     if sym:
         ev += ["--sym", sym]
     if truth:
@@ -107,6 +110,9 @@ def pair_commands(bin_dir, mesh_a, name_a, name_b, out, params, threads, sym=Non
                     d("sigma2.json")]),
         ("complete", [bin_dir + "/pfc-complete", "-q", "--tau", params["TAU"], *t, d("sigma2.json"),
                       "-o", d("correspondences.json")]),
+    ] + ([("dense", [bin_dir + "/pfc-dense", "-q", "--k-end", params["DENSE_K"], "--coarse-vertices",
+                     params["DENSE_COARSE"], *t, d("correspondences.json"), "--mesh-a", mesh_a, "--mesh-b", mesh_b,
+                     "-o", d("map.json")])] if dense else []) + [
         ("evaluate", ev),
     ]
 
@@ -139,7 +145,8 @@ def stages_once(args, params, mesh_a, mesh_b, out, threads, sym=None, truth=None
             res[(stage, name)] = run(cmd)
     if params.get("SMOOTH", "0") != "0":
         mesh_a = os.path.join(out, na + ".smooth.off")  # evaluated on mesh a as the stages saw it
-    for stage, cmd in pair_commands(args.bin, mesh_a, na, nb, out, params, threads, sym, truth):
+        mesh_b = os.path.join(out, nb + ".smooth.off")
+    for stage, cmd in pair_commands(args.bin, mesh_a, mesh_b, na, nb, out, params, threads, sym, truth):
         res[(stage, "pair")] = run(cmd)
     with open(os.path.join(out, "evaluation.json")) as f:
         ev = json.load(f)
@@ -156,7 +163,7 @@ def whole_match(args, mesh_a, mesh_b, out, jobs, threads, sym=None, truth=None):
     if truth:
         cmd.append("TRUTH=" + truth)
     if threads:
-        for s in ("CURVATURE", "FEATURES", "KERNEL", "COMPLETE", "EVALUATE"):
+        for s in ("CURVATURE", "FEATURES", "KERNEL", "COMPLETE", "DENSE", "EVALUATE"):
             cmd.append("%s_FLAGS=--threads %d" % (s, threads))
     return run(cmd)
 

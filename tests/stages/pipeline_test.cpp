@@ -127,8 +127,11 @@ TEST_CASE("pipeline: the benchmark prints every stage with figures, and the scal
   const auto report = load(out + "/bench/benchmark.json");
   REQUIRE(report["pairs"].size() == 1);
   const auto& pair = report["pairs"][0];
-  CHECK(pair["stages"].size() == 16);  // 6 per mesh (smooth first), 4 for the pair
+  CHECK(pair["stages"].size() == 17);  // 6 per mesh (smooth first), 5 for the pair (the dense map among them)
   CHECK(pair["stages"][0]["stage"] == "smooth");
+  bool dense = false;
+  for (const auto& s : pair["stages"]) dense = dense || s["stage"] == "dense";
+  CHECK(dense);
   for (const auto& s : pair["stages"]) {
     INFO(s.dump());
     CHECK(s["wall_1_thread"].get<double>() > 0);
