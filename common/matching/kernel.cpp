@@ -104,8 +104,12 @@ struct ConsistencyPattern {
 struct Consistency {
   const ConsistencyPattern* p = nullptr;
   int n = 0;
-  const std::vector<double>* vals = nullptr;  // M_ij of each stored (i, j), i < j
-  std::vector<double> own_vals;               // the storage of vals when it is not the pattern's c
+  bool own = false;                           // M_ij in own_vals (else the pattern's c)
+  std::vector<double> own_vals;               // M_ij of each stored (i, j), i < j, when own
+
+  // M_ij of each stored (i, j), i < j. Looked up on use, not kept as a
+  // pointer: a Consistency is returned and moved by value.
+  const std::vector<double>& vals() const { return own ? own_vals : p->c; }
 
   // M x. Row i of M x is summed in the order of its columns, ascending, the
   // diagonal in its place (as a full CSR row product would): the entries
@@ -114,7 +118,7 @@ struct Consistency {
   Eigen::VectorXd times(const Eigen::VectorXd& x) const {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
     const int* cols = p->cols.data();
-    const double* v = vals->data();
+    const double* v = vals().data();
     for (int i = 0; i < n; ++i) {
       double acc = y[i] + x[i];  // (M_ii = 1: 1 * x_i is x_i)
       const double xi = x[i];
@@ -166,12 +170,11 @@ Consistency weigh(const ConsistencyPattern& p, KernelWeight weight, double tau) 
   m.p = &p;
   m.n = p.n;
   if (weight == KernelWeight::Ratio) {
-    m.vals = &p.c;
     return m;
   }
   m.own_vals.resize(p.c.size());
   for (size_t k = 0; k < p.c.size(); ++k) m.own_vals[k] = (p.c[k] - tau) / (1 - tau);
-  m.vals = &m.own_vals;
+  m.own = true;
   return m;
 }
 
