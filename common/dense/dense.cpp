@@ -125,6 +125,7 @@ struct Side {
   std::vector<int> targets;             // coarse ids the initial map may reach (farthest points)
   std::unique_ptr<GeodesicSolver> solver;  // on the coarse mesh
   std::vector<int> landmarks;           // fine ids of the landmarks of `functions`, in their order
+  double fine_sqrt_area = 1;            // sqrt of the fine mesh's area
 };
 
 const Mesh& coarse_mesh(const Side& s) { return s.proxied ? s.proxy.mesh : *s.fine; }
@@ -168,6 +169,7 @@ void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams&
     }
   }
   s.sqrt_area = std::sqrt(surface_area(c));
+  s.fine_sqrt_area = s.proxied ? std::sqrt(surface_area(mesh)) : s.sqrt_area;
   if (!(s.sqrt_area > 0)) throw Error("dense: a mesh has no area");
   EigenbasisParams ep;
   ep.k = params.k_end;
@@ -343,7 +345,7 @@ std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side
     }
     return best;
   };
-  const double ra = radius * std::sqrt(surface_area(*sa.fine)), rb = radius * std::sqrt(surface_area(*sb.fine));
+  const double ra = radius * sa.fine_sqrt_area, rb = radius * sb.fine_sqrt_area;
   std::vector<std::pair<int, int>> out;
   for (size_t i = 0; i < cand_a.size(); ++i) {
     const int j = nearest(sb, image_point(sb, a_to_b[static_cast<size_t>(cand_a[i].vertex)]), cand_a[i].type, cand_b, rb);
@@ -448,8 +450,8 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     all << coef, desc;
     return all;
   };
-  Eigen::MatrixXd fit_a = with_descriptors(sa.coef, desc_a), fit_b = with_descriptors(sb.coef, desc_b);
-  double mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
+  Eigen::MatrixXd fit_a, fit_b;  // the fitted functions' coefficients (map_again sets them)
+  double mu = 0;
   Direction ab, ba;
   // With augmentation the landmark functions guide ZoomOut's search only once
   // landmarks were added (Σ3 alone may cover one part of the shape).
@@ -482,10 +484,17 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     d.zoom = zoomout(src.basis.vectors, src.basis.mass, dst.basis.vectors, src.neighbours, dst.neighbours, image0, zp,
                      &src.functions, &dst.functions, guide / std::max<Eigen::Index>(1, src.functions.cols()));
   };
-  run_threads(threads, [&](int t) {
-    if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
-    if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
-  });
+  // Both directions again from the current landmark functions.
+  auto map_again = [&]() {
+    fit_a = with_descriptors(sa.coef, desc_a);
+    fit_b = with_descriptors(sb.coef, desc_b);
+    mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
+    run_threads(threads, [&](int t) {
+      if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
+      if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
+    });
+  };
+  map_again();
   // The pairs the map contradicts (either direction sends one point farther
   // than reject sqrt(area) from its partner) are dropped and the map made again.
   std::vector<int> dropped;
@@ -516,13 +525,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       land_b.swap(kept_b);
       sa.landmarks = land_a;
       sb.landmarks = land_b;
-      fit_a = with_descriptors(sa.coef, desc_a);
-      fit_b = with_descriptors(sb.coef, desc_b);
-      mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
-      run_threads(threads, [&](int t) {
-        if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
-        if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
-      });
+      map_again();
     } else {
       dropped.clear();
     }
@@ -566,14 +569,8 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       if (threads == 1 || t == 0) set_landmarks(sa, land_a, params);
       if (threads == 1 || t == 1) set_landmarks(sb, land_b, params);
     });
-    fit_a = with_descriptors(sa.coef, desc_a);
-    fit_b = with_descriptors(sb.coef, desc_b);
-    mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
     guide = params.guide;
-    run_threads(threads, [&](int t) {
-      if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
-      if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
-    });
+    map_again();
     map_points(round + 1 == params.augment_rounds);
   }
   if (!mapped_all) map_points(true);
