@@ -273,7 +273,7 @@ T recorded(const std::optional<T>& override_value, const json& history, const ch
   return fallback;
 }
 
-json params_json(const CompletionParams& c, const CompleteStageParams& params) {
+json params_json(const CompletionParams& c, const CompleteStageParams& params, double extend_slack) {
   const VerificationParams& v = params.verification;
   json pj{{"tau", c.tau},
           {"allow_mixed_types", c.allow_mixed_types},
@@ -285,6 +285,8 @@ json params_json(const CompletionParams& c, const CompleteStageParams& params) {
           {"select", params.selection.select},
           {"select_margin", params.selection.margin},
           {"select_agreement", params.selection.agreement},
+          {"extend", params.selection.extend},
+          {"extend_slack", extend_slack},
           {"verify", v.enabled},
           {"verify_exclusion", v.exclusion},
           {"verify_ratio", v.ratio},
@@ -314,14 +316,16 @@ Matches run_complete(Matches m, const CompleteStageParams& params) {
   if (!(c.tau > 0 && c.tau < 1)) throw Error("tau must lie in (0, 1)");
   VerificationParams verify = params.verification;
   verify.allow_mixed_types = c.allow_mixed_types;
-  SelectionResult sel = complete_and_select(m, c, params.orientation, params.observers, verify, params.selection);
+  SelectionParams select = params.selection;
+  select.extend_slack = recorded(params.extend_slack, m.history, "kernel", "separation", select.extend_slack);
+  SelectionResult sel = complete_and_select(m, c, params.orientation, params.observers, verify, select);
   const KernelOutcome& best = sel.best;
   const size_t n_sigma2 = m.pairs.size();
   m.stage = "sigma3";
   m.pairs = best.pairs;
   m.rejected = best.dropped;
   m.proposals.clear();
-  m.history["complete"] = params_json(c, params);
+  m.history["complete"] = params_json(c, params, select.extend_slack);
   m.summary = json{{"n_sigma2", n_sigma2},
                    {"kernel_chosen", sel.chosen},
                    {"kernel_chosen_by_size", sel.chosen_by_size},
@@ -330,6 +334,7 @@ Matches run_complete(Matches m, const CompleteStageParams& params) {
                    {"n_completed", best.n_completed},
                    {"n_removed_by_verification", best.dropped.size()},
                    {"n_removed_by_orientation", best.orientation_dropped.size()},
+                   {"n_extended", best.n_extended},
                    {"n_pairs", m.pairs.size()},
                    {"kernels_tried", sel.sizes.size()},
                    {"verification_floor", best.unverified},

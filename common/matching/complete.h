@@ -89,6 +89,7 @@ struct CompleteStageParams {
   std::optional<double> tau;               // --tau
   std::optional<double> slack;             // --slack
   std::optional<bool> allow_mixed_types;   // --allow-mixed-types (also the verification's)
+  std::optional<double> extend_slack;      // --extend-slack (default: the kernel's separation)
   VerificationParams verification;
   SelectionParams selection;
   OrientationParams orientation;

@@ -40,6 +40,11 @@ void add_selection_options(CLI::App& app, SelectionParams& params) {
                "near at one end, far at the other: --verify-exclusion), keep the result of comparable\n"
                "size the others confirm most (common/matching/selection.h)")
       ->capture_default_str();
+  app.add_flag("--extend,!--no-extend", params.extend,
+               "after the choice, complete the chosen result once more with its pairs as anchors and\n"
+               "the tau test's distances lengthened by --extend-slack, then verify and judge the whole\n"
+               "again (common/matching/selection.h); kept when it ends with more pairs")
+      ->capture_default_str();
   auto set_scale = [&params](const std::string& name) { params.scale = parse_scale_mode(name); };
   app.add_option_function<std::string>("--scale", set_scale,
                  "the s of f = 1/(1 + g/s) in the completion and verification: own = each side\n"

@@ -171,6 +171,58 @@ std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair
   return outcomes;
 }
 
+// The outcome `o` extended (see "Extension" in selection.h): its pairs are
+// the anchors of a completion whose tau test has the slack `slack` (fraction
+// of the mean s), the union verified and judged for orientation; kept when
+// it ends with more pairs than `o`.
+void extend_outcome(KernelOutcome& o, const FeatureSide& a, const FeatureSide& b,
+                    const CompletionParams& completion, double slack, const OrientationParams& orientation,
+                    const ObserverParams& observers, const VerificationParams& verification,
+                    const ResultOrientationParams& whole) {
+  if (o.pairs.empty()) return;
+  const std::vector<FeatureType> types_a = feature_types(a), types_b = feature_types(b);
+  std::vector<FeaturePair> anchors;
+  for (const MatchPair& p : o.pairs) anchors.push_back(p.pair);
+  CompletionParams c = completion;
+  c.slack = slack;
+  const std::vector<CompletionPair> added = complete_correspondences(anchors, a, b, c, orientation, observers);
+  if (added.empty()) return;
+  std::vector<MatchPair> all = o.pairs;
+  for (const CompletionPair& cp : added) {
+    MatchPair p;
+    p.pair = cp.pair;
+    p.cost = cp.cost;
+    p.origin = PairOrigin::Completion;
+    all.push_back(p);
+  }
+  std::vector<FeaturePair> flat;
+  for (const MatchPair& p : all) flat.push_back(p.pair);
+  const VerificationResult checked = verify_correspondences(flat, a.geodesics, b.geodesics, types_a, types_b,
+                                                            a.scale, b.scale, verification);
+  std::vector<MatchPair> verified;
+  std::vector<FeaturePair> verified_flat;
+  for (int i : checked.kept) {
+    verified.push_back(all[i]);
+    verified_flat.push_back(all[i].pair);
+  }
+  ResultOrientationParams judge = whole;
+  judge.enabled = whole.enabled && orientation.enabled;
+  judge.allow_mixed_types = verification.allow_mixed_types;
+  const ResultOrientation r = resolve_orientation(verified_flat, a, b, orientation, judge);
+  std::vector<MatchPair> kept;
+  for (int i : r.kept_pairs) kept.push_back(verified[i]);
+  if (kept.size() <= o.pairs.size()) return;  // the extension must add pairs, or the result stays
+  const size_t n_before = o.pairs.size();
+  for (int i : checked.removed) o.dropped.push_back(all[i]);
+  o.orientation_dropped.clear();
+  for (int i : r.dropped) o.orientation_dropped.push_back(verified[i]);
+  if (judge.enabled) o.orientation = to_json(r, verified, a, b);
+  o.pairs = std::move(kept);
+  o.n_extended = static_cast<long>(o.pairs.size()) - static_cast<long>(n_before);
+  o.n_added += added.size();
+  o.n_completed += added.size();
+}
+
 }  // namespace
 
 SelectionResult complete_and_select(const Matches& m, const CompletionParams& completion,
@@ -192,6 +244,9 @@ SelectionResult complete_and_select(const Matches& m, const CompletionParams& co
       r.chosen = choose_by_agreement(outcomes, r.chosen, params.margin, a, b, verification.exclusion * a.scale,
                                      verification.exclusion * b.scale);
     if (r.chosen >= 0) r.best = std::move(outcomes[r.chosen]);
+    if (params.extend && r.chosen >= 0)
+      extend_outcome(r.best, a, b, completion, params.extend_slack, orientation, observers, verification,
+                     params.orientation);
     return r;
   };
   SelectionResult result = run(params.scale == ScaleMode::Common ? ScaleMode::Common : ScaleMode::Own);

@@ -23,6 +23,21 @@
 // (e = the verification's exclusion · s of each side); ties keep the
 // size rule's choice.
 //
+// Extension (`extend`): the chosen result, verified and judged, is the
+// best evidence there is: many pairs spread over the shape. Its pairs become
+// the anchors of one more completion (matching/complete.h, the same rounds,
+// candidates, orientation and observer checks), whose tau test adds
+// `extend_slack`·s to both distances (pair_consistency's delta). Feature
+// points of two meshings of one surface lie a few hundredths of s apart
+// from each other's image; between two points closer than a few times that,
+// the distance ratio is noise, and the plain tau test refuses most points
+// of a cluster (claws, face) once one of them is matched: the completion
+// stops. The kernel's `separation` (pairs closer than it give each other no
+// support) is that scale, and pfc-complete takes it from the input's history.
+// The union is verified and judged for orientation as every result is, and
+// replaces the chosen result when it ends with more pairs. Only the chosen
+// result is extended, so the choice among kernels does not change.
+//
 // The scale s of the vectors f = 1/(1 + g/s) in the completion and the
 // verification: each side's own sqrt(area) (Own), the mean of the two
 // (Common: the kernel's tau test compares raw geodesic lengths too, and a
@@ -55,6 +70,12 @@ struct SelectionParams {
   // dropped (matching/orientation_result.h) before the choice, so that the
   // kernels are ranked by their orientation-consistent size.
   ResultOrientationParams orientation;
+  // Extension of the chosen result (see "Extension" above): its pairs are
+  // the anchors of a further completion whose tau test adds `extend_slack`
+  // to both distances (pair_consistency's delta, fraction of the mean s),
+  // then the whole is verified and judged for orientation again.
+  bool extend = true;
+  double extend_slack = 0.03;  // pfc-complete: the kernel's separation recorded in the input
 };
 
 // One kernel completed and verified.
@@ -65,6 +86,7 @@ struct KernelOutcome {
   bool unverified = false;  // the verification stopped at its floor, pairs still contradicted
   std::vector<MatchPair> orientation_dropped;  // verified pairs of the minority orientation, in order of removal
   json orientation = json::object();  // the record of matching/orientation_result.h (to_json), {} if off
+  long n_extended = 0;  // pairs the extension added, net of what its verification and orientation dropped
 };
 
 struct SelectionResult {

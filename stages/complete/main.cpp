@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   std::string input = "-", output = "-";
   pfc::CompleteStageParams params;
   pfc::CompletionParams& c = params.completion;
-  double tau = -1, slack = -1;
+  double tau = -1, slack = -1, extend_slack = -1;
   bool mixed = false;
   stage.add_input(input, "pfc.matches (sigma2, from pfc-kernel)");
   stage.add_output(output, "pfc.matches (sigma3)");
@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
                          "REAL >= 0, fraction of s: delta added to both distances of c (default: the\n"
                          "kernel's slack recorded in the input, else 0)")
       ->check(CLI::Range(0.0, 10.0));
+  auto* extend_slack_opt = stage.app().add_option("--extend-slack", extend_slack,
+                         "REAL >= 0, fraction of s: delta added to both distances of c in the extension\n"
+                         "(--extend; default: the kernel's separation recorded in the input, else 0.03)")
+      ->check(CLI::Range(0.0, 10.0));
   stage.app().add_option("--candidates", c.candidates,
                          "INT >= 0: in the further rounds, each point's this many least-Psi partners\n"
                          "(both ways) are candidates; 0 = the Hungarian assignment")
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
   return stage.run([&] {
     if (tau_opt->count() > 0) params.tau = tau;
     if (slack_opt->count() > 0) params.slack = slack;
+    if (extend_slack_opt->count() > 0) params.extend_slack = extend_slack;
     if (mixed_opt->count() > 0) params.allow_mixed_types = mixed;
     const pfc::Matches m = pfc::run_complete(pfc::read_matches(input, "sigma2"), params);
     const pfc::json& pj = m.history.at("complete");

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
+#include "matching/complete.h"
 #include "matching/selection.h"
 
 namespace {
@@ -122,4 +123,60 @@ TEST_CASE("selection: among contradicting results of comparable size, the one th
                                                    outcome_of({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {7, 7}, {8, 8}, {9, 9}}, true)};
   CHECK(pfc::choose_by_agreement(unverified, 0, 1.25, a, b, e, e) == 0);
   CHECK(pfc::choose_by_agreement(outcomes, -1, 1.25, a, b, e, e) == -1);
+}
+
+namespace {
+
+// Ten anchors on a line, 100 mesh units apart, and beside each a feature 2
+// units away on S but 1.3 units on S~ (a feature point of another meshing
+// placed a little differently); s = 1000, so the kernel's separation 0.03 s
+// is 30 units.
+pfc::FeatureSide clustered_side(double offset) {
+  pfc::FeatureSide s;
+  s.scale = 1000;
+  std::vector<double> at;
+  for (int i = 0; i < 10; ++i) at.push_back(100.0 * i);
+  for (int i = 0; i < 10; ++i) at.push_back(100.0 * i + offset);
+  const int n = static_cast<int>(at.size());
+  s.geodesics.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    s.features.push_back({i, pfc::FeatureType::Max, 0.0, 1.0});
+    for (int j = 0; j < n; ++j) s.geodesics(i, j) = std::abs(at[i] - at[j]);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("selection: the extension adds the points of clusters that the plain tau test refuses", "[selection]") {
+  pfc::Matches m;
+  m.a = clustered_side(2.0);
+  m.b = clustered_side(1.3);
+  for (int i = 0; i < 10; ++i) {
+    pfc::MatchPair p;
+    p.pair = {i, i};
+    m.pairs.push_back(p);
+  }
+  pfc::CompletionParams completion;  // tau 0.75: 2 against 1.3 units is 0.65
+  pfc::OrientationParams orientation;
+  orientation.enabled = false;
+  pfc::ObserverParams observers;
+  observers.enabled = false;
+  const pfc::VerificationParams verification;
+  pfc::SelectionParams selection;
+  selection.extend = false;
+  const pfc::SelectionResult plain = pfc::complete_and_select(m, completion, orientation, observers, verification, selection);
+  CHECK(plain.best.pairs.size() == 10);  // the completion refuses every cluster point
+  CHECK(plain.best.n_extended == 0);
+
+  selection.extend = true;  // slack 0.03 s: (2 + 30) / (1.3 + 30) = 0.98
+  const pfc::SelectionResult extended =
+      pfc::complete_and_select(m, completion, orientation, observers, verification, selection);
+  REQUIRE(extended.best.pairs.size() == 20);
+  CHECK(extended.best.n_extended == 10);
+  for (const pfc::MatchPair& p : extended.best.pairs) CHECK(p.pair.a == p.pair.b);  // each to its own partner
+  CHECK(extended.chosen == plain.chosen);
+
+  selection.extend_slack = 0;  // no slack: nothing to add, the chosen result stays
+  CHECK(pfc::complete_and_select(m, completion, orientation, observers, verification, selection).best.pairs.size() == 10);
 }
