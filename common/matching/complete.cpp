@@ -121,6 +121,31 @@ std::vector<CompletionPair> round_candidates(const AnchorCosts& c, int k) {
   return out;
 }
 
+// |g(x, .)/s - g~(x~, .)/s~| over the anchors' points, mean over the finite entries (0 if none).
+double mean_residual(int x, int y, const std::vector<FeaturePair>& anchors, const SideView& a, const SideView& b,
+                     int skip = -1) {
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < static_cast<int>(anchors.size()); ++k) {
+    if (k == skip) continue;
+    const double ga = a.geo(x, anchors[k].a), gb = b.geo(y, anchors[k].b);
+    if (!std::isfinite(ga) || !std::isfinite(gb)) continue;
+    sum += std::abs(ga / a.scale - gb / b.scale);
+    ++n;
+  }
+  return n > 0 ? sum / n : 0;
+}
+
+// The bound of CompletionParams::confirm: the anchors' mean leave-one-out
+// residual; infinite (no test) with fewer than 2 anchors.
+double confirm_bound(const std::vector<FeaturePair>& anchors, const SideView& a, const SideView& b) {
+  if (anchors.size() < 2) return std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (int i = 0; i < static_cast<int>(anchors.size()); ++i)
+    sum += mean_residual(anchors[i].a, anchors[i].b, anchors, a, b, i);
+  return sum / static_cast<double>(anchors.size());
+}
+
 // The growing set Σ2 + added pairs and its acceptance tests.
 class Completion {
  public:
@@ -129,7 +154,7 @@ class Completion {
              const OrientationParams& orientation, ObserverCheck& check)
       : a_(a), b_(b), bear_a_(bear_a), bear_b_(bear_b), params_(params), orientation_(orientation),
         check_(check), slack_(params.slack * 0.5 * (a.scale + b.scale)),
-        matched_a_(a.geo.rows(), 0), matched_b_(b.geo.rows(), 0), kept_(sigma2),
+        matched_a_(a.geo.rows(), 0), matched_b_(b.geo.rows(), 0), anchors_(sigma2), kept_(sigma2),
         votes_(static_cast<size_t>(a.geo.rows()) * static_cast<size_t>(b.geo.rows())),
         votes_upto_(votes_.size(), 0) {
     for (const FeaturePair& p : sigma2) {
@@ -138,6 +163,7 @@ class Completion {
       matched_a_[p.a] = matched_b_[p.b] = 1;
       check_.add(p);
     }
+    if (params.confirm) bound_ = confirm_bound(anchors_, a, b);
   }
 
   // Costs of the unmatched points w.r.t. every pair kept so far.
@@ -171,6 +197,7 @@ class Completion {
     votes_upto_[key] = kept_.size();
     if (orientation_rejects(v, orientation_)) return;
     if (check_.available() && check_.rejects(cand.pair)) return;
+    if (params_.confirm && mean_residual(cand.pair.a, cand.pair.b, anchors_, a_, b_) > bound_) return;
     kept_.push_back(cand.pair);
     check_.add(cand.pair);
     added_.push_back(cand);
@@ -185,6 +212,8 @@ class Completion {
   ObserverCheck& check_;
   const double slack_;  // mesh units
   std::vector<char> matched_a_, matched_b_;
+  const std::vector<FeaturePair> anchors_;  // Σ2
+  double bound_ = std::numeric_limits<double>::infinity();  // CompletionParams::confirm's, from anchors_
   std::vector<FeaturePair> kept_;  // Σ2, then the added pairs
   std::vector<CompletionPair> added_;
   // Per candidate (a, b) (index a |X~| + b): its orientation votes against kept_[0, votes_upto_).
@@ -287,6 +316,7 @@ json params_json(const CompletionParams& c, const CompleteStageParams& params, d
           {"select_agreement", params.selection.agreement},
           {"extend", params.selection.extend},
           {"extend_slack", extend_slack},
+          {"extend_confirm", params.selection.extend_confirm},
           {"verify", v.enabled},
           {"verify_exclusion", v.exclusion},
           {"verify_ratio", v.ratio},

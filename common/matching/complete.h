@@ -45,6 +45,13 @@ struct CompletionParams {
   int candidates = 3;              // in the further rounds, each point's this many least-Ψ partners (both
                                    // ways) are candidates instead of the Hungarian assignment (0)
   double slack = 0;                // delta of pair_consistency (matching/kernel.h), fraction of (s_a + s_b)/2
+  // A candidate (x, x~) must also agree with the initial pairs (the anchors
+  // it was given) at least as well as they agree with each other: its mean
+  // residual |g(x, c_k)/s - g~(x~, c~_k)/s~| over the anchors k must not
+  // exceed the anchors' mean leave-one-out residual (the mean over anchors i
+  // of the mean over j != i). The extension's precision test
+  // (matching/selection.h); needs >= 2 anchors, else it is off.
+  bool confirm = false;
 };
 
 // An added correspondence and its Ψ.

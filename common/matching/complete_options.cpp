@@ -45,6 +45,10 @@ void add_selection_options(CLI::App& app, SelectionParams& params) {
                "the tau test's distances lengthened by --extend-slack, then verify and judge the whole\n"
                "again (common/matching/selection.h); kept when it ends with more pairs")
       ->capture_default_str();
+  app.add_flag("--extend-confirm,!--no-extend-confirm", params.extend_confirm,
+               "the extension adds a pair only if its mean residual |g/s - g~/s~| to the chosen\n"
+               "result's pairs is at most theirs to each other (common/matching/complete.h: confirm)")
+      ->capture_default_str();
   auto set_scale = [&params](const std::string& name) { params.scale = parse_scale_mode(name); };
   app.add_option_function<std::string>("--scale", set_scale,
                  "the s of f = 1/(1 + g/s) in the completion and verification: own = each side\n"

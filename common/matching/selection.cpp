@@ -176,7 +176,8 @@ std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair
 // of the mean s), the union verified and judged for orientation; kept when
 // it ends with more pairs than `o`.
 void extend_outcome(KernelOutcome& o, const FeatureSide& a, const FeatureSide& b,
-                    const CompletionParams& completion, double slack, const OrientationParams& orientation,
+                    const CompletionParams& completion, double slack, bool confirm,
+                    const OrientationParams& orientation,
                     const ObserverParams& observers, const VerificationParams& verification,
                     const ResultOrientationParams& whole) {
   if (o.pairs.empty()) return;
@@ -185,6 +186,7 @@ void extend_outcome(KernelOutcome& o, const FeatureSide& a, const FeatureSide& b
   for (const MatchPair& p : o.pairs) anchors.push_back(p.pair);
   CompletionParams c = completion;
   c.slack = slack;
+  c.confirm = confirm;
   const std::vector<CompletionPair> added = complete_correspondences(anchors, a, b, c, orientation, observers);
   if (added.empty()) return;
   std::vector<MatchPair> all = o.pairs;
@@ -245,7 +247,7 @@ SelectionResult complete_and_select(const Matches& m, const CompletionParams& co
                                      verification.exclusion * b.scale);
     if (r.chosen >= 0) r.best = std::move(outcomes[r.chosen]);
     if (params.extend && r.chosen >= 0)
-      extend_outcome(r.best, a, b, completion, params.extend_slack, orientation, observers, verification,
+      extend_outcome(r.best, a, b, completion, params.extend_slack, params.extend_confirm, orientation, observers, verification,
                      params.orientation);
     return r;
   };

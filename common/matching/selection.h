@@ -76,6 +76,7 @@ struct SelectionParams {
   // then the whole is verified and judged for orientation again.
   bool extend = true;
   double extend_slack = 0.03;  // pfc-complete: the kernel's separation recorded in the input
+  bool extend_confirm = true;  // the extension's candidates pass CompletionParams::confirm
 };
 
 // One kernel completed and verified.
