@@ -122,13 +122,11 @@ std::vector<CompletionPair> round_candidates(const AnchorCosts& c, int k) {
 }
 
 // |g(x, .)/s - g~(x~, .)/s~| over the anchors' points, mean over the finite entries (0 if none).
-double mean_residual(int x, int y, const std::vector<FeaturePair>& anchors, const SideView& a, const SideView& b,
-                     int skip = -1) {
+double mean_residual(int x, int y, const std::vector<FeaturePair>& anchors, const SideView& a, const SideView& b) {
   double sum = 0;
   int n = 0;
-  for (int k = 0; k < static_cast<int>(anchors.size()); ++k) {
-    if (k == skip) continue;
-    const double ga = a.geo(x, anchors[k].a), gb = b.geo(y, anchors[k].b);
+  for (const FeaturePair& k : anchors) {
+    const double ga = a.geo(x, k.a), gb = b.geo(y, k.b);
     if (!std::isfinite(ga) || !std::isfinite(gb)) continue;
     sum += std::abs(ga / a.scale - gb / b.scale);
     ++n;
@@ -136,14 +134,23 @@ double mean_residual(int x, int y, const std::vector<FeaturePair>& anchors, cons
   return n > 0 ? sum / n : 0;
 }
 
-// The bound of CompletionParams::confirm: the anchors' mean leave-one-out
-// residual; infinite (no test) with fewer than 2 anchors.
-double confirm_bound(const std::vector<FeaturePair>& anchors, const SideView& a, const SideView& b) {
-  if (anchors.size() < 2) return std::numeric_limits<double>::infinity();
+// The reach of CompletionParams::confirm on one side (`side_a`: the a
+// points of the anchors, else the b points): the mean over the anchors of
+// the geodesic distance to the nearest other anchor (mesh units); infinite
+// with fewer than 2 anchors or none finite.
+double confirm_reach(const std::vector<FeaturePair>& anchors, const Eigen::MatrixXd& geo, bool side_a) {
   double sum = 0;
-  for (int i = 0; i < static_cast<int>(anchors.size()); ++i)
-    sum += mean_residual(anchors[i].a, anchors[i].b, anchors, a, b, i);
-  return sum / static_cast<double>(anchors.size());
+  int n = 0;
+  for (size_t i = 0; i < anchors.size(); ++i) {
+    double lo = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < anchors.size(); ++j)
+      if (j != i) lo = std::min(lo, side_a ? geo(anchors[i].a, anchors[j].a) : geo(anchors[i].b, anchors[j].b));
+    if (std::isfinite(lo)) {
+      sum += lo;
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : std::numeric_limits<double>::infinity();
 }
 
 // The growing set Σ2 + added pairs and its acceptance tests.
@@ -163,7 +170,10 @@ class Completion {
       matched_a_[p.a] = matched_b_[p.b] = 1;
       check_.add(p);
     }
-    if (params.confirm) bound_ = confirm_bound(anchors_, a, b);
+    if (params.confirm) {
+      reach_a_ = confirm_reach(anchors_, a.geo, true);
+      reach_b_ = confirm_reach(anchors_, b.geo, false);
+    }
   }
 
   // Costs of the unmatched points w.r.t. every pair kept so far.
@@ -197,11 +207,38 @@ class Completion {
     votes_upto_[key] = kept_.size();
     if (orientation_rejects(v, orientation_)) return;
     if (check_.available() && check_.rejects(cand.pair)) return;
-    if (params_.confirm && mean_residual(cand.pair.a, cand.pair.b, anchors_, a_, b_) > bound_) return;
+    if (params_.confirm && !(near_kept(cand.pair) && best_of_both(cand.pair))) return;
     kept_.push_back(cand.pair);
     check_.add(cand.pair);
     added_.push_back(cand);
     matched_a_[cand.pair.a] = matched_b_[cand.pair.b] = 1;
+  }
+
+  // CompletionParams::confirm, locality: both points lie within the reach of a pair kept so far.
+  bool near_kept(const FeaturePair& p) const {
+    bool near_a = false, near_b = false;
+    for (const FeaturePair& k : kept_) {
+      near_a = near_a || a_.geo(p.a, k.a) <= reach_a_;
+      near_b = near_b || b_.geo(p.b, k.b) <= reach_b_;
+      if (near_a && near_b) return true;
+    }
+    return false;
+  }
+
+  // CompletionParams::confirm, mutual best: no feature point of S~ (matched
+  // or not, of x's type unless mixed types are allowed) fits x better than
+  // x~ does, and none of S fits x~ better than x does.
+  bool best_of_both(const FeaturePair& p) const {
+    const double own = mean_residual(p.a, p.b, anchors_, a_, b_);
+    for (int y = 0; y < static_cast<int>(b_.geo.rows()); ++y)
+      if (y != p.b && (params_.allow_mixed_types || b_.types[y] == a_.types[p.a]) &&
+          mean_residual(p.a, y, anchors_, a_, b_) < own)
+        return false;
+    for (int x = 0; x < static_cast<int>(a_.geo.rows()); ++x)
+      if (x != p.a && (params_.allow_mixed_types || a_.types[x] == b_.types[p.b]) &&
+          mean_residual(x, p.b, anchors_, a_, b_) < own)
+        return false;
+    return true;
   }
 
   const SideView a_, b_;
@@ -213,7 +250,8 @@ class Completion {
   const double slack_;  // mesh units
   std::vector<char> matched_a_, matched_b_;
   const std::vector<FeaturePair> anchors_;  // Σ2
-  double bound_ = std::numeric_limits<double>::infinity();  // CompletionParams::confirm's, from anchors_
+  // CompletionParams::confirm's reach on each side (mesh units), from anchors_.
+  double reach_a_ = std::numeric_limits<double>::infinity(), reach_b_ = std::numeric_limits<double>::infinity();
   std::vector<FeaturePair> kept_;  // Σ2, then the added pairs
   std::vector<CompletionPair> added_;
   // Per candidate (a, b) (index a |X~| + b): its orientation votes against kept_[0, votes_upto_).

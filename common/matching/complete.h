@@ -45,12 +45,15 @@ struct CompletionParams {
   int candidates = 3;              // in the further rounds, each point's this many least-Ψ partners (both
                                    // ways) are candidates instead of the Hungarian assignment (0)
   double slack = 0;                // delta of pair_consistency (matching/kernel.h), fraction of (s_a + s_b)/2
-  // A candidate (x, x~) must also agree with the initial pairs (the anchors
-  // it was given) at least as well as they agree with each other: its mean
-  // residual |g(x, c_k)/s - g~(x~, c~_k)/s~| over the anchors k must not
-  // exceed the anchors' mean leave-one-out residual (the mean over anchors i
-  // of the mean over j != i). The extension's precision test
-  // (matching/selection.h); needs >= 2 anchors, else it is off.
+  // A candidate (x, x~) must also be confirmed by the initial pairs (the
+  // anchors it was given): locality, x lies within r of the point on S of
+  // a pair kept so far and x~ within r~ of one on S~, r (r~) the mean over
+  // the anchors of the distance to the nearest other anchor on S (S~); and
+  // mutual best, with the mean residual |g(x, c_k)/s - g~(x~, c~_k)/s~| over
+  // the anchors k, no feature point of S~ (matched or not, x's type unless
+  // mixed types are allowed) has a smaller one from x than x~ has, and no
+  // point of S from x~ than x has. The extension's precision test
+  // (matching/selection.h); with fewer than 2 anchors only mutual best.
   bool confirm = false;
 };
 

@@ -46,8 +46,9 @@ void add_selection_options(CLI::App& app, SelectionParams& params) {
                "again (common/matching/selection.h); kept when it ends with more pairs")
       ->capture_default_str();
   app.add_flag("--extend-confirm,!--no-extend-confirm", params.extend_confirm,
-               "the extension adds a pair only if its mean residual |g/s - g~/s~| to the chosen\n"
-               "result's pairs is at most theirs to each other (common/matching/complete.h: confirm)")
+               "the extension adds a pair only if it lies near a pair kept so far on both surfaces and\n"
+               "its two points are each other's best fit to the chosen result's pairs\n"
+               "(common/matching/complete.h: confirm)")
       ->capture_default_str();
   auto set_scale = [&params](const std::string& name) { params.scale = parse_scale_mode(name); };
   app.add_option_function<std::string>("--scale", set_scale,

@@ -37,6 +37,11 @@
 // The union is verified and judged for orientation as every result is, and
 // replaces the chosen result when it ends with more pairs. Only the chosen
 // result is extended, so the choice among kernels does not change.
+// With `extend_confirm` each candidate must also be confirmed by the chosen
+// pairs (CompletionParams::confirm: near a pair kept so far on both sides,
+// and the two points each other's best fit to the anchors' distances): the
+// unconfirmed extension added imprecise pairs far from every anchor and
+// near misses (docs/DESIGN.md, "The count").
 //
 // The scale s of the vectors f = 1/(1 + g/s) in the completion and the
 // verification: each side's own sqrt(area) (Own), the mean of the two

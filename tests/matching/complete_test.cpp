@@ -157,3 +157,70 @@ TEST_CASE("completion: further rounds match points the first step cannot place",
   params.slack = -1;
   CHECK_THROWS_AS(pairs_of(params), pfc::Error);
 }
+
+namespace {
+
+// Ten anchors on a line, 10 units apart (0 .. 90) on both sides, then `extra_a`
+// and `extra_b`; all of one type; s = 1000, so a slack of 0.03 s (30 units)
+// lets the tau test pass every pair here.
+struct LineCase {
+  Eigen::MatrixXd geo_a, geo_b;
+  std::vector<T> types_a, types_b;
+  std::vector<pfc::FeaturePair> anchors;
+};
+
+LineCase line_case(const std::vector<double>& extra_a, const std::vector<double>& extra_b) {
+  std::vector<double> xa, xb;
+  LineCase c;
+  for (int i = 0; i < 10; ++i) {
+    xa.push_back(10.0 * i);
+    xb.push_back(10.0 * i);
+    c.anchors.push_back({i, i});
+  }
+  xa.insert(xa.end(), extra_a.begin(), extra_a.end());
+  xb.insert(xb.end(), extra_b.begin(), extra_b.end());
+  c.geo_a = line_distances(xa);
+  c.geo_b = line_distances(xb);
+  c.types_a.assign(xa.size(), T::Max);
+  c.types_b.assign(xb.size(), T::Max);
+  return c;
+}
+
+std::vector<pfc::FeaturePair> added_pairs(const LineCase& c, bool confirm) {
+  pfc::CompletionParams params;
+  params.slack = 0.03;
+  params.confirm = confirm;
+  std::vector<pfc::FeaturePair> out;
+  for (const pfc::CompletionPair& p :
+       pfc::complete_correspondences(c.anchors, c.geo_a, c.geo_b, c.types_a, c.types_b, 1000, 1000, params))
+    out.push_back(p.pair);
+  return out;
+}
+
+bool has_pair(const std::vector<pfc::FeaturePair>& v, int a, int b) {
+  return std::any_of(v.begin(), v.end(), [&](const pfc::FeaturePair& p) { return p.a == a && p.b == b; });
+}
+
+}  // namespace
+
+TEST_CASE("completion: confirm refuses a point far from every kept pair", "[completion]") {
+  // A consistent pair 410 units beyond the last anchor; the anchors lie 10 apart.
+  const LineCase c = line_case({500}, {500});
+  CHECK(has_pair(added_pairs(c, false), 10, 10));
+  CHECK(added_pairs(c, true).empty());
+  // Within the reach (5 units from an anchor on both sides) it is added.
+  CHECK(has_pair(added_pairs(line_case({95}, {95}), true), 10, 10));
+}
+
+TEST_CASE("completion: confirm refuses a near miss that another point fits better", "[completion]") {
+  // S: 45.5 (10) and 45 (11); S~: 45 (10) and 48 (11). Without the test the
+  // slack lets 45.5 take the near miss 48 once 45 <-> 45 is added; with it
+  // only the exact pair is added (45.5 fits 45 better than 48).
+  const LineCase c = line_case({45.5, 45}, {45, 48});
+  const std::vector<pfc::FeaturePair> plain = added_pairs(c, false), confirmed = added_pairs(c, true);
+  CHECK(plain.size() == 2);
+  CHECK(has_pair(plain, 11, 10));
+  CHECK(has_pair(plain, 10, 11));
+  REQUIRE(confirmed.size() == 1);
+  CHECK(has_pair(confirmed, 11, 10));
+}
