@@ -211,15 +211,13 @@ struct Direction {
   std::vector<SurfacePoint> points;  // #V(fine source)
 };
 
-// The map src -> dst for every fine vertex of src, from ZoomOut's result
-// (C: k_end x k_end, Phi_src C ~ Pi Phi_dst; the coarse pointwise map).
-std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const ZoomOutResult& zoom, int threads,
-                                    const std::vector<int>* only = nullptr) {
-  const Eigen::MatrixXd& c = zoom.c;
-  const std::vector<int>& coarse_image = zoom.image;
-  const int k = static_cast<int>(c.cols());
-  const RowMatrix q = src.basis.vectors.leftCols(k) * c;  // #Vc(src) x k
-  const RowMatrix e = dst.basis.vectors.leftCols(k);       // #Vc(dst) x k
+// The map src -> dst for every fine vertex of src in an embedding of both
+// coarse meshes (q: #Vc(src) x k, e: #Vc(dst) x k, corresponding rows near),
+// searched from the coarse map `coarse_image` (#Vc(src) ids of dst).
+std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, const RowMatrix& q, const RowMatrix& e,
+                                             const std::vector<int>& coarse_image, int threads,
+                                             const std::vector<int>* only) {
+  const int k = static_cast<int>(q.cols());
   auto dist2 = [&](const double* x, int v) {
     double d = 0;
     const double* y = e.row(v).data();
@@ -300,6 +298,122 @@ std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const Zoom
     out[v] = sp;
   });
   return out;
+}
+
+// The same from ZoomOut's result (C: k_end x k_end, Phi_src C ~ Pi Phi_dst;
+// the coarse pointwise map).
+std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const ZoomOutResult& zoom, int threads,
+                                    const std::vector<int>* only = nullptr) {
+  const Eigen::Index k = zoom.c.cols();
+  const RowMatrix q = src.basis.vectors.leftCols(k) * zoom.c;  // #Vc(src) x k
+  const RowMatrix e = dst.basis.vectors.leftCols(k);            // #Vc(dst) x k
+  return pointwise_embedded(src, dst, q, e, zoom.image, threads, only);
+}
+
+// log(g / sqrt(area) + sigma) of the geodesic distances g on the coarse mesh
+// from each of `sources` (one column each): the embedding in which the
+// squared difference of two vertices' rows weighs a difference of distance to
+// an anchor by 1 / (distance + sigma)^2, its relative error.
+RowMatrix log_distances(const Side& s, const std::vector<int>& sources, double sigma, int threads) {
+  const Eigen::Index nc = static_cast<Eigen::Index>(s.points.size());
+  Eigen::MatrixXd cols(nc, static_cast<Eigen::Index>(sources.size()));
+  parallel_strided(sources.size(), threads, [&](size_t j) {
+    const std::vector<double> d = s.solver->distances({sources[j]});
+    for (Eigen::Index i = 0; i < nc; ++i) {
+      const double g = d[static_cast<size_t>(i)];
+      cols(i, static_cast<Eigen::Index>(j)) = std::log((std::isfinite(g) ? g / s.sqrt_area : 1e3) + sigma);
+    }
+  });
+  return cols;
+}
+
+// Each coarse vertex of src to the vertex of dst nearest in the embedding
+// (q, e), searched from the best of its image and its neighbours' images and
+// descending over dst's edges; `energy` receives the mean squared distance.
+std::vector<int> descend(const Side& src, const Side& dst, const RowMatrix& q, const RowMatrix& e,
+                         const std::vector<int>& image, int threads, double& energy) {
+  const Eigen::Index k = q.cols();
+  auto dist2 = [&](Eigen::Index v, int w) {
+    const double* x = q.row(v).data();
+    const double* y = e.row(w).data();
+    double d = 0;
+    for (Eigen::Index j = 0; j < k; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
+    return d;
+  };
+  std::vector<int> out(image.size());
+  std::vector<double> d2(image.size());
+  parallel_strided(image.size(), threads, [&](size_t v) {
+    const Eigen::Index vi = static_cast<Eigen::Index>(v);
+    int best = image[v];
+    double best_d = dist2(vi, best);
+    for (int u : src.neighbours[v]) {
+      const int w = image[static_cast<size_t>(u)];
+      const double d = dist2(vi, w);
+      if (d < best_d) best_d = d, best = w;
+    }
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (int w : dst.neighbours[static_cast<size_t>(best)]) {
+        const double d = dist2(vi, w);
+        if (d < best_d) best_d = d, best = w, moved = true;
+      }
+    }
+    out[v] = best;
+    d2[v] = best_d;
+  });
+  double sum = 0;
+  for (double x : d2) sum += x;
+  energy = sum / std::max<size_t>(1, d2.size());
+  return out;
+}
+
+// The geodesic refinement of the coarse map `image` (src -> dst): anchors at
+// `n_anchors` farthest points of src, their images where the map sends them;
+// every vertex moves to the vertex of dst whose distances to the anchors'
+// images best match its own to the anchors (log_distances), the anchors'
+// images follow, `rounds` times. Leaves the final embedding in q, e.
+json refine_geodesic(const Side& src, const Side& dst, std::vector<int>& image, int n_anchors, int rounds,
+                     int threads, RowMatrix& q, RowMatrix& e) {
+  const std::vector<int> anchors = farthest_points(src.points, n_anchors);
+  const double sigma = 1 / std::sqrt(static_cast<double>(anchors.size()));
+  q = log_distances(src, anchors, sigma, threads);
+  json steps = json::array();
+  for (int r = 0; r < rounds; ++r) {
+    std::vector<int> at(anchors.size());
+    for (size_t j = 0; j < anchors.size(); ++j) at[j] = image[static_cast<size_t>(anchors[j])];
+    e = log_distances(dst, at, sigma, threads);
+    double energy = 0;
+    std::vector<int> next = descend(src, dst, q, e, image, threads, energy);
+    int moved = 0;
+    for (size_t v = 0; v < next.size(); ++v) moved += next[v] != image[v];
+    image.swap(next);
+    steps.push_back(json{{"moved", moved}, {"energy", energy}});
+    if (moved == 0) break;
+  }
+  return json{{"anchors", static_cast<int>(anchors.size())}, {"sigma", sigma}, {"rounds", steps}};
+}
+
+// The same from both directions of a bijective ZoomOut (functional_map.h,
+// zoomout_bijective), in the embedding it searched: src's vertex i at
+// [Phi_src(i) C_fwd, Phi_src(i), sqrt(w) f_src(i)] and dst's j at
+// [Phi_dst(j), Phi_dst(j) C_back, sqrt(w) f_dst(j)], f the landmark functions
+// and w the guide weight per function (none when 0).
+std::vector<SurfacePoint> pointwise_bijective(const Side& src, const Side& dst, const ZoomOutResult& fwd,
+                                              const ZoomOutResult& back, double guide_weight, int threads,
+                                              const std::vector<int>* only) {
+  const Eigen::Index k = fwd.c.cols();
+  const Eigen::Index nd = guide_weight > 0 ? src.functions.cols() : 0;
+  const double g = std::sqrt(guide_weight);
+  RowMatrix q(src.basis.vectors.rows(), 2 * k + nd), e(dst.basis.vectors.rows(), 2 * k + nd);
+  q.leftCols(k) = src.basis.vectors.leftCols(k) * fwd.c;
+  q.middleCols(k, k) = src.basis.vectors.leftCols(k);
+  e.leftCols(k) = dst.basis.vectors.leftCols(k);
+  e.middleCols(k, k) = dst.basis.vectors.leftCols(k) * back.c;
+  if (nd > 0) {
+    q.rightCols(nd) = g * src.functions;
+    e.rightCols(nd) = g * dst.functions;
+  }
+  return pointwise_embedded(src, dst, q, e, fwd.image, threads, only);
 }
 
 Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
@@ -390,6 +504,8 @@ void check_params(const DenseParams& p) {
   if (!(p.commutativity >= 0)) throw Error("dense: --commutativity must be >= 0");
   if (p.augment_rounds < 0) throw Error("dense: --augment-rounds must be >= 0");
   if (!(p.augment_radius > 0)) throw Error("dense: --augment-radius must be > 0");
+  if (p.refine_rounds < 0) throw Error("dense: --refine-rounds must be >= 0");
+  if (p.refine_anchors < 1) throw Error("dense: --refine-anchors must be >= 1");
   if (p.descriptors < 0) throw Error("dense: --descriptors must be >= 0");
   if (!(p.descriptor_weight >= 0)) throw Error("dense: --descriptor-weight must be >= 0");
 }
@@ -401,7 +517,8 @@ json to_json(const DenseParams& p) {
               {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide}, {"reject", p.reject},
               {"scales", p.scales},       {"commutativity", p.commutativity},
               {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
-              {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius}};
+              {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius},
+              {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective}, {"refine_rounds", p.refine_rounds}, {"refine_anchors", p.refine_anchors}};
 }
 
 namespace {
@@ -456,7 +573,10 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
   // With augmentation the landmark functions guide ZoomOut's search only once
   // landmarks were added (Σ3 alone may cover one part of the shape).
   double guide = params.augment_rounds > 0 ? 0 : params.guide;
-  const ZoomOutParams zp{params.k_start, params.k_end, params.k_step};
+  // ZoomOut goes to k_end for the final map only; the maps of the rounds
+  // before it (they only pair features) stop at augment_k_end.
+  ZoomOutParams zp{params.k_start, params.k_end, params.k_step};
+  const int k_mid = std::max(params.k_start, std::min(params.k_end, params.augment_k_end));
   auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
                        Direction& d) {
     // The initial map reaches dst's farthest-point targets only (the first
@@ -481,11 +601,16 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     double sum = 0;
     for (double x : d2) sum += x;
     d.fit_residual = sum / std::max<size_t>(1, d2.size());
+    if (params.bijective) {
+      d.zoom.image = std::move(image0);  // ZoomOut of both directions together follows
+      return;
+    }
     d.zoom = zoomout(src.basis.vectors, src.basis.mass, dst.basis.vectors, src.neighbours, dst.neighbours, image0, zp,
                      &src.functions, &dst.functions, guide / std::max<Eigen::Index>(1, src.functions.cols()));
   };
   // Both directions again from the current landmark functions.
-  auto map_again = [&]() {
+  auto map_again = [&](int k_end) {
+    zp.k_end = k_end;
     fit_a = with_descriptors(sa.coef, desc_a);
     fit_b = with_descriptors(sb.coef, desc_b);
     mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
@@ -493,8 +618,16 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
       if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
     });
+    if (params.bijective) {
+      const ZoomOutSide za{&sa.basis.vectors, &sa.basis.mass, &sa.neighbours, &sa.functions};
+      const ZoomOutSide zb{&sb.basis.vectors, &sb.basis.mass, &sb.neighbours, &sb.functions};
+      std::array<ZoomOutResult, 2> both = zoomout_bijective(
+          za, zb, ab.zoom.image, ba.zoom.image, zp, guide / std::max<Eigen::Index>(1, sa.functions.cols()), threads);
+      ab.zoom = std::move(both[0]);
+      ba.zoom = std::move(both[1]);
+    }
   };
-  map_again();
+  map_again(params.augment_rounds > 0 ? k_mid : params.k_end);
   // The pairs the map contradicts (either direction sends one point farther
   // than reject sqrt(area) from its partner) are dropped and the map made again.
   std::vector<int> dropped;
@@ -525,7 +658,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       land_b.swap(kept_b);
       sa.landmarks = land_a;
       sb.landmarks = land_b;
-      map_again();
+      map_again(zp.k_end);
     } else {
       dropped.clear();
     }
@@ -537,11 +670,17 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     std::vector<int> va, vb;
     for (const Candidate& c : cand_a) va.push_back(c.vertex);
     for (const Candidate& c : cand_b) vb.push_back(c.vertex);
-    out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads, all ? nullptr : &va);
-    out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads, all ? nullptr : &vb);
+    if (params.bijective) {
+      const double w = guide / std::max<Eigen::Index>(1, sa.functions.cols());
+      out.a_to_b = pointwise_bijective(sa, sb, ab.zoom, ba.zoom, w, vertex_threads, all ? nullptr : &va);
+      out.b_to_a = pointwise_bijective(sb, sa, ba.zoom, ab.zoom, w, vertex_threads, all ? nullptr : &vb);
+    } else {
+      out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads, all ? nullptr : &va);
+      out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads, all ? nullptr : &vb);
+    }
     mapped_all = all;
   };
-  map_points(params.augment_rounds == 0);
+  map_points(params.augment_rounds == 0 && params.refine_rounds == 0);
   // Rounds of landmarks added from the features the map pairs mutually.
   json rounds = json::array();
   for (int round = 0; round < params.augment_rounds; ++round) {
@@ -570,8 +709,25 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       if (threads == 1 || t == 1) set_landmarks(sb, land_b, params);
     });
     guide = params.guide;
-    map_again();
-    map_points(round + 1 == params.augment_rounds);
+    map_again(round + 1 == params.augment_rounds ? params.k_end : k_mid);
+    map_points(round + 1 == params.augment_rounds && params.refine_rounds == 0);
+  }
+  if (zp.k_end != params.k_end) {  // the rounds ended early: the final map
+    map_again(params.k_end);
+    mapped_all = false;
+  }
+  // The geodesic refinement of both coarse maps, then every vertex's image in its embedding.
+  json refined = nullptr;
+  if (params.refine_rounds > 0) {
+    RowMatrix q, e;
+    refined = json::object();
+    refined["a_to_b"] = refine_geodesic(sa, sb, ab.zoom.image, params.refine_anchors, params.refine_rounds,
+                                        vertex_threads, q, e);
+    out.a_to_b = pointwise_embedded(sa, sb, q, e, ab.zoom.image, vertex_threads, nullptr);
+    refined["b_to_a"] = refine_geodesic(sb, sa, ba.zoom.image, params.refine_anchors, params.refine_rounds,
+                                        vertex_threads, q, e);
+    out.b_to_a = pointwise_embedded(sb, sa, q, e, ba.zoom.image, vertex_threads, nullptr);
+    mapped_all = true;
   }
   if (!mapped_all) map_points(true);
   const double share_ab = direct_share(sa, sb, out.a_to_b);
@@ -584,6 +740,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
                     {"augment_rounds", rounds},
                     {"n_functions", static_cast<int>(sa.coef.cols())},
                     {"n_descriptors", static_cast<int>(desc_a.cols())},
+                    {"refine", refined},
                     {"params", to_json(params)},
                     {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},
                     {"a_to_b", direction_json(ab)},

@@ -38,6 +38,10 @@ struct DenseParams {
   double commutativity = 0.1;      // mu: weight of the Laplacian commutativity term (eigenvalues / lambda_k_start)
   int augment_rounds = 3;          // rounds of landmarks added from feature pairs the map makes mutually
   double augment_radius = 0.12;    // how near a feature must be to the image, x sqrt(area)
+  int augment_k_end = 60;          // ZoomOut's last size in the maps before the final one (they only pair features)
+  bool bijective = false;          // ZoomOut of both directions together, each near the other's inverse
+  int refine_rounds = 0;           // rounds of the geodesic refinement of the final map (0 = none)
+  int refine_anchors = 64;         // its anchors: farthest points of the source mesh
   int descriptors = 0;             // wave kernel signatures added to the fit (energies; 0 = none)
   double descriptor_weight = 1;    // their weight against the landmark functions (per function, equal M-norms)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include <Eigen/Dense>
 #include <nanoflann.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace pfc {
 
@@ -107,69 +109,162 @@ std::vector<int> nearest_rows(const Eigen::MatrixXd& queries, const Eigen::Matri
 
 // ---- ZoomOut --------------------------------------------------------------
 
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// One search of ZoomOut: every vertex i of A to the vertex v of B minimising
+//   |q1(i) - e1(v)|^2 + |q2(i) - e2(v)|^2 + guide_weight |ga(i) - gb(v)|^2
+// (q2, e2 may have no columns), from the best of i's image and its
+// neighbours' images, descending over B's edges. A sum stops as soon as it
+// exceeds the best so far (the result is the full search's). Returns the sum
+// of the squared distances reached.
+double nearest_step(const RowMatrix& q1, const RowMatrix& e1, const RowMatrix& q2, const RowMatrix& e2,
+                    const RowMatrix& ga, const RowMatrix& gb, double guide_weight,
+                    const std::vector<std::vector<int>>& neighbours_a,
+                    const std::vector<std::vector<int>>& neighbours_b, const std::vector<int>& image,
+                    std::vector<int>& next) {
+  const int k1 = static_cast<int>(q1.cols()), k2 = static_cast<int>(q2.cols());
+  const int nd = guide_weight > 0 ? static_cast<int>(ga.cols()) : 0;
+  // The squared distance, or a value above `bound` once the sum passes it.
+  auto dist2 = [&](int i, int v, double bound) {
+    double d = 0;
+    const double* x = q1.row(i).data();
+    const double* y = e1.row(v).data();
+    for (int j = 0; j < k1; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
+    if (d > bound) return d;
+    if (k2 > 0) {
+      x = q2.row(i).data();
+      y = e2.row(v).data();
+      for (int j = 0; j < k2; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
+      if (d > bound) return d;
+    }
+    if (nd > 0) {
+      const double* u = ga.row(i).data();
+      const double* w = gb.row(v).data();
+      double g = 0;
+      for (int j = 0; j < nd; ++j) g += (u[j] - w[j]) * (u[j] - w[j]);
+      d += guide_weight * g;
+    }
+    return d;
+  };
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  const int na = static_cast<int>(q1.rows());
+  next.resize(static_cast<size_t>(na));
+  double energy = 0;
+  for (int i = 0; i < na; ++i) {
+    int best = image[static_cast<size_t>(i)];
+    double best_d = dist2(i, best, kNone);
+    for (int j : neighbours_a[static_cast<size_t>(i)]) {
+      const int v = image[static_cast<size_t>(j)];
+      if (v == best) continue;
+      const double d = dist2(i, v, best_d);
+      if (d < best_d || (d == best_d && v < best)) best_d = d, best = v;
+    }
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (int w : neighbours_b[static_cast<size_t>(best)]) {
+        const double d = dist2(i, w, best_d);
+        if (d < best_d) best_d = d, best = w, moved = true;
+      }
+    }
+    next[static_cast<size_t>(i)] = best;
+    energy += best_d;
+  }
+  return energy;
+}
+
+// C at size k from a pointwise map: Phi_a[:, :k]^T M_a Phi_b[image, :k].
+Eigen::MatrixXd map_to_c(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_a, const Eigen::MatrixXd& phi_b,
+                         const std::vector<int>& image, int k) {
+  const Eigen::Index na = phi_a.rows();
+  Eigen::MatrixXd pulled(na, k);
+  for (Eigen::Index i = 0; i < na; ++i) pulled.row(i) = phi_b.row(image[static_cast<size_t>(i)]).leftCols(k);
+  return phi_a.leftCols(k).transpose() * mass_a.asDiagonal() * pulled;
+}
+
+RowMatrix guide_rows(const Eigen::MatrixXd* g, bool guided) { return guided ? RowMatrix(*g) : RowMatrix(); }
+
+void check_zoomout(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_a, const Eigen::MatrixXd& phi_b,
+                   const std::vector<std::vector<int>>& neighbours_a, const std::vector<std::vector<int>>& neighbours_b,
+                   const std::vector<int>& image0, const ZoomOutParams& params, const Eigen::MatrixXd* guide_a,
+                   const Eigen::MatrixXd* guide_b, bool guided) {
+  if (guided && (guide_a->rows() != phi_a.rows() || guide_b->rows() != phi_b.rows() || guide_a->cols() != guide_b->cols()))
+    throw Error("zoomout: inconsistent guide functions");
+  const int na = static_cast<int>(phi_a.rows()), nb = static_cast<int>(phi_b.rows());
+  if (params.k_start < 1 || params.k_end < params.k_start || params.step < 1 || phi_a.cols() < params.k_end ||
+      phi_b.cols() < params.k_end || static_cast<int>(image0.size()) != na || mass_a.size() != na ||
+      static_cast<int>(neighbours_a.size()) != na || static_cast<int>(neighbours_b.size()) != nb)
+    throw Error("zoomout: inconsistent sizes");
+}
+
+}  // namespace
+
 ZoomOutResult zoomout(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_a, const Eigen::MatrixXd& phi_b,
                       const std::vector<std::vector<int>>& neighbours_a,
                       const std::vector<std::vector<int>>& neighbours_b, const std::vector<int>& image0,
                       const ZoomOutParams& params, const Eigen::MatrixXd* guide_a, const Eigen::MatrixXd* guide_b,
                       double guide_weight) {
   const bool guided = guide_weight > 0 && guide_a && guide_b;
-  if (guided && (guide_a->rows() != phi_a.rows() || guide_b->rows() != phi_b.rows() || guide_a->cols() != guide_b->cols()))
-    throw Error("zoomout: inconsistent guide functions");
-  using GuideMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const GuideMatrix ga = guided ? GuideMatrix(*guide_a) : GuideMatrix(), gb = guided ? GuideMatrix(*guide_b) : GuideMatrix();
-  const int nd = guided ? static_cast<int>(ga.cols()) : 0;
-  const int na = static_cast<int>(phi_a.rows()), nb = static_cast<int>(phi_b.rows());
-  if (params.k_start < 1 || params.k_end < params.k_start || params.step < 1 || phi_a.cols() < params.k_end ||
-      phi_b.cols() < params.k_end || static_cast<int>(image0.size()) != na || mass_a.size() != na ||
-      static_cast<int>(neighbours_a.size()) != na || static_cast<int>(neighbours_b.size()) != nb)
-    throw Error("zoomout: inconsistent sizes");
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  check_zoomout(phi_a, mass_a, phi_b, neighbours_a, neighbours_b, image0, params, guide_a, guide_b, guided);
+  const RowMatrix ga = guide_rows(guide_a, guided), gb = guide_rows(guide_b, guided);
+  const int na = static_cast<int>(phi_a.rows());
   ZoomOutResult out;
   out.image = image0;
-  std::vector<int> next(static_cast<size_t>(na));
+  std::vector<int> next;
   for (int k = params.k_start;; k = std::min(params.k_end, k + params.step)) {
-    // C at size k from the current pointwise map.
-    Eigen::MatrixXd pulled(na, k);  // Phi_b[image, :k]
-    for (int i = 0; i < na; ++i) pulled.row(i) = phi_b.row(out.image[static_cast<size_t>(i)]).leftCols(k);
-    out.c = phi_a.leftCols(k).transpose() * mass_a.asDiagonal() * pulled;
+    out.c = map_to_c(phi_a, mass_a, phi_b, out.image, k);
     const RowMatrix q = phi_a.leftCols(k) * out.c;  // #V(A) x k
     const RowMatrix e = phi_b.leftCols(k);          // #V(B) x k
-    auto dist2 = [&](int i, int v) {
-      const double* x = q.row(i).data();
-      const double* y = e.row(v).data();
-      double d = 0;
-      for (int j = 0; j < k; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
-      if (nd > 0) {
-        const double* u = ga.row(i).data();
-        const double* w = gb.row(v).data();
-        double g = 0;
-        for (int j = 0; j < nd; ++j) g += (u[j] - w[j]) * (u[j] - w[j]);
-        d += guide_weight * g;
-      }
-      return d;
-    };
-    double energy = 0;
-    for (int i = 0; i < na; ++i) {
-      int best = out.image[static_cast<size_t>(i)];
-      double best_d = dist2(i, best);
-      for (int j : neighbours_a[static_cast<size_t>(i)]) {
-        const int v = out.image[static_cast<size_t>(j)];
-        if (v == best) continue;
-        const double d = dist2(i, v);
-        if (d < best_d || (d == best_d && v < best)) best_d = d, best = v;
-      }
-      for (bool moved = true; moved;) {
-        moved = false;
-        for (int w : neighbours_b[static_cast<size_t>(best)]) {
-          const double d = dist2(i, w);
-          if (d < best_d) best_d = d, best = w, moved = true;
-        }
-      }
-      next[static_cast<size_t>(i)] = best;
-      energy += best_d;
-    }
+    const double energy = nearest_step(q, e, RowMatrix(), RowMatrix(), ga, gb, guided ? guide_weight : 0, neighbours_a,
+                                       neighbours_b, out.image, next);
     out.image.swap(next);
     out.steps.push_back({k, energy / std::max(1, na)});
+    if (k >= params.k_end) break;
+  }
+  return out;
+}
+
+std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomOutSide& b,
+                                               const std::vector<int>& image_ab0, const std::vector<int>& image_ba0,
+                                               const ZoomOutParams& params, double guide_weight, int threads) {
+  const bool guided = guide_weight > 0 && a.guide && b.guide;
+  check_zoomout(*a.phi, *a.mass, *b.phi, *a.neighbours, *b.neighbours, image_ab0, params, a.guide, b.guide, guided);
+  check_zoomout(*b.phi, *b.mass, *a.phi, *b.neighbours, *a.neighbours, image_ba0, params, b.guide, a.guide, guided);
+  const RowMatrix ga = guide_rows(a.guide, guided), gb = guide_rows(b.guide, guided);
+  const double w = guided ? guide_weight : 0;
+  const int na = static_cast<int>(a.phi->rows()), nb = static_cast<int>(b.phi->rows());
+  std::array<ZoomOutResult, 2> out;
+  out[0].image = image_ab0;
+  out[1].image = image_ba0;
+  std::vector<int> next_ab, next_ba;
+  const int nt = std::max(1, std::min(2, threads));
+  for (int k = params.k_start;; k = std::min(params.k_end, k + params.step)) {
+    // A vertex i goes where Phi_a(i) C_ab meets Phi_b(j) and Phi_b(j) C_ba comes back to Phi_a(i).
+    RowMatrix pa, pb, fa, fb;  // Phi_a C_ab, Phi_b C_ba, Phi_a[:, :k], Phi_b[:, :k]
+    double energy[2] = {0, 0};
+    run_threads(nt, [&](int t) {
+      if (nt == 1 || t == 0) {
+        out[0].c = map_to_c(*a.phi, *a.mass, *b.phi, out[0].image, k);
+        fa = a.phi->leftCols(k);
+        pa = fa * out[0].c;
+      }
+      if (nt == 1 || t == 1) {
+        out[1].c = map_to_c(*b.phi, *b.mass, *a.phi, out[1].image, k);
+        fb = b.phi->leftCols(k);
+        pb = fb * out[1].c;
+      }
+    });
+    run_threads(nt, [&](int t) {
+      if (nt == 1 || t == 0)
+        energy[0] = nearest_step(pa, fb, fa, pb, ga, gb, w, *a.neighbours, *b.neighbours, out[0].image, next_ab);
+      if (nt == 1 || t == 1)
+        energy[1] = nearest_step(pb, fa, fb, pa, gb, ga, w, *b.neighbours, *a.neighbours, out[1].image, next_ba);
+    });
+    out[0].image.swap(next_ab);
+    out[1].image.swap(next_ba);
+    out[0].steps.push_back({k, energy[0] / std::max(1, na)});
+    out[1].steps.push_back({k, energy[1] / std::max(1, nb)});
     if (k >= params.k_end) break;
   }
   return out;

@@ -86,6 +86,27 @@ ZoomOutResult zoomout(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_
                       const ZoomOutParams& params, const Eigen::MatrixXd* guide_a = nullptr,
                       const Eigen::MatrixXd* guide_b = nullptr, double guide_weight = 0);
 
+// One mesh of a bijective ZoomOut: its basis (#V x >= k_end, M-orthonormal),
+// lumped mass, vertex adjacency and, optionally, guide functions (#V x D).
+struct ZoomOutSide {
+  const Eigen::MatrixXd* phi = nullptr;
+  const Eigen::VectorXd* mass = nullptr;
+  const std::vector<std::vector<int>>* neighbours = nullptr;
+  const Eigen::MatrixXd* guide = nullptr;
+};
+
+// ZoomOut of both directions together, each map kept near the inverse of the
+// other (the bijectivity term of Ren et al. 2021, "Discrete optimization for
+// shape matching"): at each size k, C_ab and C_ba from the current maps, then
+// every vertex i of A to the vertex j of B minimising
+//   |Phi_a(i) C_ab - Phi_b(j)|^2 + |Phi_a(i) - Phi_b(j) C_ba|^2
+// (+ the guide term as in zoomout), and B to A the same way. Searched
+// locally as zoomout. Returns {A -> B, B -> A}; `threads` (1 or 2) runs the
+// two searches of a step side by side, the result does not depend on it.
+std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomOutSide& b,
+                                               const std::vector<int>& image_ab0, const std::vector<int>& image_ba0,
+                                               const ZoomOutParams& params, double guide_weight, int threads);
+
 // A point of a triangle: its barycentric coordinates.
 struct TrianglePoint {
   std::array<double, 3> bary{};  // w.r.t. the triangle's corners in order, sum 1, each in [0, 1]
