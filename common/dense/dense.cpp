@@ -310,89 +310,6 @@ std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const Zoom
   return pointwise_embedded(src, dst, q, e, zoom.image, threads, only);
 }
 
-// log(g / sqrt(area) + sigma) of the geodesic distances g on the coarse mesh
-// from each of `sources` (one column each): the embedding in which the
-// squared difference of two vertices' rows weighs a difference of distance to
-// an anchor by 1 / (distance + sigma)^2, its relative error.
-RowMatrix log_distances(const Side& s, const std::vector<int>& sources, double sigma, int threads) {
-  const Eigen::Index nc = static_cast<Eigen::Index>(s.points.size());
-  Eigen::MatrixXd cols(nc, static_cast<Eigen::Index>(sources.size()));
-  parallel_strided(sources.size(), threads, [&](size_t j) {
-    const std::vector<double> d = s.solver->distances({sources[j]});
-    for (Eigen::Index i = 0; i < nc; ++i) {
-      const double g = d[static_cast<size_t>(i)];
-      cols(i, static_cast<Eigen::Index>(j)) = std::log((std::isfinite(g) ? g / s.sqrt_area : 1e3) + sigma);
-    }
-  });
-  return cols;
-}
-
-// Each coarse vertex of src to the vertex of dst nearest in the embedding
-// (q, e), searched from the best of its image and its neighbours' images and
-// descending over dst's edges; `energy` receives the mean squared distance.
-std::vector<int> descend(const Side& src, const Side& dst, const RowMatrix& q, const RowMatrix& e,
-                         const std::vector<int>& image, int threads, double& energy) {
-  const Eigen::Index k = q.cols();
-  auto dist2 = [&](Eigen::Index v, int w) {
-    const double* x = q.row(v).data();
-    const double* y = e.row(w).data();
-    double d = 0;
-    for (Eigen::Index j = 0; j < k; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
-    return d;
-  };
-  std::vector<int> out(image.size());
-  std::vector<double> d2(image.size());
-  parallel_strided(image.size(), threads, [&](size_t v) {
-    const Eigen::Index vi = static_cast<Eigen::Index>(v);
-    int best = image[v];
-    double best_d = dist2(vi, best);
-    for (int u : src.neighbours[v]) {
-      const int w = image[static_cast<size_t>(u)];
-      const double d = dist2(vi, w);
-      if (d < best_d) best_d = d, best = w;
-    }
-    for (bool moved = true; moved;) {
-      moved = false;
-      for (int w : dst.neighbours[static_cast<size_t>(best)]) {
-        const double d = dist2(vi, w);
-        if (d < best_d) best_d = d, best = w, moved = true;
-      }
-    }
-    out[v] = best;
-    d2[v] = best_d;
-  });
-  double sum = 0;
-  for (double x : d2) sum += x;
-  energy = sum / std::max<size_t>(1, d2.size());
-  return out;
-}
-
-// The geodesic refinement of the coarse map `image` (src -> dst): anchors at
-// `n_anchors` farthest points of src, their images where the map sends them;
-// every vertex moves to the vertex of dst whose distances to the anchors'
-// images best match its own to the anchors (log_distances), the anchors'
-// images follow, `rounds` times. Leaves the final embedding in q, e.
-json refine_geodesic(const Side& src, const Side& dst, std::vector<int>& image, int n_anchors, int rounds,
-                     int threads, RowMatrix& q, RowMatrix& e) {
-  const std::vector<int> anchors = farthest_points(src.points, n_anchors);
-  const double sigma = 1 / std::sqrt(static_cast<double>(anchors.size()));
-  q = log_distances(src, anchors, sigma, threads);
-  json steps = json::array();
-  for (int r = 0; r < rounds; ++r) {
-    std::vector<int> at(anchors.size());
-    for (size_t j = 0; j < anchors.size(); ++j) at[j] = image[static_cast<size_t>(anchors[j])];
-    e = log_distances(dst, at, sigma, threads);
-    double energy = 0;
-    std::vector<int> next = descend(src, dst, q, e, image, threads, energy);
-    int moved = 0;
-    for (size_t v = 0; v < next.size(); ++v) moved += next[v] != image[v];
-    image.swap(next);
-    steps.push_back(json{{"moved", moved}, {"energy", energy}});
-    if (moved == 0) break;
-  }
-  return json{{"anchors", static_cast<int>(anchors.size())}, {"sigma", sigma}, {"rounds", steps}};
-}
-
 // The same from both directions of a bijective ZoomOut (functional_map.h,
 // zoomout_bijective), in the embedding it searched: src's vertex i at
 // [Phi_src(i) C_fwd, Phi_src(i), sqrt(w) f_src(i)] and dst's j at
@@ -504,8 +421,6 @@ void check_params(const DenseParams& p) {
   if (!(p.commutativity >= 0)) throw Error("dense: --commutativity must be >= 0");
   if (p.augment_rounds < 0) throw Error("dense: --augment-rounds must be >= 0");
   if (!(p.augment_radius > 0)) throw Error("dense: --augment-radius must be > 0");
-  if (p.refine_rounds < 0) throw Error("dense: --refine-rounds must be >= 0");
-  if (p.refine_anchors < 1) throw Error("dense: --refine-anchors must be >= 1");
   if (p.descriptors < 0) throw Error("dense: --descriptors must be >= 0");
   if (!(p.descriptor_weight >= 0)) throw Error("dense: --descriptor-weight must be >= 0");
 }
@@ -518,7 +433,7 @@ json to_json(const DenseParams& p) {
               {"scales", p.scales},       {"commutativity", p.commutativity},
               {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
               {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius},
-              {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective}, {"refine_rounds", p.refine_rounds}, {"refine_anchors", p.refine_anchors}};
+              {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective}};
 }
 
 namespace {
@@ -680,7 +595,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     }
     mapped_all = all;
   };
-  map_points(params.augment_rounds == 0 && params.refine_rounds == 0);
+  map_points(params.augment_rounds == 0);
   // Rounds of landmarks added from the features the map pairs mutually.
   json rounds = json::array();
   for (int round = 0; round < params.augment_rounds; ++round) {
@@ -710,24 +625,11 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     });
     guide = params.guide;
     map_again(round + 1 == params.augment_rounds ? params.k_end : k_mid);
-    map_points(round + 1 == params.augment_rounds && params.refine_rounds == 0);
+    map_points(round + 1 == params.augment_rounds);
   }
   if (zp.k_end != params.k_end) {  // the rounds ended early: the final map
     map_again(params.k_end);
     mapped_all = false;
-  }
-  // The geodesic refinement of both coarse maps, then every vertex's image in its embedding.
-  json refined = nullptr;
-  if (params.refine_rounds > 0) {
-    RowMatrix q, e;
-    refined = json::object();
-    refined["a_to_b"] = refine_geodesic(sa, sb, ab.zoom.image, params.refine_anchors, params.refine_rounds,
-                                        vertex_threads, q, e);
-    out.a_to_b = pointwise_embedded(sa, sb, q, e, ab.zoom.image, vertex_threads, nullptr);
-    refined["b_to_a"] = refine_geodesic(sb, sa, ba.zoom.image, params.refine_anchors, params.refine_rounds,
-                                        vertex_threads, q, e);
-    out.b_to_a = pointwise_embedded(sb, sa, q, e, ba.zoom.image, vertex_threads, nullptr);
-    mapped_all = true;
   }
   if (!mapped_all) map_points(true);
   const double share_ab = direct_share(sa, sb, out.a_to_b);
@@ -740,7 +642,6 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
                     {"augment_rounds", rounds},
                     {"n_functions", static_cast<int>(sa.coef.cols())},
                     {"n_descriptors", static_cast<int>(desc_a.cols())},
-                    {"refine", refined},
                     {"params", to_json(params)},
                     {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},
                     {"a_to_b", direction_json(ab)},

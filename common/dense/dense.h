@@ -31,7 +31,7 @@ struct DenseParams {
   int min_pairs = 4;               // fewest Σ3 pairs the fit accepts
   int coarse_vertices = 6000;      // a mesh with more vertices is computed on a proxy of this many
   int k_start = 20;                // eigenfunctions of the fitted map
-  int k_end = 60;                  // eigenfunctions after ZoomOut
+  int k_end = 120;                 // eigenfunctions after ZoomOut
   int k_step = 5;                  // eigenfunctions added per ZoomOut iteration
   std::string init = "fit";        // initial pointwise map: "functions" (nearest landmark-function vector) | "fit" (fitted functional map)
   std::vector<double> scales{0.05, 0.2};  // landmark function scales, fractions of sqrt(area)
@@ -39,9 +39,7 @@ struct DenseParams {
   int augment_rounds = 3;          // rounds of landmarks added from feature pairs the map makes mutually
   double augment_radius = 0.12;    // how near a feature must be to the image, x sqrt(area)
   int augment_k_end = 60;          // ZoomOut's last size in the maps before the final one (they only pair features)
-  bool bijective = false;          // ZoomOut of both directions together, each near the other's inverse
-  int refine_rounds = 0;           // rounds of the geodesic refinement of the final map (0 = none)
-  int refine_anchors = 64;         // its anchors: farthest points of the source mesh
+  bool bijective = true;           // ZoomOut of both directions together, each near the other's inverse
   int descriptors = 0;             // wave kernel signatures added to the fit (energies; 0 = none)
   double descriptor_weight = 1;    // their weight against the landmark functions (per function, equal M-norms)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh

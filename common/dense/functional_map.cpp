@@ -112,6 +112,7 @@ std::vector<int> nearest_rows(const Eigen::MatrixXd& queries, const Eigen::Matri
 namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // One search of ZoomOut: every vertex i of A to the vertex v of B minimising
 //   |q1(i) - e1(v)|^2 + |q2(i) - e2(v)|^2 + guide_weight |ga(i) - gb(v)|^2
@@ -119,33 +120,23 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 // neighbours' images, descending over B's edges. A sum stops as soon as it
 // exceeds the best so far (the result is the full search's). Returns the sum
 // of the squared distances reached.
-double nearest_step(const RowMatrix& q1, const RowMatrix& e1, const RowMatrix& q2, const RowMatrix& e2,
-                    const RowMatrix& ga, const RowMatrix& gb, double guide_weight,
+template <class Rows>
+double nearest_step(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& e2, const Rows& ga, const Rows& gb,
+                    double guide_weight,
                     const std::vector<std::vector<int>>& neighbours_a,
                     const std::vector<std::vector<int>>& neighbours_b, const std::vector<int>& image,
                     std::vector<int>& next) {
-  const int k1 = static_cast<int>(q1.cols()), k2 = static_cast<int>(q2.cols());
+  const int k2 = static_cast<int>(q2.cols());
   const int nd = guide_weight > 0 ? static_cast<int>(ga.cols()) : 0;
   // The squared distance, or a value above `bound` once the sum passes it.
-  auto dist2 = [&](int i, int v, double bound) {
-    double d = 0;
-    const double* x = q1.row(i).data();
-    const double* y = e1.row(v).data();
-    for (int j = 0; j < k1; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
+  auto dist2 = [&](int i, int v, double bound) -> double {
+    double d = (q1.row(i) - e1.row(v)).squaredNorm();
     if (d > bound) return d;
     if (k2 > 0) {
-      x = q2.row(i).data();
-      y = e2.row(v).data();
-      for (int j = 0; j < k2; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
+      d += (q2.row(i) - e2.row(v)).squaredNorm();
       if (d > bound) return d;
     }
-    if (nd > 0) {
-      const double* u = ga.row(i).data();
-      const double* w = gb.row(v).data();
-      double g = 0;
-      for (int j = 0; j < nd; ++j) g += (u[j] - w[j]) * (u[j] - w[j]);
-      d += guide_weight * g;
-    }
+    if (nd > 0) d += guide_weight * (ga.row(i) - gb.row(v)).squaredNorm();
     return d;
   };
   constexpr double kNone = std::numeric_limits<double>::infinity();
@@ -231,7 +222,7 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
   const bool guided = guide_weight > 0 && a.guide && b.guide;
   check_zoomout(*a.phi, *a.mass, *b.phi, *a.neighbours, *b.neighbours, image_ab0, params, a.guide, b.guide, guided);
   check_zoomout(*b.phi, *b.mass, *a.phi, *b.neighbours, *a.neighbours, image_ba0, params, b.guide, a.guide, guided);
-  const RowMatrix ga = guide_rows(a.guide, guided), gb = guide_rows(b.guide, guided);
+  const RowMatrixF ga = guide_rows(a.guide, guided).cast<float>(), gb = guide_rows(b.guide, guided).cast<float>();
   const double w = guided ? guide_weight : 0;
   const int na = static_cast<int>(a.phi->rows()), nb = static_cast<int>(b.phi->rows());
   std::array<ZoomOutResult, 2> out;
@@ -239,20 +230,43 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
   out[1].image = image_ba0;
   std::vector<int> next_ab, next_ba;
   const int nt = std::max(1, std::min(2, threads));
+  // In single precision throughout (half the arithmetic and memory traffic
+  // of double; the maps are the same to a few vertices in thousands): the
+  // bases, and M Phi for the projections.
+  Eigen::MatrixXf phi_a, phi_b, mphi_a, mphi_b;
+  run_threads(nt, [&](int t) {
+    if (nt == 1 || t == 0) {
+      phi_a = a.phi->leftCols(params.k_end).cast<float>();
+      mphi_a = (a.mass->asDiagonal() * a.phi->leftCols(params.k_end)).cast<float>();
+    }
+    if (nt == 1 || t == 1) {
+      phi_b = b.phi->leftCols(params.k_end).cast<float>();
+      mphi_b = (b.mass->asDiagonal() * b.phi->leftCols(params.k_end)).cast<float>();
+    }
+  });
+  // C at size k (src -> dst) from a pointwise map: (M Phi_src)[:, :k]^T Phi_dst[image, :k].
+  auto project = [](const Eigen::MatrixXf& mphi_src, const Eigen::MatrixXf& phi_dst,
+                    const std::vector<int>& image, int k) {
+    Eigen::MatrixXf pulled(mphi_src.rows(), k);
+    for (Eigen::Index i = 0; i < mphi_src.rows(); ++i) pulled.row(i) = phi_dst.row(image[static_cast<size_t>(i)]).leftCols(k);
+    return Eigen::MatrixXf(mphi_src.leftCols(k).transpose() * pulled);
+  };
   for (int k = params.k_start;; k = std::min(params.k_end, k + params.step)) {
     // A vertex i goes where Phi_a(i) C_ab meets Phi_b(j) and Phi_b(j) C_ba comes back to Phi_a(i).
-    RowMatrix pa, pb, fa, fb;  // Phi_a C_ab, Phi_b C_ba, Phi_a[:, :k], Phi_b[:, :k]
+    RowMatrixF pa, pb, fa, fb;  // Phi_a C_ab, Phi_b C_ba, Phi_a[:, :k], Phi_b[:, :k]
     double energy[2] = {0, 0};
     run_threads(nt, [&](int t) {
       if (nt == 1 || t == 0) {
-        out[0].c = map_to_c(*a.phi, *a.mass, *b.phi, out[0].image, k);
-        fa = a.phi->leftCols(k);
-        pa = fa * out[0].c;
+        const Eigen::MatrixXf c = project(mphi_a, phi_b, out[0].image, k);
+        out[0].c = c.cast<double>();
+        fa = phi_a.leftCols(k);
+        pa = phi_a.leftCols(k) * c;
       }
       if (nt == 1 || t == 1) {
-        out[1].c = map_to_c(*b.phi, *b.mass, *a.phi, out[1].image, k);
-        fb = b.phi->leftCols(k);
-        pb = fb * out[1].c;
+        const Eigen::MatrixXf c = project(mphi_b, phi_a, out[1].image, k);
+        out[1].c = c.cast<double>();
+        fb = phi_b.leftCols(k);
+        pb = phi_b.leftCols(k) * c;
       }
     });
     run_threads(nt, [&](int t) {

@@ -77,15 +77,6 @@ int main(int argc, char** argv) {
                        "ZoomOut of both directions together, each map kept near the inverse of the other")
       ->capture_default_str();
   stage.app()
-      .add_option("--refine-rounds", params.refine_rounds,
-                  "INT >= 0: rounds of the geodesic refinement of the final map: every vertex to the\n"
-                  "point whose geodesic distances to the anchors' images match its own to the anchors")
-      ->capture_default_str()->check(CLI::Range(0, 1000));
-  stage.app()
-      .add_option("--refine-anchors", params.refine_anchors,
-                  "INT >= 1: the refinement's anchors, farthest points of the source mesh")
-      ->capture_default_str()->check(CLI::Range(1, 100000));
-  stage.app()
       .add_option("--descriptors", params.descriptors,
                   "INT >= 0: wave kernel signatures (energies) added to the fitted map's functions; 0 = none")
       ->capture_default_str();
