@@ -12,7 +12,8 @@
 //     Laplacian commutativity term, one per direction, and its pointwise map
 //     (global nearest neighbours in the k_start-dimensional embedding);
 //  4. ZoomOut from k_start to k_end eigenfunctions over all (coarse)
-//     vertices, the nearest neighbours searched locally (dense/functional_map.h);
+//     vertices, the nearest neighbours searched locally (dense/functional_map.h),
+//     both directions together, each map near the other's inverse (`bijective`);
 //  5. every vertex: the nearest point of the faces of the target's spectral
 //     embedding around its image, lifted from the coarse to the full target
 //     mesh by the nearest surface point in space.

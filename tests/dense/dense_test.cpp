@@ -283,3 +283,29 @@ TEST_CASE("dense: islands and a stray vertex: the largest component mapped as th
   CHECK_FALSE(clean.method.contains("components"));
   CHECK(clean.warnings.empty());
 }
+
+TEST_CASE("dense: the bijective ZoomOut keeps each map near the other's inverse", "[dense]") {
+  // Creature pose 0 -> pose 1 (one triangulation: the true map is the
+  // identity and one-to-one). Measured: the bijective maps come back about
+  // twice as close to where they started (round trip 3.6e-5 against 7.0e-5
+  // of the diagonal) and reach at least as many of the target's vertices.
+  const pfc::Mesh a = pfc::make_creature(0, 4), b = pfc::make_creature(1, 4);
+  const pfc::Matches m = identity_matches(a, b, spread_vertices(a, 12));
+  auto measure = [&](bool bijective, double& coverage, double& round_trip) {
+    pfc::DenseParams params = small_params();
+    params.bijective = bijective;
+    const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
+    std::vector<char> hit(b.n_vertices(), 0);
+    for (const pfc::SurfacePoint& sp : map.a_to_b) hit[static_cast<size_t>(sp.vertex)] = 1;
+    coverage = static_cast<double>(std::count(hit.begin(), hit.end(), 1)) / static_cast<double>(hit.size());
+    std::vector<pfc::SurfacePoint> back(map.a_to_b.size());
+    for (size_t v = 0; v < back.size(); ++v) back[v] = map.b_to_a[static_cast<size_t>(map.a_to_b[v].vertex)];
+    round_trip = identity_error(a, back);
+  };
+  double cov_plain = 0, trip_plain = 0, cov_bij = 0, trip_bij = 0;
+  measure(false, cov_plain, trip_plain);
+  measure(true, cov_bij, trip_bij);
+  INFO("coverage " << cov_plain << " -> " << cov_bij << ", round trip " << trip_plain << " -> " << trip_bij);
+  CHECK(cov_bij >= cov_plain);
+  CHECK(trip_bij < 0.75 * trip_plain);
+}

@@ -122,7 +122,8 @@ TEST_CASE("pfc-dense: tosca_5k cat0 -> cat2 through match.mk, dense error agains
   }
   const double mean = sum / n / (hi - lo).norm();  // Euclidean, / bounding-box diagonal
   INFO("mean Euclidean error / diagonal " << mean);
-  // Measured 0.025 (Σ3 has 15 pairs, all on the head: the hard case); 0.059
-  // without the feature pairs the map adds (--augment-rounds 0).
-  CHECK(mean < 0.035);
+  // Measured 0.016 (Σ3 has 15 pairs, all on the head: the hard case); 0.025
+  // with each direction's ZoomOut on its own (--no-bijective --k-end 60), 0.059
+  // without the feature pairs the map adds as well (--augment-rounds 0).
+  CHECK(mean < 0.021);
 }
