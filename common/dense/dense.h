@@ -12,7 +12,8 @@
 //     Laplacian commutativity term, one per direction, and its pointwise map
 //     (global nearest neighbours in the k_start-dimensional embedding);
 //  4. ZoomOut from k_start to k_end eigenfunctions over all (coarse)
-//     vertices, the nearest neighbours searched locally (dense/functional_map.h);
+//     vertices, the nearest neighbours searched locally (dense/functional_map.h),
+//     both directions together, each map near the other's inverse (`bijective`);
 //  5. every vertex: the nearest point of the faces of the target's spectral
 //     embedding around its image, lifted from the coarse to the full target
 //     mesh by the nearest surface point in space.
@@ -31,13 +32,15 @@ struct DenseParams {
   int min_pairs = 4;               // fewest Σ3 pairs the fit accepts
   int coarse_vertices = 6000;      // a mesh with more vertices is computed on a proxy of this many
   int k_start = 20;                // eigenfunctions of the fitted map
-  int k_end = 60;                  // eigenfunctions after ZoomOut
+  int k_end = 120;                 // eigenfunctions after ZoomOut
   int k_step = 5;                  // eigenfunctions added per ZoomOut iteration
   std::string init = "fit";        // initial pointwise map: "functions" (nearest landmark-function vector) | "fit" (fitted functional map)
   std::vector<double> scales{0.05, 0.2};  // landmark function scales, fractions of sqrt(area)
   double commutativity = 0.1;      // mu: weight of the Laplacian commutativity term (eigenvalues / lambda_k_start)
   int augment_rounds = 3;          // rounds of landmarks added from feature pairs the map makes mutually
   double augment_radius = 0.12;    // how near a feature must be to the image, x sqrt(area)
+  int augment_k_end = 60;          // ZoomOut's last size in the maps before the final one (they only pair features)
+  bool bijective = true;           // ZoomOut of both directions together, each near the other's inverse
   int descriptors = 0;             // wave kernel signatures added to the fit (energies; 0 = none)
   double descriptor_weight = 1;    // their weight against the landmark functions (per function, equal M-norms)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh

@@ -18,8 +18,9 @@ int main(int argc, char** argv) {
                    "distance from each Σ3 point fit a functional map in the Laplace-Beltrami bases of\n"
                    "both meshes (cotangent Laplacian, lumped mass, unit area), with the Laplacian\n"
                    "commutativity term; ZoomOut (spectral upsampling) refines it from --k-start to\n"
-                   "--k-end eigenfunctions; each vertex goes to the nearest point of the other mesh's\n"
-                   "spectral embedding. Meshes above --coarse-vertices vertices are computed on a\n"
+                   "--k-end eigenfunctions, both directions together, each map kept near the inverse\n"
+                   "of the other (--bijective); each vertex goes to the nearest point of the other\n"
+                   "mesh's spectral embedding. Meshes above --coarse-vertices vertices are computed on a\n"
                    "coarse proxy and lifted to the full mesh (nearest surface point). The orientation\n"
                    "(direct | mirrored) is the map's own, so it follows Σ3. A mesh of several\n"
                    "connected components or with vertices without faces is mapped on its largest\n"
@@ -68,6 +69,13 @@ int main(int argc, char** argv) {
   stage.app()
       .add_option("--augment-radius", params.augment_radius,
                   "REAL > 0: a feature farther than this x sqrt(area) from the image is not paired")
+      ->capture_default_str();
+  stage.app()
+      .add_option("--augment-k-end", params.augment_k_end,
+                  "INT >= 1: eigenfunctions ZoomOut ends at in the maps before the final one (at most --k-end)")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  stage.app().add_flag("--bijective,!--no-bijective", params.bijective,
+                       "ZoomOut of both directions together, each map kept near the inverse of the other")
       ->capture_default_str();
   stage.app()
       .add_option("--descriptors", params.descriptors,
