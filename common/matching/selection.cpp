@@ -120,6 +120,57 @@ int choose_by_agreement(const std::vector<KernelOutcome>& outcomes, int chosen, 
 
 namespace {
 
+// `base` and the pairs the completion from its pairs adds (origin Completion).
+std::vector<MatchPair> with_completion(const std::vector<MatchPair>& base, const FeatureSide& a,
+                                       const FeatureSide& b, const CompletionParams& completion,
+                                       const OrientationParams& orientation, const ObserverParams& observers) {
+  std::vector<FeaturePair> anchors;
+  for (const MatchPair& p : base) anchors.push_back(p.pair);
+  std::vector<MatchPair> all = base;
+  for (const CompletionPair& c : complete_correspondences(anchors, a, b, completion, orientation, observers)) {
+    MatchPair p;
+    p.pair = c.pair;
+    p.cost = c.cost;
+    p.origin = PairOrigin::Completion;
+    all.push_back(p);
+  }
+  return all;
+}
+
+// `all` verified, then judged for orientation as a whole.
+struct Judged {
+  VerificationResult checked;
+  std::vector<MatchPair> verified;  // all[checked.kept]
+  ResultOrientation orientation;    // of `verified`
+  bool judged = false;              // the orientation check ran
+  std::vector<MatchPair> kept() const {
+    std::vector<MatchPair> out;
+    for (int i : orientation.kept_pairs) out.push_back(verified[i]);
+    return out;
+  }
+};
+
+Judged verify_and_judge(const std::vector<MatchPair>& all, const FeatureSide& a, const FeatureSide& b,
+                        const OrientationParams& orientation, const VerificationParams& verification,
+                        const ResultOrientationParams& whole) {
+  std::vector<FeaturePair> flat;
+  for (const MatchPair& p : all) flat.push_back(p.pair);
+  Judged j;
+  j.checked = verify_correspondences(flat, a.geodesics, b.geodesics, feature_types(a), feature_types(b), a.scale,
+                                     b.scale, verification);
+  std::vector<FeaturePair> verified_flat;
+  for (int i : j.checked.kept) {
+    j.verified.push_back(all[i]);
+    verified_flat.push_back(all[i].pair);
+  }
+  ResultOrientationParams judge = whole;
+  judge.enabled = whole.enabled && orientation.enabled;
+  judge.allow_mixed_types = verification.allow_mixed_types;
+  j.orientation = resolve_orientation(verified_flat, a, b, orientation, judge);
+  j.judged = judge.enabled;
+  return j;
+}
+
 // Every kernel completed and verified with the sides' scales as given.
 std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair>>& kernels,
                                          const FeatureSide& a, const FeatureSide& b,
@@ -128,45 +179,20 @@ std::vector<KernelOutcome> complete_each(const std::vector<std::vector<MatchPair
                                          const ObserverParams& observers,
                                          const VerificationParams& verification,
                                          const ResultOrientationParams& whole, int threads) {
-  const std::vector<FeatureType> types_a = feature_types(a), types_b = feature_types(b);
   std::vector<KernelOutcome> outcomes(kernels.size());
   parallel_strided(kernels.size(), worker_threads(threads, kernels.size()), [&](std::size_t k) {
     const std::vector<MatchPair>& kernel = kernels[k];
     KernelOutcome& o = outcomes[k];
-    std::vector<FeaturePair> sigma2;
-    for (const MatchPair& p : kernel) sigma2.push_back(p.pair);
-    const std::vector<CompletionPair> added =
-        complete_correspondences(sigma2, a, b, completion, orientation, observers);
-    std::vector<MatchPair> all = kernel;
-    for (const CompletionPair& c : added) {
-      MatchPair p;
-      p.pair = c.pair;
-      p.cost = c.cost;
-      p.origin = PairOrigin::Completion;
-      all.push_back(p);
-    }
-    std::vector<FeaturePair> flat;
-    for (const MatchPair& p : all) flat.push_back(p.pair);
-    const VerificationResult checked = verify_correspondences(flat, a.geodesics, b.geodesics, types_a,
-                                                              types_b, a.scale, b.scale, verification);
-    std::vector<MatchPair> verified;
-    std::vector<FeaturePair> verified_flat;
-    for (int i : checked.kept) {
-      verified.push_back(all[i]);
-      verified_flat.push_back(all[i].pair);
-    }
-    for (int i : checked.removed) o.dropped.push_back(all[i]);
-    ResultOrientationParams judge = whole;
-    judge.enabled = whole.enabled && orientation.enabled;
-    judge.allow_mixed_types = verification.allow_mixed_types;
-    const ResultOrientation r = resolve_orientation(verified_flat, a, b, orientation, judge);
-    for (int i : r.kept_pairs) o.pairs.push_back(verified[i]);
-    for (int i : r.dropped) o.orientation_dropped.push_back(verified[i]);
-    if (judge.enabled) o.orientation = to_json(r, verified, a, b);
+    const std::vector<MatchPair> all = with_completion(kernel, a, b, completion, orientation, observers);
+    const Judged j = verify_and_judge(all, a, b, orientation, verification, whole);
+    for (int i : j.checked.removed) o.dropped.push_back(all[i]);
+    o.pairs = j.kept();
+    for (int i : j.orientation.dropped) o.orientation_dropped.push_back(j.verified[i]);
+    if (j.judged) o.orientation = to_json(j.orientation, j.verified, a, b);
     o.n_kernel = kernel.size();
-    o.n_added = added.size();
+    o.n_added = all.size() - kernel.size();
     o.n_completed = all.size();
-    o.unverified = checked.floor_reached;
+    o.unverified = j.checked.floor_reached;
   });
   return outcomes;
 }
@@ -181,48 +207,24 @@ void extend_outcome(KernelOutcome& o, const FeatureSide& a, const FeatureSide& b
                     const ObserverParams& observers, const VerificationParams& verification,
                     const ResultOrientationParams& whole) {
   if (o.pairs.empty()) return;
-  const std::vector<FeatureType> types_a = feature_types(a), types_b = feature_types(b);
-  std::vector<FeaturePair> anchors;
-  for (const MatchPair& p : o.pairs) anchors.push_back(p.pair);
   CompletionParams c = completion;
   c.slack = slack;
   c.confirm = confirm;
-  const std::vector<CompletionPair> added = complete_correspondences(anchors, a, b, c, orientation, observers);
-  if (added.empty()) return;
-  std::vector<MatchPair> all = o.pairs;
-  for (const CompletionPair& cp : added) {
-    MatchPair p;
-    p.pair = cp.pair;
-    p.cost = cp.cost;
-    p.origin = PairOrigin::Completion;
-    all.push_back(p);
-  }
-  std::vector<FeaturePair> flat;
-  for (const MatchPair& p : all) flat.push_back(p.pair);
-  const VerificationResult checked = verify_correspondences(flat, a.geodesics, b.geodesics, types_a, types_b,
-                                                            a.scale, b.scale, verification);
-  std::vector<MatchPair> verified;
-  std::vector<FeaturePair> verified_flat;
-  for (int i : checked.kept) {
-    verified.push_back(all[i]);
-    verified_flat.push_back(all[i].pair);
-  }
-  ResultOrientationParams judge = whole;
-  judge.enabled = whole.enabled && orientation.enabled;
-  judge.allow_mixed_types = verification.allow_mixed_types;
-  const ResultOrientation r = resolve_orientation(verified_flat, a, b, orientation, judge);
-  std::vector<MatchPair> kept;
-  for (int i : r.kept_pairs) kept.push_back(verified[i]);
+  const std::vector<MatchPair> all = with_completion(o.pairs, a, b, c, orientation, observers);
+  const size_t n_added = all.size() - o.pairs.size();
+  if (n_added == 0) return;
+  const Judged j = verify_and_judge(all, a, b, orientation, verification, whole);
+  std::vector<MatchPair> kept = j.kept();
   if (kept.size() <= o.pairs.size()) return;  // the extension must add pairs, or the result stays
   const size_t n_before = o.pairs.size();
-  for (int i : checked.removed) o.dropped.push_back(all[i]);
+  for (int i : j.checked.removed) o.dropped.push_back(all[i]);
   o.orientation_dropped.clear();
-  for (int i : r.dropped) o.orientation_dropped.push_back(verified[i]);
-  if (judge.enabled) o.orientation = to_json(r, verified, a, b);
+  for (int i : j.orientation.dropped) o.orientation_dropped.push_back(j.verified[i]);
+  if (j.judged) o.orientation = to_json(j.orientation, j.verified, a, b);
   o.pairs = std::move(kept);
   o.n_extended = static_cast<long>(o.pairs.size()) - static_cast<long>(n_before);
-  o.n_added += added.size();
-  o.n_completed += added.size();
+  o.n_added += n_added;
+  o.n_completed += n_added;
 }
 
 }  // namespace
