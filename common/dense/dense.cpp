@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "dense/assignment.h"
 #include "dense/functional_map.h"
 #include "dense/laplacian.h"
 #include "geometry/components.h"
@@ -338,6 +339,47 @@ Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
   return sp.bary[0] * dst.fine_points[t[0]] + sp.bary[1] * dst.fine_points[t[1]] + sp.bary[2] * dst.fine_points[t[2]];
 }
 
+// The vertex ids of `map` (images on dst's fine mesh) made one-to-one: each
+// image takes a corner of its face, distinct corners for distinct images,
+// the assignment of least total squared distance from the images (a sparse
+// auction, dense/assignment.h). An image whose corners are all taken keeps
+// its nearest corner: its fallback costs as much as its farthest corner. The
+// faces and barycentrics (the continuous map) are unchanged.
+json one_to_one_vertices(const Side& dst, std::vector<SurfacePoint>& map) {
+  const int nd = static_cast<int>(dst.fine_points.size());
+  double edge2 = 0;
+  for (const Triangle& t : dst.fine_tris)
+    for (int k = 0; k < 3; ++k) edge2 += (dst.fine_points[t[k]] - dst.fine_points[t[(k + 1) % 3]]).sqrnorm();
+  edge2 /= static_cast<double>(std::max<size_t>(1, 3 * dst.fine_tris.size()));
+  SparseCosts costs;
+  std::vector<double> fallback;
+  for (const SurfacePoint& sp : map) {
+    const Mesh::Point p = image_point(dst, sp);
+    double worst = 0;
+    for (int c : dst.fine_tris[static_cast<size_t>(sp.face)]) {
+      const double d = (dst.fine_points[static_cast<size_t>(c)] - p).sqrnorm();
+      costs.col.push_back(c);
+      costs.cost.push_back(d);
+      worst = std::max(worst, d);
+    }
+    costs.start.push_back(static_cast<int>(costs.col.size()));
+    fallback.push_back(worst);
+  }
+  const SparseAssignment sa = solve_sparse_assignment(costs, nd, fallback, 1e-3 * edge2);
+  int moved = 0;
+  for (size_t v = 0; v < map.size(); ++v) {
+    const int j = sa.row_to_col[v];
+    if (j < 0 || j == map[v].vertex) continue;
+    map[v].vertex = j;
+    ++moved;
+  }
+  std::vector<char> hit(static_cast<size_t>(nd), 0);
+  for (const SurfacePoint& sp : map) hit[static_cast<size_t>(sp.vertex)] = 1;
+  int covered = 0;
+  for (char h : hit) covered += h;
+  return json{{"moved", moved}, {"kept_nearest", sa.n_fallback}, {"bids", sa.bids}, {"covered", covered}};
+}
+
 // Share of src's faces whose image turns as dst's surface does (outward normals on both).
 double direct_share(const Side& src, const Side& dst, const std::vector<SurfacePoint>& map) {
   const double sign = volume_sign(src.fine_points, src.fine_tris) * volume_sign(dst.fine_points, dst.fine_tris);
@@ -433,7 +475,7 @@ json to_json(const DenseParams& p) {
               {"scales", p.scales},       {"commutativity", p.commutativity},
               {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
               {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius},
-              {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective}};
+              {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective}, {"one_to_one", p.one_to_one}, {"zoomout_one_to_one", p.zoomout_one_to_one}};
 }
 
 namespace {
@@ -490,7 +532,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
   double guide = params.augment_rounds > 0 ? 0 : params.guide;
   // ZoomOut goes to k_end for the final map only; the maps of the rounds
   // before it (they only pair features) stop at augment_k_end.
-  ZoomOutParams zp{params.k_start, params.k_end, params.k_step};
+  ZoomOutParams zp{params.k_start, params.k_end, params.k_step, params.zoomout_one_to_one};
   const int k_mid = std::max(params.k_start, std::min(params.k_end, params.augment_k_end));
   auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
                        Direction& d) {
@@ -632,6 +674,9 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     mapped_all = false;
   }
   if (!mapped_all) map_points(true);
+  json one_to_one = nullptr;
+  if (params.one_to_one)
+    one_to_one = json{{"a_to_b", one_to_one_vertices(sb, out.a_to_b)}, {"b_to_a", one_to_one_vertices(sa, out.b_to_a)}};
   const double share_ab = direct_share(sa, sb, out.a_to_b);
   const double share_ba = direct_share(sb, sa, out.b_to_a);
   out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";
@@ -646,7 +691,8 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
                     {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},
                     {"a_to_b", direction_json(ab)},
                     {"b_to_a", direction_json(ba)},
-                    {"direct_share", json{{"a_to_b", share_ab}, {"b_to_a", share_ba}}}};
+                    {"direct_share", json{{"a_to_b", share_ab}, {"b_to_a", share_ba}}},
+                    {"one_to_one", one_to_one}};
 }
 
 // The kept vertices of a mesh as a mesh of their own, renumbered in the

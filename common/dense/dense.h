@@ -13,10 +13,15 @@
 //     (global nearest neighbours in the k_start-dimensional embedding);
 //  4. ZoomOut from k_start to k_end eigenfunctions over all (coarse)
 //     vertices, the nearest neighbours searched locally (dense/functional_map.h),
-//     both directions together, each map near the other's inverse (`bijective`);
+//     both directions together, each map near the other's inverse (`bijective`),
+//     each step's maps made one-to-one among each image's neighbours
+//     (`zoomout_one_to_one`, dense/assignment.h);
 //  5. every vertex: the nearest point of the faces of the target's spectral
 //     embedding around its image, lifted from the coarse to the full target
-//     mesh by the nearest surface point in space.
+//     mesh by the nearest surface point in space;
+//  6. the vertex ids (`one_to_one`): a corner of each image's face, distinct
+//     corners for distinct images, the assignment of least total squared
+//     distance; an image whose corners are all taken keeps its nearest one.
 // The orientation is that of the map: the share of A's faces whose image
 // turns the same way as B's surface there ("direct" above one half).
 #include <string>
@@ -41,6 +46,11 @@ struct DenseParams {
   double augment_radius = 0.12;    // how near a feature must be to the image, x sqrt(area)
   int augment_k_end = 60;          // ZoomOut's last size in the maps before the final one (they only pair features)
   bool bijective = true;           // ZoomOut of both directions together, each near the other's inverse
+  bool zoomout_one_to_one = true;  // with bijective: each ZoomOut step's maps made one-to-one locally
+                                   // (each vertex's image or one of its neighbours, a sparse auction)
+  bool one_to_one = true;          // vertex ids: a corner of the image's face, distinct corners for
+                                   // distinct images (least total squared distance) instead of the
+                                   // nearest corner
   int descriptors = 0;             // wave kernel signatures added to the fit (energies; 0 = none)
   double descriptor_weight = 1;    // their weight against the landmark functions (per function, equal M-norms)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh

@@ -9,6 +9,7 @@
 #include <nanoflann.hpp>
 
 #include "core/error.h"
+#include "dense/assignment.h"
 #include "core/parallel.h"
 
 namespace pfc {
@@ -165,6 +166,49 @@ double nearest_step(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& 
   return energy;
 }
 
+// The map `next` of a search (nearest_step) made one-to-one: each vertex i
+// of A takes a distinct vertex among next[i] and its neighbours on B, the
+// assignment of least total distance (the same distance as nearest_step's)
+// by a sparse auction (dense/assignment.h); a vertex whose candidates are all
+// taken keeps next[i] (its fallback costs as much as its farthest candidate).
+template <class Rows>
+void spread_one_to_one(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& e2, const Rows& ga, const Rows& gb,
+                       double guide_weight, const std::vector<std::vector<int>>& neighbours_b, std::vector<int>& next) {
+  const int k2 = static_cast<int>(q2.cols());
+  const int nd = guide_weight > 0 ? static_cast<int>(ga.cols()) : 0;
+  auto dist2 = [&](int i, int v) {
+    double d = (q1.row(i) - e1.row(v)).squaredNorm();
+    if (k2 > 0) d += (q2.row(i) - e2.row(v)).squaredNorm();
+    if (nd > 0) d += guide_weight * (ga.row(i) - gb.row(v)).squaredNorm();
+    return d;
+  };
+  const int na = static_cast<int>(q1.rows());
+  SparseCosts costs;
+  std::vector<double> fallback(static_cast<size_t>(na));
+  double mean_best = 0;
+  for (int i = 0; i < na; ++i) {
+    const int v0 = next[static_cast<size_t>(i)];
+    const double d0 = dist2(i, v0);
+    double worst = d0;
+    costs.col.push_back(v0);
+    costs.cost.push_back(d0);
+    for (int w : neighbours_b[static_cast<size_t>(v0)]) {
+      const double d = dist2(i, w);
+      costs.col.push_back(w);
+      costs.cost.push_back(d);
+      worst = std::max(worst, d);
+    }
+    costs.start.push_back(static_cast<int>(costs.col.size()));
+    fallback[static_cast<size_t>(i)] = worst;
+    mean_best += d0;
+  }
+  mean_best /= std::max(1, na);
+  const SparseAssignment sa = solve_sparse_assignment(costs, static_cast<int>(neighbours_b.size()), fallback,
+                                                      std::max(1e-12, 1e-3 * mean_best));
+  for (int i = 0; i < na; ++i)
+    if (sa.row_to_col[static_cast<size_t>(i)] >= 0) next[static_cast<size_t>(i)] = sa.row_to_col[static_cast<size_t>(i)];
+}
+
 // C at size k from a pointwise map: Phi_a[:, :k]^T M_a Phi_b[image, :k].
 Eigen::MatrixXd map_to_c(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_a, const Eigen::MatrixXd& phi_b,
                          const std::vector<int>& image, int k) {
@@ -270,10 +314,14 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
       }
     });
     run_threads(nt, [&](int t) {
-      if (nt == 1 || t == 0)
+      if (nt == 1 || t == 0) {
         energy[0] = nearest_step(pa, fb, fa, pb, ga, gb, w, *a.neighbours, *b.neighbours, out[0].image, next_ab);
-      if (nt == 1 || t == 1)
+        if (params.one_to_one) spread_one_to_one(pa, fb, fa, pb, ga, gb, w, *b.neighbours, next_ab);
+      }
+      if (nt == 1 || t == 1) {
         energy[1] = nearest_step(pb, fa, fb, pa, gb, ga, w, *b.neighbours, *a.neighbours, out[1].image, next_ba);
+        if (params.one_to_one) spread_one_to_one(pb, fa, fb, pa, gb, ga, w, *a.neighbours, next_ba);
+      }
     });
     out[0].image.swap(next_ab);
     out[1].image.swap(next_ba);

@@ -54,6 +54,7 @@ struct ZoomOutParams {
   int k_start = 20;  // size of the initial functional map
   int k_end = 100;   // size of the final one
   int step = 5;      // basis functions added per iteration
+  bool one_to_one = false;  // bijective ZoomOut: each step's maps made one-to-one locally (a sparse auction)
 };
 
 // One ZoomOut iteration: the map at size k and its energy.

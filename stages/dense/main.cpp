@@ -12,16 +12,18 @@
 
 int main(int argc, char** argv) {
   pfc::Stage stage("dense",
-                   "Dense map from Σ3: every vertex of A to a point of B (nearest vertex, face and\n"
+                   "Dense map from Σ3: every vertex of A to a point of B (a vertex, face and\n"
                    "barycentric coordinates) and every vertex of B to A. Σ3 is the only source of\n"
                    "correspondence: landmark functions 1/(1 + g(x, p)/(s sqrt(area))) of the geodesic\n"
                    "distance from each Σ3 point fit a functional map in the Laplace-Beltrami bases of\n"
                    "both meshes (cotangent Laplacian, lumped mass, unit area), with the Laplacian\n"
                    "commutativity term; ZoomOut (spectral upsampling) refines it from --k-start to\n"
                    "--k-end eigenfunctions, both directions together, each map kept near the inverse\n"
-                   "of the other (--bijective); each vertex goes to the nearest point of the other\n"
-                   "mesh's spectral embedding. Meshes above --coarse-vertices vertices are computed on a\n"
-                   "coarse proxy and lifted to the full mesh (nearest surface point). The orientation\n"
+                   "of the other (--bijective) and one-to-one among neighbours (--zoomout-one-to-one);\n"
+                   "each vertex goes to the nearest point of the other mesh's spectral embedding,\n"
+                   "its vertex id a corner of that face, one-to-one where possible (--one-to-one).\n"
+                   "Meshes above --coarse-vertices vertices are computed on a coarse proxy and\n"
+                   "lifted to the full mesh (nearest surface point). The orientation\n"
                    "(direct | mirrored) is the map's own, so it follows Σ3. A mesh of several\n"
                    "connected components or with vertices without faces is mapped on its largest\n"
                    "component by area; its other vertices get no image (-1). Refuses fewer than\n"
@@ -37,8 +39,8 @@ int main(int argc, char** argv) {
   stage.app().add_option("--mesh-b", mesh_b, "mesh B (mesh b of the matches; fingerprint checked)")
       ->required()->type_name("FILE");
   stage.app().add_option("--text", text,
-                         "also write the vertex map A -> B as text: line i = 0-based vertex of B nearest\n"
-                         "to the image of vertex i of A, -1 when it has none")
+                         "also write the vertex map A -> B as text: line i = 0-based vertex of B of the\n"
+                         "image of vertex i of A (see --one-to-one), -1 when it has none")
       ->type_name("FILE");
   stage.app().add_option("--min-pairs", params.min_pairs, "INT >= 1: fewest Σ3 pairs accepted")
       ->capture_default_str()->check(CLI::Range(1, 100000));
@@ -76,6 +78,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 100000));
   stage.app().add_flag("--bijective,!--no-bijective", params.bijective,
                        "ZoomOut of both directions together, each map kept near the inverse of the other")
+      ->capture_default_str();
+  stage.app().add_flag("--zoomout-one-to-one,!--no-zoomout-one-to-one", params.zoomout_one_to_one,
+                       "with --bijective: every ZoomOut step's maps made one-to-one locally (each\n"
+                       "image or one of its neighbours, least total distance in the embedding)")
+      ->capture_default_str();
+  stage.app().add_flag("--one-to-one,!--no-one-to-one", params.one_to_one,
+                       "vertex ids: a corner of each image's face, distinct corners for distinct images\n"
+                       "where they allow (least total squared distance); else the nearest corner")
       ->capture_default_str();
   stage.app()
       .add_option("--descriptors", params.descriptors,
