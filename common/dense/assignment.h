@@ -1,7 +1,8 @@
 #pragma once
 // A minimum-cost assignment on a sparse cost graph: each row takes one of its
-// candidate columns, each column at most one row, or the row takes its
-// fallback instead (shared by any number of rows, a cost of its own).
+// candidate columns, column j at most capacity[j] rows (1 when `capacity` is
+// empty), or the row takes its fallback instead (shared by any number of
+// rows, a cost of its own).
 // Bertsekas' forward auction: rows bid for their best column, a column's
 // price (from 0) rises by the bidder's margin over its second best option
 // plus epsilon, and the outbid row bids again. The total cost is within
@@ -31,9 +32,10 @@ struct SparseAssignment {
 };
 
 // Throws pfc::Error on a column out of [0, n_cols), a non-finite cost,
-// epsilon <= 0 or fallback_cost of the wrong size.
+// epsilon <= 0, fallback_cost or capacity of the wrong size, a capacity < 1.
 // Deterministic.
 SparseAssignment solve_sparse_assignment(const SparseCosts& costs, int n_cols,
-                                         const std::vector<double>& fallback_cost, double epsilon);
+                                         const std::vector<double>& fallback_cost, double epsilon,
+                                         const std::vector<int>& capacity = {});
 
 }  // namespace pfc

@@ -47,6 +47,16 @@ std::vector<std::vector<int>> vertex_neighbours(int n_vertices, const std::vecto
   return nb;
 }
 
+// A third of the area of the faces around each vertex (#V).
+Eigen::VectorXd vertex_areas(const std::vector<Mesh::Point>& p, const std::vector<Triangle>& tris) {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.size()));
+  for (const Triangle& t : tris) {
+    const double a = OpenMesh::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]).norm() / 6;
+    for (int v : t) out[v] += a;
+  }
+  return out;
+}
+
 // Sign of the enclosed volume (+1: faces wound counter-clockwise seen from outside).
 double volume_sign(const std::vector<Mesh::Point>& p, const std::vector<Triangle>& tris) {
   double v = 0;
@@ -345,7 +355,8 @@ Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
 // auction, dense/assignment.h). An image whose corners are all taken keeps
 // its nearest corner: its fallback costs as much as its farthest corner. The
 // faces and barycentrics (the continuous map) are unchanged.
-json one_to_one_vertices(const Side& dst, std::vector<SurfacePoint>& map) {
+json one_to_one_vertices(const Side& src, const Side& dst, std::vector<SurfacePoint>& map) {
+  const Eigen::VectorXd src_area = vertex_areas(src.fine_points, src.fine_tris);
   const int nd = static_cast<int>(dst.fine_points.size());
   double edge2 = 0;
   for (const Triangle& t : dst.fine_tris)
@@ -365,7 +376,8 @@ json one_to_one_vertices(const Side& dst, std::vector<SurfacePoint>& map) {
     costs.start.push_back(static_cast<int>(costs.col.size()));
     fallback.push_back(worst);
   }
-  const SparseAssignment sa = solve_sparse_assignment(costs, nd, fallback, 1e-3 * edge2);
+  const SparseAssignment sa =
+      solve_sparse_assignment(costs, nd, fallback, 1e-3 * edge2, area_capacity(vertex_areas(dst.fine_points, dst.fine_tris), src_area));
   int moved = 0;
   for (size_t v = 0; v < map.size(); ++v) {
     const int j = sa.row_to_col[v];
@@ -676,7 +688,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
   if (!mapped_all) map_points(true);
   json one_to_one = nullptr;
   if (params.one_to_one)
-    one_to_one = json{{"a_to_b", one_to_one_vertices(sb, out.a_to_b)}, {"b_to_a", one_to_one_vertices(sa, out.b_to_a)}};
+    one_to_one = json{{"a_to_b", one_to_one_vertices(sa, sb, out.a_to_b)}, {"b_to_a", one_to_one_vertices(sb, sa, out.b_to_a)}};
   const double share_ab = direct_share(sa, sb, out.a_to_b);
   const double share_ba = direct_share(sb, sa, out.b_to_a);
   out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";

@@ -108,6 +108,15 @@ std::vector<int> nearest_rows(const Eigen::MatrixXd& queries, const Eigen::Matri
   return out;
 }
 
+std::vector<int> area_capacity(const Eigen::VectorXd& target_area, const Eigen::VectorXd& source_area) {
+  const double unit = source_area.sum() / std::max<Eigen::Index>(1, source_area.size());
+  const double scale = target_area.sum() > 0 && unit > 0 ? source_area.sum() / target_area.sum() / unit : 1;
+  std::vector<int> out(static_cast<size_t>(target_area.size()));
+  for (Eigen::Index j = 0; j < target_area.size(); ++j)
+    out[static_cast<size_t>(j)] = std::max(1, static_cast<int>(std::lround(target_area[j] * scale)));
+  return out;
+}
+
 // ---- ZoomOut --------------------------------------------------------------
 
 namespace {
@@ -166,14 +175,17 @@ double nearest_step(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& 
   return energy;
 }
 
-// The map `next` of a search (nearest_step) made one-to-one: each vertex i
-// of A takes a distinct vertex among next[i] and its neighbours on B, the
-// assignment of least total distance (the same distance as nearest_step's)
-// by a sparse auction (dense/assignment.h); a vertex whose candidates are all
-// taken keeps next[i] (its fallback costs as much as its farthest candidate).
+// The map `next` of a search (nearest_step) made one-to-one by area: each
+// vertex i of A takes one of next[i] and its neighbours on B, vertex j of B
+// at most capacity[j] of them (its area in units of A's mean vertex area,
+// area_capacity), the assignment of least total distance (the same distance
+// as nearest_step's) by a sparse auction (dense/assignment.h); a vertex
+// whose candidates are all full keeps next[i] (its fallback costs as much as
+// its farthest candidate).
 template <class Rows>
 void spread_one_to_one(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& e2, const Rows& ga, const Rows& gb,
-                       double guide_weight, const std::vector<std::vector<int>>& neighbours_b, std::vector<int>& next) {
+                       double guide_weight, const std::vector<std::vector<int>>& neighbours_b,
+                       const std::vector<int>& capacity, std::vector<int>& next) {
   const int k2 = static_cast<int>(q2.cols());
   const int nd = guide_weight > 0 ? static_cast<int>(ga.cols()) : 0;
   auto dist2 = [&](int i, int v) {
@@ -204,7 +216,7 @@ void spread_one_to_one(const Rows& q1, const Rows& e1, const Rows& q2, const Row
   }
   mean_best /= std::max(1, na);
   const SparseAssignment sa = solve_sparse_assignment(costs, static_cast<int>(neighbours_b.size()), fallback,
-                                                      std::max(1e-12, 1e-3 * mean_best));
+                                                      std::max(1e-12, 1e-3 * mean_best), capacity);
   for (int i = 0; i < na; ++i)
     if (sa.row_to_col[static_cast<size_t>(i)] >= 0) next[static_cast<size_t>(i)] = sa.row_to_col[static_cast<size_t>(i)];
 }
@@ -274,6 +286,9 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
   out[1].image = image_ba0;
   std::vector<int> next_ab, next_ba;
   const int nt = std::max(1, std::min(2, threads));
+  // How many of the other mesh's vertices each vertex may receive (one-to-one by area).
+  const std::vector<int> cap_b = params.one_to_one ? area_capacity(*b.mass, *a.mass) : std::vector<int>();
+  const std::vector<int> cap_a = params.one_to_one ? area_capacity(*a.mass, *b.mass) : std::vector<int>();
   // In single precision throughout (half the arithmetic and memory traffic
   // of double; the maps are the same to a few vertices in thousands): the
   // bases, and M Phi for the projections.
@@ -316,11 +331,11 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
     run_threads(nt, [&](int t) {
       if (nt == 1 || t == 0) {
         energy[0] = nearest_step(pa, fb, fa, pb, ga, gb, w, *a.neighbours, *b.neighbours, out[0].image, next_ab);
-        if (params.one_to_one) spread_one_to_one(pa, fb, fa, pb, ga, gb, w, *b.neighbours, next_ab);
+        if (params.one_to_one) spread_one_to_one(pa, fb, fa, pb, ga, gb, w, *b.neighbours, cap_b, next_ab);
       }
       if (nt == 1 || t == 1) {
         energy[1] = nearest_step(pb, fa, fb, pa, gb, ga, w, *b.neighbours, *a.neighbours, out[1].image, next_ba);
-        if (params.one_to_one) spread_one_to_one(pb, fa, fb, pa, gb, ga, w, *a.neighbours, next_ba);
+        if (params.one_to_one) spread_one_to_one(pb, fa, fb, pa, gb, ga, w, *a.neighbours, cap_a, next_ba);
       }
     });
     out[0].image.swap(next_ab);

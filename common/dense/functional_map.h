@@ -50,11 +50,17 @@ class RowIndex {
 std::vector<int> nearest_rows(const Eigen::MatrixXd& queries, const Eigen::MatrixXd& points,
                               std::vector<double>* dist2 = nullptr);
 
+// Capacities for a one-to-one assignment by area: for each vertex j of the
+// target, its area in units of the source's mean vertex area (both meshes
+// scaled to the same total), rounded, at least 1. Equal, even meshings give 1
+// everywhere; a target vertex twice the source's mean area takes 2.
+std::vector<int> area_capacity(const Eigen::VectorXd& target_area, const Eigen::VectorXd& source_area);
+
 struct ZoomOutParams {
   int k_start = 20;  // size of the initial functional map
   int k_end = 100;   // size of the final one
   int step = 5;      // basis functions added per iteration
-  bool one_to_one = false;  // bijective ZoomOut: each step's maps made one-to-one locally (a sparse auction)
+  bool one_to_one = false;  // bijective ZoomOut: each step's maps made one-to-one by area locally (a sparse auction)
 };
 
 // One ZoomOut iteration: the map at size k and its energy.

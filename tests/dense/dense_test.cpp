@@ -5,7 +5,10 @@
 // on 1 and 2 threads; the refusals (too few pairs, another mesh, a largest
 // component too small); the coarse proxy route (lifted to the full mesh); and
 // meshes with islands and stray vertices, mapped on their largest component;
-// Σ3 on one part of the shape grown by the feature points the map pairs.
+// Σ3 on one part of the shape grown by the feature points the map pairs;
+// the one-to-one steps on two meshings of the creature (each pose decimated
+// on its own): closer to the truth, more of the target reached, the vertex
+// ids corners of the image's face within the target's vertex areas.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +19,8 @@
 
 #include "core/error.h"
 #include "dense/dense.h"
+#include "dense/functional_map.h"
+#include "synthetic/remesh.h"
 #include "synthetic/shape.h"
 #include "test_support.h"
 
@@ -308,4 +313,123 @@ TEST_CASE("dense: the bijective ZoomOut keeps each map near the other's inverse"
   INFO("coverage " << cov_plain << " -> " << cov_bij << ", round trip " << trip_plain << " -> " << trip_bij);
   CHECK(cov_bij >= cov_plain);
   CHECK(trip_bij < 0.75 * trip_plain);
+}
+
+namespace {
+
+// Share of the target's vertices (n_target) that are some image's vertex.
+double vertex_coverage(const std::vector<pfc::SurfacePoint>& map, size_t n_target) {
+  std::vector<char> hit(n_target, 0);
+  for (const pfc::SurfacePoint& sp : map) hit[static_cast<size_t>(sp.vertex)] = 1;
+  return static_cast<double>(std::count(hit.begin(), hit.end(), 1)) / static_cast<double>(n_target);
+}
+
+// Two meshings of the creature: pose 0 and pose 1 each decimated on its own
+// to 70 % of the vertices (quadric decimation: dense where curved, each pose
+// its own triangulation), with 12 Σ3 pairs at vertices both keep. The truth
+// of A's vertex i is where its input vertex lies on pose 1.
+struct Remeshed {
+  pfc::Decimated a, b;
+  pfc::Matches m;
+  std::vector<pfc::Mesh::Point> truth;  // #V(A): the true image of each vertex of A
+};
+
+Remeshed remeshed_creature() {
+  const pfc::Mesh p0 = pfc::make_creature(0, 4), p1 = pfc::make_creature(1, 4);
+  pfc::DecimateParams dp;
+  dp.target_vertices = static_cast<int>(0.7 * static_cast<double>(p0.n_vertices()));
+  Remeshed r{pfc::decimate(p0, dp), pfc::decimate(p1, dp), {}, {}};
+  std::vector<int> in_b(p1.n_vertices(), -1);
+  for (size_t j = 0; j < r.b.vertex_map.size(); ++j) in_b[static_cast<size_t>(r.b.vertex_map[j])] = static_cast<int>(j);
+  r.m.stage = "sigma3";
+  r.m.a.mesh = pfc::mesh_info(r.a.mesh);
+  r.m.b.mesh = pfc::mesh_info(r.b.mesh);
+  for (int v : spread_vertices(r.a.mesh, 40)) {
+    const int j = in_b[static_cast<size_t>(r.a.vertex_map[static_cast<size_t>(v)])];
+    if (j < 0 || r.m.pairs.size() == 12) continue;
+    const int k = static_cast<int>(r.m.pairs.size());
+    r.m.a.features.push_back({v, pfc::FeatureType::Max, 0, 0});
+    r.m.b.features.push_back({j, pfc::FeatureType::Max, 0, 0});
+    r.m.pairs.push_back({{k, k}, 0, pfc::PairOrigin::Assignment, -1});
+  }
+  const std::vector<pfc::Mesh::Point> q = pfc::mesh_points(p1);
+  for (int o : r.a.vertex_map) r.truth.push_back(q[static_cast<size_t>(o)]);
+  return r;
+}
+
+// Mean distance between the image vertices and the truth.
+double remeshed_error(const Remeshed& r, const pfc::DenseMap& map) {
+  const std::vector<pfc::Mesh::Point> pb = pfc::mesh_points(r.b.mesh);
+  double sum = 0;
+  for (size_t v = 0; v < map.a_to_b.size(); ++v) sum += (r.truth[v] - pb[static_cast<size_t>(map.a_to_b[v].vertex)]).norm();
+  return sum / static_cast<double>(map.a_to_b.size());
+}
+
+}  // namespace
+
+TEST_CASE("dense: one-to-one vertex ids are corners of the image's face, within the target's areas", "[dense]") {
+  // The continuous map (faces, barycentrics) is the same with and without;
+  // each vertex id is a corner of its face; no vertex of B takes more images
+  // than its area allows, but for those that fell back to their nearest
+  // corner; more of B is reached.
+  const Remeshed r = remeshed_creature();
+  REQUIRE(r.m.pairs.size() == 12);
+  const pfc::Mesh& b = r.b.mesh;
+  pfc::DenseParams params = small_params();
+  params.one_to_one = false;
+  const pfc::DenseMap nearest = pfc::run_dense(r.m, r.a.mesh, b, params);
+  params.one_to_one = true;
+  const pfc::DenseMap spread = pfc::run_dense(r.m, r.a.mesh, b, params);
+  const std::vector<pfc::Triangle> tb = pfc::mesh_triangles(b);
+  const std::vector<pfc::Mesh::Point> pb = pfc::mesh_points(b);
+  bool same_points = true, corners = true, nearest_corner = true;
+  std::vector<int> uses(b.n_vertices(), 0);
+  for (size_t v = 0; v < r.a.mesh.n_vertices(); ++v) {
+    const pfc::SurfacePoint &x = nearest.a_to_b[v], &y = spread.a_to_b[v];
+    same_points = same_points && x.face == y.face && x.bary == y.bary;
+    const pfc::Triangle& t = tb[static_cast<size_t>(y.face)];
+    corners = corners && (y.vertex == t[0] || y.vertex == t[1] || y.vertex == t[2]);
+    const pfc::Mesh::Point p = x.bary[0] * pb[t[0]] + x.bary[1] * pb[t[1]] + x.bary[2] * pb[t[2]];
+    for (int c : t) nearest_corner = nearest_corner && (pb[static_cast<size_t>(x.vertex)] - p).norm() <= (pb[c] - p).norm() + 1e-12;
+    ++uses[static_cast<size_t>(y.vertex)];
+  }
+  CHECK(same_points);
+  CHECK(corners);
+  CHECK(nearest_corner);
+  // Capacities as pfc-dense computes them: B's vertex areas in units of A's mean.
+  auto areas = [](const pfc::Mesh& mesh) {
+    const std::vector<pfc::Mesh::Point> p = pfc::mesh_points(mesh);
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.size()));
+    for (const pfc::Triangle& t : pfc::mesh_triangles(mesh))
+      for (int v : t) out[v] += (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm() / 6;
+    return out;
+  };
+  const std::vector<int> cap = pfc::area_capacity(areas(b), areas(r.a.mesh));
+  long over = 0;
+  for (size_t j = 0; j < uses.size(); ++j) over += std::max(0, uses[j] - cap[j]);
+  const int kept = spread.method["one_to_one"]["a_to_b"]["kept_nearest"].get<int>();
+  CHECK(over <= kept);
+  const double before = vertex_coverage(nearest.a_to_b, b.n_vertices()),
+               after = vertex_coverage(spread.a_to_b, b.n_vertices());
+  INFO("coverage " << before << " -> " << after << ", kept nearest " << kept << ", over capacity " << over);
+  CHECK(after > before + 0.01);
+  CHECK(spread.method["one_to_one"]["a_to_b"]["covered"].get<double>() / static_cast<double>(b.n_vertices()) ==
+        Approx(after));
+}
+
+TEST_CASE("dense: one-to-one ZoomOut steps bring a remeshed pair closer to the truth", "[dense]") {
+  // Measured: mean error 0.0112 -> 0.0102 (mesh units), coverage 0.906 -> 0.917.
+  const Remeshed r = remeshed_creature();
+  pfc::DenseParams params = small_params();
+  params.one_to_one = false;  // nearest corners: the coverage is the ZoomOut map's own
+  params.zoomout_one_to_one = false;
+  const pfc::DenseMap plain = pfc::run_dense(r.m, r.a.mesh, r.b.mesh, params);
+  params.zoomout_one_to_one = true;
+  const pfc::DenseMap spread = pfc::run_dense(r.m, r.a.mesh, r.b.mesh, params);
+  const size_t nb = r.b.mesh.n_vertices();
+  const double cov0 = vertex_coverage(plain.a_to_b, nb), cov1 = vertex_coverage(spread.a_to_b, nb);
+  const double e0 = remeshed_error(r, plain), e1 = remeshed_error(r, spread);
+  INFO("coverage " << cov0 << " -> " << cov1 << ", error " << e0 << " -> " << e1);
+  CHECK(cov1 > cov0);
+  CHECK(e1 < 0.95 * e0);
 }
