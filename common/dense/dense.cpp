@@ -356,28 +356,30 @@ Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
 // its nearest corner: its fallback costs as much as its farthest corner. The
 // faces and barycentrics (the continuous map) are unchanged.
 json one_to_one_vertices(const Side& src, const Side& dst, std::vector<SurfacePoint>& map) {
-  const Eigen::VectorXd src_area = vertex_areas(src.fine_points, src.fine_tris);
   const int nd = static_cast<int>(dst.fine_points.size());
-  double edge2 = 0;
-  for (const Triangle& t : dst.fine_tris)
-    for (int k = 0; k < 3; ++k) edge2 += (dst.fine_points[t[k]] - dst.fine_points[t[(k + 1) % 3]]).sqrnorm();
-  edge2 /= static_cast<double>(std::max<size_t>(1, 3 * dst.fine_tris.size()));
   SparseCosts costs;
   std::vector<double> fallback;
+  double mean_nearest = 0;
   for (const SurfacePoint& sp : map) {
     const Mesh::Point p = image_point(dst, sp);
-    double worst = 0;
+    double worst = 0, nearest = std::numeric_limits<double>::infinity();
     for (int c : dst.fine_tris[static_cast<size_t>(sp.face)]) {
       const double d = (dst.fine_points[static_cast<size_t>(c)] - p).sqrnorm();
       costs.col.push_back(c);
       costs.cost.push_back(d);
       worst = std::max(worst, d);
+      nearest = std::min(nearest, d);
     }
     costs.start.push_back(static_cast<int>(costs.col.size()));
     fallback.push_back(worst);
+    mean_nearest += nearest;
   }
-  const SparseAssignment sa =
-      solve_sparse_assignment(costs, nd, fallback, 1e-3 * edge2, area_capacity(vertex_areas(dst.fine_points, dst.fine_tris), src_area));
+  mean_nearest /= static_cast<double>(std::max<size_t>(1, map.size()));
+  // The auction's precision: a tenth of the mean cost of the nearest corners.
+  const double eps = std::max(0.1 * mean_nearest, 1e-12 * dst.fine_sqrt_area * dst.fine_sqrt_area);
+  const SparseAssignment sa = solve_sparse_assignment(
+      costs, nd, fallback, eps,
+      area_capacity(vertex_areas(dst.fine_points, dst.fine_tris), vertex_areas(src.fine_points, src.fine_tris)));
   int moved = 0;
   for (size_t v = 0; v < map.size(); ++v) {
     const int j = sa.row_to_col[v];

@@ -181,7 +181,9 @@ double nearest_step(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& 
 // area_capacity), the assignment of least total distance (the same distance
 // as nearest_step's) by a sparse auction (dense/assignment.h); a vertex
 // whose candidates are all full keeps next[i] (its fallback costs as much as
-// its farthest candidate).
+// its farthest candidate). The auction's precision is a tenth of the mean
+// distance to next[i]: measured on the 22 tosca_5k pairs, a thousandth gives
+// the same maps (dense C 0.0120 against 0.0118) at 7 times the bids.
 template <class Rows>
 void spread_one_to_one(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& e2, const Rows& ga, const Rows& gb,
                        double guide_weight, const std::vector<std::vector<int>>& neighbours_b,
@@ -216,7 +218,7 @@ void spread_one_to_one(const Rows& q1, const Rows& e1, const Rows& q2, const Row
   }
   mean_best /= std::max(1, na);
   const SparseAssignment sa = solve_sparse_assignment(costs, static_cast<int>(neighbours_b.size()), fallback,
-                                                      std::max(1e-12, 1e-3 * mean_best), capacity);
+                                                      std::max(1e-12, 0.1 * mean_best), capacity);
   for (int i = 0; i < na; ++i)
     if (sa.row_to_col[static_cast<size_t>(i)] >= 0) next[static_cast<size_t>(i)] = sa.row_to_col[static_cast<size_t>(i)];
 }
