@@ -27,7 +27,7 @@ namespace pfc {
 struct SurfacePoint {
   // "No image" (a vertex outside the largest component pfc-dense maps): vertex
   // -1, face -1, bary [0, 0, 0] (the default).
-  int vertex = -1;  // 0-based id of the target mesh's vertex nearest to the image
+  int vertex = -1;  // 0-based id of the target mesh's vertex of the image: a corner of `face` (FORMATS.md)
   int face = -1;    // 0-based index in the target mesh's face list (core/mesh) of the face holding the image
   std::array<double, 3> bary{};  // barycentric coordinates w.r.t. that face's 3 vertices in face-list order (sum 1)
 };
