@@ -89,7 +89,7 @@ int RowIndex::nearest(const double* query, double* dist2) const {
 std::vector<int> nearest_rows(const Eigen::MatrixXd& queries, const Eigen::MatrixXd& points,
                               std::vector<double>* dist2) {
   if (queries.cols() != points.cols() || points.rows() < 1) throw Error("nearest rows: bad shape");
-  const Eigen::Index n = queries.rows(), m = points.rows(), block = 256;
+  const Eigen::Index n = queries.rows(), block = 256;
   const Eigen::MatrixXd pt = points.transpose();                // d x m
   const Eigen::RowVectorXd pn = points.rowwise().squaredNorm().transpose();  // 1 x m
   std::vector<int> out(static_cast<size_t>(n));
