@@ -418,7 +418,7 @@ TEST_CASE("dense: one-to-one vertex ids are corners of the image's face, within 
 }
 
 TEST_CASE("dense: one-to-one ZoomOut steps bring a remeshed pair closer to the truth", "[dense]") {
-  // Measured: mean error 0.0112 -> 0.0102 (mesh units), coverage 0.906 -> 0.917.
+  // Measured: mean error 0.0112 -> 0.0101 (mesh units), coverage 0.906 -> 0.919.
   const Remeshed r = remeshed_creature();
   pfc::DenseParams params = small_params();
   params.one_to_one = false;  // nearest corners: the coverage is the ZoomOut map's own
