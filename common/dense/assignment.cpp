@@ -91,7 +91,7 @@ SparseAssignment solve_sparse_assignment(const SparseCosts& costs, int n_cols, c
       out.row_to_col[static_cast<size_t>(prev)] = -1;
       queue.push_back(prev);
     }
-    }
+  }
   for (int i = 0; i < n; ++i) {
     const int j = out.row_to_col[static_cast<size_t>(i)];
     if (j < 0) {

@@ -8,9 +8,9 @@
 // plus epsilon, and the outbid row bids again. The total cost is within
 // n_rows x epsilon of the optimum. One phase: epsilon-scaling, which keeps
 // the prices of a coarse phase, overprices the columns against the fallbacks
-// of a problem with more rows than columns. matching/hungarian.h solves the dense problems of Σ1; this one
-// serves the dense map's vertices (tens of thousands of rows, ~20
-// candidates each).
+// of a problem with more rows than columns. matching/hungarian.h solves the
+// dense problems of Σ1; this one serves the dense map's vertices (up to
+// millions of rows, 3–20 candidates each).
 #include <vector>
 
 namespace pfc {

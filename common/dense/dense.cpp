@@ -47,16 +47,6 @@ std::vector<std::vector<int>> vertex_neighbours(int n_vertices, const std::vecto
   return nb;
 }
 
-// A third of the area of the faces around each vertex (#V).
-Eigen::VectorXd vertex_areas(const std::vector<Mesh::Point>& p, const std::vector<Triangle>& tris) {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.size()));
-  for (const Triangle& t : tris) {
-    const double a = OpenMesh::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]).norm() / 6;
-    for (int v : t) out[v] += a;
-  }
-  return out;
-}
-
 // Sign of the enclosed volume (+1: faces wound counter-clockwise seen from outside).
 double volume_sign(const std::vector<Mesh::Point>& p, const std::vector<Triangle>& tris) {
   double v = 0;
@@ -349,13 +339,14 @@ Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
   return sp.bary[0] * dst.fine_points[t[0]] + sp.bary[1] * dst.fine_points[t[1]] + sp.bary[2] * dst.fine_points[t[2]];
 }
 
-// The vertex ids of `map` (images on dst's fine mesh) made one-to-one: each
-// image takes a corner of its face, distinct corners for distinct images,
+// The vertex ids of `map` (images on dst's fine mesh) made one-to-one by
+// area: each image takes a corner of its face, corner j at most capacity[j]
+// images (area_capacity of dst's fine vertex areas against the source's),
 // the assignment of least total squared distance from the images (a sparse
-// auction, dense/assignment.h). An image whose corners are all taken keeps
+// auction, dense/assignment.h). An image whose corners are all full keeps
 // its nearest corner: its fallback costs as much as its farthest corner. The
 // faces and barycentrics (the continuous map) are unchanged.
-json one_to_one_vertices(const Side& src, const Side& dst, std::vector<SurfacePoint>& map) {
+json one_to_one_vertices(const Side& dst, const std::vector<int>& capacity, std::vector<SurfacePoint>& map) {
   const int nd = static_cast<int>(dst.fine_points.size());
   SparseCosts costs;
   std::vector<double> fallback;
@@ -377,9 +368,7 @@ json one_to_one_vertices(const Side& src, const Side& dst, std::vector<SurfacePo
   mean_nearest /= static_cast<double>(std::max<size_t>(1, map.size()));
   // The auction's precision: a tenth of the mean cost of the nearest corners.
   const double eps = std::max(0.1 * mean_nearest, 1e-12 * dst.fine_sqrt_area * dst.fine_sqrt_area);
-  const SparseAssignment sa = solve_sparse_assignment(
-      costs, nd, fallback, eps,
-      area_capacity(vertex_areas(dst.fine_points, dst.fine_tris), vertex_areas(src.fine_points, src.fine_tris)));
+  const SparseAssignment sa = solve_sparse_assignment(costs, nd, fallback, eps, capacity);
   int moved = 0;
   for (size_t v = 0; v < map.size(); ++v) {
     const int j = sa.row_to_col[v];
@@ -489,7 +478,8 @@ json to_json(const DenseParams& p) {
               {"scales", p.scales},       {"commutativity", p.commutativity},
               {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
               {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius},
-              {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective}, {"one_to_one", p.one_to_one}, {"zoomout_one_to_one", p.zoomout_one_to_one}};
+              {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective},
+              {"zoomout_one_to_one", p.zoomout_one_to_one}, {"one_to_one", p.one_to_one}};
 }
 
 namespace {
@@ -689,8 +679,12 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
   }
   if (!mapped_all) map_points(true);
   json one_to_one = nullptr;
-  if (params.one_to_one)
-    one_to_one = json{{"a_to_b", one_to_one_vertices(sa, sb, out.a_to_b)}, {"b_to_a", one_to_one_vertices(sb, sa, out.b_to_a)}};
+  if (params.one_to_one) {
+    const Eigen::VectorXd area_a = lumped_mass(sa.fine_points, sa.fine_tris),
+                          area_b = lumped_mass(sb.fine_points, sb.fine_tris);
+    one_to_one = json{{"a_to_b", one_to_one_vertices(sb, area_capacity(area_b, area_a), out.a_to_b)},
+                      {"b_to_a", one_to_one_vertices(sa, area_capacity(area_a, area_b), out.b_to_a)}};
+  }
   const double share_ab = direct_share(sa, sb, out.a_to_b);
   const double share_ba = direct_share(sb, sa, out.b_to_a);
   out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";

@@ -9,8 +9,8 @@
 #include <nanoflann.hpp>
 
 #include "core/error.h"
-#include "dense/assignment.h"
 #include "core/parallel.h"
+#include "dense/assignment.h"
 
 namespace pfc {
 
@@ -124,38 +124,42 @@ namespace {
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// One search of ZoomOut: every vertex i of A to the vertex v of B minimising
+// The distance ZoomOut's searches minimise between vertex i of A and vertex v of B:
 //   |q1(i) - e1(v)|^2 + |q2(i) - e2(v)|^2 + guide_weight |ga(i) - gb(v)|^2
-// (q2, e2 may have no columns), from the best of i's image and its
-// neighbours' images, descending over B's edges. A sum stops as soon as it
-// exceeds the best so far (the result is the full search's). Returns the sum
-// of the squared distances reached.
+// (q2, e2 may have no columns; no guide term when guide_weight is 0).
 template <class Rows>
-double nearest_step(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& e2, const Rows& ga, const Rows& gb,
-                    double guide_weight,
-                    const std::vector<std::vector<int>>& neighbours_a,
-                    const std::vector<std::vector<int>>& neighbours_b, const std::vector<int>& image,
-                    std::vector<int>& next) {
-  const int k2 = static_cast<int>(q2.cols());
-  const int nd = guide_weight > 0 ? static_cast<int>(ga.cols()) : 0;
+struct SearchDistance {
+  const Rows &q1, &e1, &q2, &e2, &ga, &gb;
+  double guide_weight;
+  int rows() const { return static_cast<int>(q1.rows()); }
   // The squared distance, or a value above `bound` once the sum passes it.
-  auto dist2 = [&](int i, int v, double bound) -> double {
+  double operator()(int i, int v, double bound = std::numeric_limits<double>::infinity()) const {
     double d = (q1.row(i) - e1.row(v)).squaredNorm();
     if (d > bound) return d;
-    if (k2 > 0) {
+    if (q2.cols() > 0) {
       d += (q2.row(i) - e2.row(v)).squaredNorm();
       if (d > bound) return d;
     }
-    if (nd > 0) d += guide_weight * (ga.row(i) - gb.row(v)).squaredNorm();
+    if (guide_weight > 0) d += guide_weight * (ga.row(i) - gb.row(v)).squaredNorm();
     return d;
-  };
-  constexpr double kNone = std::numeric_limits<double>::infinity();
-  const int na = static_cast<int>(q1.rows());
+  }
+};
+
+// One search of ZoomOut: every vertex i of A to the vertex v of B minimising
+// dist2(i, v), from the best of i's image and its neighbours' images,
+// descending over B's edges. A sum stops as soon as it exceeds the best so
+// far (the result is the full search's). Returns the sum of the squared
+// distances reached.
+template <class Rows>
+double nearest_step(const SearchDistance<Rows>& dist2, const std::vector<std::vector<int>>& neighbours_a,
+                    const std::vector<std::vector<int>>& neighbours_b, const std::vector<int>& image,
+                    std::vector<int>& next) {
+  const int na = dist2.rows();
   next.resize(static_cast<size_t>(na));
   double energy = 0;
   for (int i = 0; i < na; ++i) {
     int best = image[static_cast<size_t>(i)];
-    double best_d = dist2(i, best, kNone);
+    double best_d = dist2(i, best);
     for (int j : neighbours_a[static_cast<size_t>(i)]) {
       const int v = image[static_cast<size_t>(j)];
       if (v == best) continue;
@@ -178,25 +182,15 @@ double nearest_step(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& 
 // The map `next` of a search (nearest_step) made one-to-one by area: each
 // vertex i of A takes one of next[i] and its neighbours on B, vertex j of B
 // at most capacity[j] of them (its area in units of A's mean vertex area,
-// area_capacity), the assignment of least total distance (the same distance
-// as nearest_step's) by a sparse auction (dense/assignment.h); a vertex
-// whose candidates are all full keeps next[i] (its fallback costs as much as
-// its farthest candidate). The auction's precision is a tenth of the mean
+// area_capacity), the assignment of least total dist2 by a sparse auction
+// (dense/assignment.h); a vertex whose candidates are all full keeps next[i]
+// (its fallback costs as much as its farthest candidate). The auction's precision is a tenth of the mean
 // distance to next[i]: measured on the 22 tosca_5k pairs, a thousandth gives
 // the same maps (dense C 0.0120 against 0.0118) at 7 times the bids.
 template <class Rows>
-void spread_one_to_one(const Rows& q1, const Rows& e1, const Rows& q2, const Rows& e2, const Rows& ga, const Rows& gb,
-                       double guide_weight, const std::vector<std::vector<int>>& neighbours_b,
+void spread_one_to_one(const SearchDistance<Rows>& dist2, const std::vector<std::vector<int>>& neighbours_b,
                        const std::vector<int>& capacity, std::vector<int>& next) {
-  const int k2 = static_cast<int>(q2.cols());
-  const int nd = guide_weight > 0 ? static_cast<int>(ga.cols()) : 0;
-  auto dist2 = [&](int i, int v) {
-    double d = (q1.row(i) - e1.row(v)).squaredNorm();
-    if (k2 > 0) d += (q2.row(i) - e2.row(v)).squaredNorm();
-    if (nd > 0) d += guide_weight * (ga.row(i) - gb.row(v)).squaredNorm();
-    return d;
-  };
-  const int na = static_cast<int>(q1.rows());
+  const int na = dist2.rows();
   SparseCosts costs;
   std::vector<double> fallback(static_cast<size_t>(na));
   double mean_best = 0;
@@ -265,8 +259,9 @@ ZoomOutResult zoomout(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_
     out.c = map_to_c(phi_a, mass_a, phi_b, out.image, k);
     const RowMatrix q = phi_a.leftCols(k) * out.c;  // #V(A) x k
     const RowMatrix e = phi_b.leftCols(k);          // #V(B) x k
-    const double energy = nearest_step(q, e, RowMatrix(), RowMatrix(), ga, gb, guided ? guide_weight : 0, neighbours_a,
-                                       neighbours_b, out.image, next);
+    const RowMatrix none;
+    const SearchDistance<RowMatrix> dist2{q, e, none, none, ga, gb, guided ? guide_weight : 0};
+    const double energy = nearest_step(dist2, neighbours_a, neighbours_b, out.image, next);
     out.image.swap(next);
     out.steps.push_back({k, energy / std::max(1, na)});
     if (k >= params.k_end) break;
@@ -332,12 +327,14 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
     });
     run_threads(nt, [&](int t) {
       if (nt == 1 || t == 0) {
-        energy[0] = nearest_step(pa, fb, fa, pb, ga, gb, w, *a.neighbours, *b.neighbours, out[0].image, next_ab);
-        if (params.one_to_one) spread_one_to_one(pa, fb, fa, pb, ga, gb, w, *b.neighbours, cap_b, next_ab);
+        const SearchDistance<RowMatrixF> dist2{pa, fb, fa, pb, ga, gb, w};
+        energy[0] = nearest_step(dist2, *a.neighbours, *b.neighbours, out[0].image, next_ab);
+        if (params.one_to_one) spread_one_to_one(dist2, *b.neighbours, cap_b, next_ab);
       }
       if (nt == 1 || t == 1) {
-        energy[1] = nearest_step(pb, fa, fb, pa, gb, ga, w, *b.neighbours, *a.neighbours, out[1].image, next_ba);
-        if (params.one_to_one) spread_one_to_one(pb, fa, fb, pa, gb, ga, w, *a.neighbours, cap_a, next_ba);
+        const SearchDistance<RowMatrixF> dist2{pb, fa, fb, pa, gb, ga, w};
+        energy[1] = nearest_step(dist2, *b.neighbours, *a.neighbours, out[1].image, next_ba);
+        if (params.one_to_one) spread_one_to_one(dist2, *a.neighbours, cap_a, next_ba);
       }
     });
     out[0].image.swap(next_ab);

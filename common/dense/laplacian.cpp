@@ -41,6 +41,16 @@ double clamp_cot(double c) { return std::max(-1e4, std::min(1e4, c)); }
 
 }  // namespace
 
+Eigen::VectorXd lumped_mass(const std::vector<Mesh::Point>& p, const std::vector<Triangle>& tris, double scale) {
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.size()));
+  const double s2 = scale * scale;
+  for (const Triangle& f : tris) {
+    const double area = 0.5 * OpenMesh::cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]).norm() * s2;
+    for (int k = 0; k < 3; ++k) mass[f[k]] += area / 3;
+  }
+  return mass;
+}
+
 Laplacian cotangent_laplacian(const Mesh& mesh, double scale) {
   const int n = static_cast<int>(mesh.n_vertices());
   const std::vector<Mesh::Point> p = mesh_points(mesh);
@@ -48,8 +58,7 @@ Laplacian cotangent_laplacian(const Mesh& mesh, double scale) {
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(tris.size() * 12);
   Laplacian lap;
-  lap.mass = Eigen::VectorXd::Zero(n);
-  const double s2 = scale * scale;
+  lap.mass = lumped_mass(p, tris, scale);
   for (const Triangle& f : tris) {
     for (int k = 0; k < 3; ++k) {
       const int i = f[k], j = f[(k + 1) % 3], o = f[(k + 2) % 3];  // edge (i, j) opposite o
@@ -62,8 +71,6 @@ Laplacian cotangent_laplacian(const Mesh& mesh, double scale) {
       t.emplace_back(i, i, w);
       t.emplace_back(j, j, w);
     }
-    const double area = 0.5 * OpenMesh::cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]).norm() * s2;
-    for (int k = 0; k < 3; ++k) lap.mass[f[k]] += area / 3;
   }
   lap.stiffness.resize(n, n);
   lap.stiffness.setFromTriplets(t.begin(), t.end());  // cotangents are scale-free

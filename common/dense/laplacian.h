@@ -22,6 +22,11 @@ struct Laplacian {
 };
 Laplacian cotangent_laplacian(const Mesh& mesh, double scale = 1);
 
+// The lumped mass alone: a third of the area of the faces around each vertex
+// (#V values), positions times `scale`.
+Eigen::VectorXd lumped_mass(const std::vector<Mesh::Point>& points, const std::vector<Triangle>& tris,
+                            double scale = 1);
+
 struct EigenbasisParams {
   int k = 100;              // eigenpairs wanted (the smallest)
   double shift = -1e-3;     // sigma of the shift-invert (below 0: W - sigma M is positive definite)
