@@ -24,5 +24,5 @@ TAU ?= 0.75
 # pfc-dense: eigenfunctions of the final functional map (after ZoomOut from
 # 20), and the vertex count above which a mesh is computed on a coarse proxy
 # of that many vertices (the map lifted to the full mesh).
-DENSE_K ?= 120
+DENSE_K ?= 200
 DENSE_COARSE ?= 6000

@@ -37,7 +37,7 @@ struct DenseParams {
   int min_pairs = 4;               // fewest Σ3 pairs the fit accepts
   int coarse_vertices = 6000;      // a mesh with more vertices is computed on a proxy of this many
   int k_start = 20;                // eigenfunctions of the fitted map
-  int k_end = 120;                 // eigenfunctions after ZoomOut
+  int k_end = 200;                 // eigenfunctions after ZoomOut
   int k_step = 5;                  // eigenfunctions added per ZoomOut iteration
   std::string init = "fit";        // initial pointwise map: "functions" (nearest landmark-function vector) | "fit" (fitted functional map)
   std::vector<double> scales{0.05, 0.2};  // landmark function scales, fractions of sqrt(area)

@@ -226,6 +226,63 @@ Eigen::MatrixXd map_to_c(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& ma
   return phi_a.leftCols(k).transpose() * mass_a.asDiagonal() * pulled;
 }
 
+// The functional map of a pointwise map at size k, C = (M Phi_src)[:, :k]^T
+// Phi_dst[image, :k] (single precision), kept up to date from one call to
+// the next: the rows of the vertices whose image changed are subtracted and
+// added again, and the rows and columns of a larger k are appended. That is
+// 2 m k^2 for m changed images instead of 2 n k^2, once ZoomOut settles (at
+// large k a step moves a small share of the images); from more than half
+// changed it recomputes.
+class Projection {
+ public:
+  Projection(const Eigen::MatrixXf& mphi_src, const Eigen::MatrixXf& phi_dst) : mphi_src_(mphi_src), phi_dst_(phi_dst) {}
+
+  const Eigen::MatrixXf& at(const std::vector<int>& image, int k) {
+    const Eigen::Index n = mphi_src_.rows();
+    std::vector<Eigen::Index> changed;
+    if (k_ > 0)
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (image[static_cast<size_t>(i)] != image_[static_cast<size_t>(i)]) changed.push_back(i);
+    if (k_ == 0 || 2 * static_cast<Eigen::Index>(changed.size()) > n || k < k_) {
+      c_ = mphi_src_.leftCols(k).transpose() * pulled(image, k);
+    } else {
+      if (!changed.empty()) {
+        const Eigen::Index m = static_cast<Eigen::Index>(changed.size());
+        Eigen::MatrixXf u(m, k_), delta(m, k_);
+        for (Eigen::Index r = 0; r < m; ++r) {
+          const size_t i = static_cast<size_t>(changed[static_cast<size_t>(r)]);
+          u.row(r) = mphi_src_.row(static_cast<Eigen::Index>(i)).leftCols(k_);
+          delta.row(r) = phi_dst_.row(image[i]).leftCols(k_) - phi_dst_.row(image_[i]).leftCols(k_);
+        }
+        c_.noalias() += u.transpose() * delta;
+      }
+      if (k > k_) {
+        const Eigen::MatrixXf p = pulled(image, k);
+        Eigen::MatrixXf c(k, k);
+        c.topLeftCorner(k_, k_) = c_;
+        c.topRightCorner(k_, k - k_).noalias() = mphi_src_.leftCols(k_).transpose() * p.rightCols(k - k_);
+        c.bottomRows(k - k_).noalias() = mphi_src_.middleCols(k_, k - k_).transpose() * p;
+        c_.swap(c);
+      }
+    }
+    image_ = image;
+    k_ = k;
+    return c_;
+  }
+
+ private:
+  Eigen::MatrixXf pulled(const std::vector<int>& image, int k) const {
+    Eigen::MatrixXf p(mphi_src_.rows(), k);
+    for (Eigen::Index i = 0; i < p.rows(); ++i) p.row(i) = phi_dst_.row(image[static_cast<size_t>(i)]).leftCols(k);
+    return p;
+  }
+  const Eigen::MatrixXf& mphi_src_;
+  const Eigen::MatrixXf& phi_dst_;
+  Eigen::MatrixXf c_;
+  std::vector<int> image_;
+  int k_ = 0;
+};
+
 RowMatrix guide_rows(const Eigen::MatrixXd* g, bool guided) { return guided ? RowMatrix(*g) : RowMatrix(); }
 
 void check_zoomout(const Eigen::MatrixXd& phi_a, const Eigen::VectorXd& mass_a, const Eigen::MatrixXd& phi_b,
@@ -300,26 +357,20 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
       mphi_b = (b.mass->asDiagonal() * b.phi->leftCols(params.k_end)).cast<float>();
     }
   });
-  // C at size k (src -> dst) from a pointwise map: (M Phi_src)[:, :k]^T Phi_dst[image, :k].
-  auto project = [](const Eigen::MatrixXf& mphi_src, const Eigen::MatrixXf& phi_dst,
-                    const std::vector<int>& image, int k) {
-    Eigen::MatrixXf pulled(mphi_src.rows(), k);
-    for (Eigen::Index i = 0; i < mphi_src.rows(); ++i) pulled.row(i) = phi_dst.row(image[static_cast<size_t>(i)]).leftCols(k);
-    return Eigen::MatrixXf(mphi_src.leftCols(k).transpose() * pulled);
-  };
+  Projection project_ab(mphi_a, phi_b), project_ba(mphi_b, phi_a);
   for (int k = params.k_start;; k = std::min(params.k_end, k + params.step)) {
     // A vertex i goes where Phi_a(i) C_ab meets Phi_b(j) and Phi_b(j) C_ba comes back to Phi_a(i).
     RowMatrixF pa, pb, fa, fb;  // Phi_a C_ab, Phi_b C_ba, Phi_a[:, :k], Phi_b[:, :k]
     double energy[2] = {0, 0};
     run_threads(nt, [&](int t) {
       if (nt == 1 || t == 0) {
-        const Eigen::MatrixXf c = project(mphi_a, phi_b, out[0].image, k);
+        const Eigen::MatrixXf& c = project_ab.at(out[0].image, k);
         out[0].c = c.cast<double>();
         fa = phi_a.leftCols(k);
         pa = phi_a.leftCols(k) * c;
       }
       if (nt == 1 || t == 1) {
-        const Eigen::MatrixXf c = project(mphi_b, phi_a, out[1].image, k);
+        const Eigen::MatrixXf& c = project_ba.at(out[1].image, k);
         out[1].c = c.cast<double>();
         fb = phi_b.leftCols(k);
         pb = phi_b.leftCols(k) * c;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
 #include <string>
 
 #include <Eigen/SparseCholesky>
@@ -14,26 +16,32 @@ namespace {
 
 // (S - sigma I)^-1 x for S = M^-1/2 W M^-1/2 by a sparse LDLT: the operation
 // Spectra's shift-invert solver needs (its own wrappers factor with LU).
+// The factor and the solve are in double; the Lanczos vectors Spectra keeps
+// are single precision (Scalar = float). Their full reorthogonalisation,
+// 2k + 1 vectors of #V values read at every Lanczos step, is most of the
+// solver's time and is bound by memory traffic, which single precision
+// halves: 200 eigenpairs of a 5,000-vertex Laplacian in 0.39 s instead of
+// 0.60 s.
 class ShiftInvertLdlt {
  public:
-  using Scalar = double;
-  explicit ShiftInvertLdlt(const Eigen::SparseMatrix<double>& s) : s_(s) {}
+  using Scalar = float;
+  explicit ShiftInvertLdlt(const Eigen::SparseMatrix<double>& s) : s_(s), x_(s.rows()) {}
   Eigen::Index rows() const { return s_.rows(); }
   Eigen::Index cols() const { return s_.cols(); }
-  void set_shift(const double& sigma) {
+  void set_shift(const float& sigma) {
     Eigen::SparseMatrix<double> id(s_.rows(), s_.cols());
     id.setIdentity();
-    ldlt_.compute(s_ - sigma * id);
+    ldlt_.compute(s_ - static_cast<double>(sigma) * id);
     if (ldlt_.info() != Eigen::Success) throw Error("eigenbasis: cannot factor the shifted Laplacian");
   }
-  void perform_op(const double* x_in, double* y_out) const {
-    Eigen::Map<const Eigen::VectorXd> x(x_in, s_.rows());
-    Eigen::Map<Eigen::VectorXd> y(y_out, s_.rows());
-    y = ldlt_.solve(x);
+  void perform_op(const float* x_in, float* y_out) const {
+    x_ = Eigen::Map<const Eigen::VectorXf>(x_in, s_.rows()).cast<double>();
+    Eigen::Map<Eigen::VectorXf>(y_out, s_.rows()) = ldlt_.solve(x_).cast<float>();
   }
 
  private:
   const Eigen::SparseMatrix<double>& s_;
+  mutable Eigen::VectorXd x_;  // the input in double (Spectra calls perform_op from one thread)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
 };
 
@@ -88,16 +96,34 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
   const Eigen::SparseMatrix<double> s = inv_sqrt.asDiagonal() * lap.stiffness * inv_sqrt.asDiagonal();
   ShiftInvertLdlt op(s);
   const int ncv = std::min(n, std::max(2 * params.k + 1, params.k + 20));
-  Spectra::SymEigsShiftSolver<ShiftInvertLdlt> eigs(op, params.k, ncv, params.shift);
+  Spectra::SymEigsShiftSolver<ShiftInvertLdlt> eigs(op, params.k, ncv, static_cast<float>(params.shift));
   eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, params.max_iterations, params.tolerance,
+  eigs.compute(Spectra::SortRule::LargestMagn, params.max_iterations, static_cast<float>(params.tolerance),
                Spectra::SortRule::SmallestAlge);
   if (eigs.info() != Spectra::CompInfo::Successful)
     throw Error("eigenbasis: the Laplace-Beltrami eigensolver did not converge (" + std::to_string(params.k) +
                 " eigenpairs)");
   Eigenbasis basis;
-  basis.values = eigs.eigenvalues();
-  basis.vectors = inv_sqrt.asDiagonal() * eigs.eigenvectors();
+  // Each vector normalised and its eigenvalue its Rayleigh quotient, in
+  // double: accurate to the square of the vector's error, where Spectra's
+  // single-precision Ritz values are good to about 1e-4. The vectors are
+  // orthogonal to about 1e-4 (a Rayleigh-Ritz step in double would make
+  // that 1e-15 at three #V x k x k products: 0.12 s for 200 eigenpairs of
+  // 5,000 vertices, most of what single precision saves).
+  Eigen::MatrixXd v = eigs.eigenvectors().cast<double>();
+  v.colwise().normalize();
+  const Eigen::MatrixXd sv = s * v;
+  const Eigen::VectorXd quotient = (v.cwiseProduct(sv)).colwise().sum().transpose();
+  std::vector<int> order(static_cast<size_t>(quotient.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return quotient[x] < quotient[y]; });
+  basis.values.resize(quotient.size());
+  basis.vectors.resize(v.rows(), v.cols());
+  for (size_t j = 0; j < order.size(); ++j) {
+    const Eigen::Index jj = static_cast<Eigen::Index>(j);
+    basis.values[jj] = quotient[order[j]];
+    basis.vectors.col(jj) = inv_sqrt.cwiseProduct(v.col(order[j]));
+  }
   basis.mass = lap.mass;
   basis.iterations = static_cast<int>(eigs.num_iterations());
   // Sign convention (deterministic output): each eigenvector's largest |entry| positive.
