@@ -1,6 +1,7 @@
 #include "dense/dense.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -23,6 +24,7 @@ namespace pfc {
 namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Faces around each vertex (#V lists of face ids).
 std::vector<std::vector<int>> vertex_faces(int n_vertices, const std::vector<Triangle>& tris) {
@@ -215,15 +217,15 @@ struct Direction {
 // The map src -> dst for every fine vertex of src in an embedding of both
 // coarse meshes (q: #Vc(src) x k, e: #Vc(dst) x k, corresponding rows near),
 // searched from the coarse map `coarse_image` (#Vc(src) ids of dst).
-std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, const RowMatrix& q, const RowMatrix& e,
+// In single precision, as ZoomOut's search (the sums of squares in float
+// over at most a few hundred coordinates).
+std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, const RowMatrixF& q, const RowMatrixF& e,
                                              const std::vector<int>& coarse_image, int threads,
                                              const std::vector<int>* only) {
   const int k = static_cast<int>(q.cols());
-  auto dist2 = [&](const double* x, int v) {
-    double d = 0;
-    const double* y = e.row(v).data();
-    for (int j = 0; j < k; ++j) d += (x[j] - y[j]) * (x[j] - y[j]);
-    return d;
+  auto dist2 = [&](const float* x, int v) {
+    return (Eigen::Map<const Eigen::VectorXf>(x, k) - Eigen::Map<const Eigen::VectorXf>(e.row(v).data(), k))
+        .squaredNorm();
   };
   std::unique_ptr<RowIndex> fine_index;  // 3D positions of the fine target (proxied dst)
   std::vector<std::vector<int>> fine_faces_of;
@@ -239,13 +241,14 @@ std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, c
   parallel_strided(n, threads, [&](size_t job) {
     const size_t v = only ? static_cast<size_t>((*only)[job]) : job;
     // The query: the fine vertex's point of the embedding, and where to start looking.
-    std::vector<double> x(static_cast<size_t>(k));
+    std::vector<float> x(static_cast<size_t>(k));
     std::array<int, 3> starts{};
     int n_starts = 1;
     if (src.proxied) {
       const Triangle& t = src.tris[static_cast<size_t>(src.lift_face[v])];
       const auto& w = src.lift_bary[v];
-      for (int j = 0; j < k; ++j) x[static_cast<size_t>(j)] = w[0] * q(t[0], j) + w[1] * q(t[1], j) + w[2] * q(t[2], j);
+      for (int j = 0; j < k; ++j)
+        x[static_cast<size_t>(j)] = static_cast<float>(w[0] * q(t[0], j) + w[1] * q(t[1], j) + w[2] * q(t[2], j));
       for (int i = 0; i < 3; ++i) starts[static_cast<size_t>(i)] = coarse_image[static_cast<size_t>(t[i])];
       n_starts = 3;
     } else {
@@ -253,15 +256,15 @@ std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, c
       starts[0] = coarse_image[v];
     }
     int best = starts[0];
-    double best_d = dist2(x.data(), best);
+    float best_d = dist2(x.data(), best);
     for (int i = 1; i < n_starts; ++i) {
-      const double d = dist2(x.data(), starts[static_cast<size_t>(i)]);
+      const float d = dist2(x.data(), starts[static_cast<size_t>(i)]);
       if (d < best_d) best_d = d, best = starts[static_cast<size_t>(i)];
     }
     for (bool moved = true; moved;) {  // descent over the target's vertices
       moved = false;
       for (int w : dst.neighbours[static_cast<size_t>(best)]) {
-        const double d = dist2(x.data(), w);
+        const float d = dist2(x.data(), w);
         if (d < best_d) best_d = d, best = w, moved = true;
       }
     }
@@ -306,8 +309,8 @@ std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, c
 std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const ZoomOutResult& zoom, int threads,
                                     const std::vector<int>* only = nullptr) {
   const Eigen::Index k = zoom.c.cols();
-  const RowMatrix q = src.basis.vectors.leftCols(k) * zoom.c;  // #Vc(src) x k
-  const RowMatrix e = dst.basis.vectors.leftCols(k);            // #Vc(dst) x k
+  const RowMatrixF q = (src.basis.vectors.leftCols(k) * zoom.c).cast<float>();  // #Vc(src) x k
+  const RowMatrixF e = dst.basis.vectors.leftCols(k).cast<float>();            // #Vc(dst) x k
   return pointwise_embedded(src, dst, q, e, zoom.image, threads, only);
 }
 
@@ -322,14 +325,14 @@ std::vector<SurfacePoint> pointwise_bijective(const Side& src, const Side& dst, 
   const Eigen::Index k = fwd.c.cols();
   const Eigen::Index nd = guide_weight > 0 ? src.functions.cols() : 0;
   const double g = std::sqrt(guide_weight);
-  RowMatrix q(src.basis.vectors.rows(), 2 * k + nd), e(dst.basis.vectors.rows(), 2 * k + nd);
-  q.leftCols(k) = src.basis.vectors.leftCols(k) * fwd.c;
-  q.middleCols(k, k) = src.basis.vectors.leftCols(k);
-  e.leftCols(k) = dst.basis.vectors.leftCols(k);
-  e.middleCols(k, k) = dst.basis.vectors.leftCols(k) * back.c;
+  RowMatrixF q(src.basis.vectors.rows(), 2 * k + nd), e(dst.basis.vectors.rows(), 2 * k + nd);
+  q.leftCols(k) = (src.basis.vectors.leftCols(k) * fwd.c).cast<float>();
+  q.middleCols(k, k) = src.basis.vectors.leftCols(k).cast<float>();
+  e.leftCols(k) = dst.basis.vectors.leftCols(k).cast<float>();
+  e.middleCols(k, k) = (dst.basis.vectors.leftCols(k) * back.c).cast<float>();
   if (nd > 0) {
-    q.rightCols(nd) = g * src.functions;
-    e.rightCols(nd) = g * dst.functions;
+    q.rightCols(nd) = (g * src.functions).cast<float>();
+    e.rightCols(nd) = (g * dst.functions).cast<float>();
   }
   return pointwise_embedded(src, dst, q, e, fwd.image, threads, only);
 }
@@ -487,7 +490,19 @@ namespace {
 // The map between two single-component meshes from the landmark vertex ids
 // land_a / land_b (Σ3's pairs): fills a_to_b, b_to_a, orientation, method.
 void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Candidate> cand_a,
-                std::vector<Candidate> cand_b, const Mesh& a, const Mesh& b, const DenseParams& params, DenseMap& out) {
+                std::vector<Candidate> cand_b, const Mesh& a, const Mesh& b, const DenseParams& params, DenseMap& out,
+                DenseTimings* timings) {
+  // Wall seconds since the previous lap, added to its phase (for -v).
+  auto last = std::chrono::steady_clock::now();
+  auto lap = [&](const char* phase) {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last).count();
+    last = now;
+    if (!timings) return;
+    for (auto& [name, total] : *timings)
+      if (name == phase) return void(total += s);
+    timings->emplace_back(phase, s);
+  };
   const int threads = worker_threads(params.threads, 2);
   const size_t n_sigma3 = land_a.size();
   Side sa, sb;
@@ -497,6 +512,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     if (threads == 1 || t == 0) prepare(sa, land_a, params);
     if (threads == 1 || t == 1) prepare(sb, land_b, params);
   });
+  lap("bases and landmark functions");
   // Eigenvalues in units of lambda_k_start of A (both meshes at unit area).
   const double unit = std::max(1e-12, sa.basis.values[params.k_start - 1]);
   const Eigen::VectorXd la = sa.basis.values.head(params.k_start) / unit;
@@ -587,6 +603,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       ab.zoom = std::move(both[0]);
       ba.zoom = std::move(both[1]);
     }
+    lap(k_end == params.k_end ? "the final map: fit and ZoomOut" : "the maps that pair features: fit and ZoomOut");
   };
   map_again(params.augment_rounds > 0 ? k_mid : params.k_end);
   // The pairs the map contradicts (either direction sends one point farther
@@ -640,6 +657,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads, all ? nullptr : &vb);
     }
     mapped_all = all;
+    lap(all ? "the final map: surface points" : "the maps that pair features: the features' images");
   };
   map_points(params.augment_rounds == 0);
   // Rounds of landmarks added from the features the map pairs mutually.
@@ -647,6 +665,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
   for (int round = 0; round < params.augment_rounds; ++round) {
     const std::vector<std::pair<int, int>> added =
         mutual_feature_pairs(sa, sb, out.a_to_b, out.b_to_a, cand_a, cand_b, params.augment_radius);
+    lap("the maps that pair features: the features' images");
     json pairs = json::array();
     for (const auto& [i, j] : added) pairs.push_back(json::array({cand_a[static_cast<size_t>(i)].vertex, cand_b[static_cast<size_t>(j)].vertex}));
     rounds.push_back(json{{"added", pairs}});
@@ -669,6 +688,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
       if (threads == 1 || t == 0) set_landmarks(sa, land_a, params);
       if (threads == 1 || t == 1) set_landmarks(sb, land_b, params);
     });
+    lap("landmark functions of the added pairs");
     guide = params.guide;
     map_again(round + 1 == params.augment_rounds ? params.k_end : k_mid);
     map_points(round + 1 == params.augment_rounds);
@@ -684,6 +704,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
                           area_b = lumped_mass(sb.fine_points, sb.fine_tris);
     one_to_one = json{{"a_to_b", one_to_one_vertices(sb, area_capacity(area_b, area_a), out.a_to_b)},
                       {"b_to_a", one_to_one_vertices(sa, area_capacity(area_a, area_b), out.b_to_a)}};
+    lap("one-to-one vertex ids");
   }
   const double share_ab = direct_share(sa, sb, out.a_to_b);
   const double share_ba = direct_share(sb, sa, out.b_to_a);
@@ -768,7 +789,7 @@ void check_size(const Mesh& mesh, const char* side, const DenseParams& params) {
 
 }  // namespace
 
-DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params) {
+DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params, DenseTimings* timings) {
   check_params(params);
   Eigen::initParallel();  // Eigen's matrix products set up static state on first use: before the threads do
   DenseMap out;
@@ -801,7 +822,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   if (!ra.summary.restricts() && !rb.summary.restricts()) {
     check_size(a, "a", params);
     check_size(b, "b", params);
-    map_meshes(land_a, land_b, cand_a, cand_b, a, b, params, out);
+    map_meshes(land_a, land_b, cand_a, cand_b, a, b, params, out, timings);
     return out;
   }
   // Several components or stray vertices: the map of the largest components,
@@ -832,7 +853,8 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     return kept;
   };
   DenseMap sub;
-  map_meshes(sub_a, sub_b, sub_candidates(cand_a, sa), sub_candidates(cand_b, sb), sa.mesh, sb.mesh, params, sub);
+  map_meshes(sub_a, sub_b, sub_candidates(cand_a, sa), sub_candidates(cand_b, sb), sa.mesh, sb.mesh, params, sub,
+             timings);
   out.orientation = sub.orientation;
   out.method = sub.method;
   out.a_to_b = lift_direction(sub.a_to_b, sa, sb);

@@ -25,6 +25,7 @@
 // The orientation is that of the map: the share of A's faces whose image
 // turns the same way as B's surface there ("direct" above one half).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh.h"
@@ -68,7 +69,11 @@ struct DenseParams {
 // Throws pfc::Error (one line) on fewer than min_pairs pairs (on the kept
 // components), meshes whose fingerprints are not those recorded in `sigma3`,
 // a largest component of fewer than k_end + 2 vertices, parameters out of range.
-DenseMap run_dense(const Matches& sigma3, const Mesh& a, const Mesh& b, const DenseParams& params);
+// `timings` (unless null) receives the wall seconds of each phase, in order
+// (pfc-dense -v prints them).
+using DenseTimings = std::vector<std::pair<std::string, double>>;
+DenseMap run_dense(const Matches& sigma3, const Mesh& a, const Mesh& b, const DenseParams& params,
+                   DenseTimings* timings = nullptr);
 
 // The params block echoed into the output (producer.params).
 json to_json(const DenseParams& params);

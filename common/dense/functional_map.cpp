@@ -399,12 +399,17 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
 
 // ---- Closest point on a triangle in R^d -------------------------------------
 
-TrianglePoint closest_on_triangle(const double* q, const double* p0, const double* p1, const double* p2, int d) {
+namespace {
+
+// In any precision of the points; the sums in double.
+template <class T>
+TrianglePoint closest_on_triangle_any(const T* q, const T* p0, const T* p1, const T* p2, int d) {
   // Ericson, Real-Time Collision Detection 5.1.5, with dot products only (any dimension).
   double d1 = 0, d2 = 0, d3 = 0, d4 = 0, d5 = 0, d6 = 0;
   for (int k = 0; k < d; ++k) {
-    const double ab = p1[k] - p0[k], ac = p2[k] - p0[k];
-    const double ap = q[k] - p0[k], bp = q[k] - p1[k], cp = q[k] - p2[k];
+    const double x0 = p0[k], x1 = p1[k], x2 = p2[k], y = q[k];
+    const double ab = x1 - x0, ac = x2 - x0;
+    const double ap = y - x0, bp = y - x1, cp = y - x2;
     d1 += ab * ap;
     d2 += ac * ap;
     d3 += ab * bp;
@@ -441,11 +446,22 @@ TrianglePoint closest_on_triangle(const double* q, const double* p0, const doubl
   }
   double dist2 = 0;
   for (int k = 0; k < d; ++k) {
-    const double x = t.bary[0] * p0[k] + t.bary[1] * p1[k] + t.bary[2] * p2[k] - q[k];
+    const double x = t.bary[0] * static_cast<double>(p0[k]) + t.bary[1] * static_cast<double>(p1[k]) +
+                     t.bary[2] * static_cast<double>(p2[k]) - static_cast<double>(q[k]);
     dist2 += x * x;
   }
   t.dist2 = dist2;
   return t;
+}
+
+}  // namespace
+
+TrianglePoint closest_on_triangle(const double* q, const double* p0, const double* p1, const double* p2, int d) {
+  return closest_on_triangle_any(q, p0, p1, p2, d);
+}
+
+TrianglePoint closest_on_triangle(const float* q, const float* p0, const float* p1, const float* p2, int d) {
+  return closest_on_triangle_any(q, p0, p1, p2, d);
 }
 
 }  // namespace pfc

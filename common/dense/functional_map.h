@@ -122,5 +122,7 @@ struct TrianglePoint {
 
 // The point of triangle (p0, p1, p2) nearest to q, all in R^d (d values each).
 TrianglePoint closest_on_triangle(const double* q, const double* p0, const double* p1, const double* p2, int d);
+// The same for points in single precision (the sums in double).
+TrianglePoint closest_on_triangle(const float* q, const float* p0, const float* p1, const float* p2, int d);
 
 }  // namespace pfc

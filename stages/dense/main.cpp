@@ -1,6 +1,7 @@
 // pfc-dense: a dense map between the two meshes of a Σ3 file, every vertex of
 // A sent to a point of B and back, grown from the feature correspondences
 // (common/dense/dense.h). Output: pfc.map; --text: the plain vertex map.
+#include <cstdio>
 #include <string>
 
 #include "core/stage.h"
@@ -116,7 +117,8 @@ int main(int argc, char** argv) {
     const pfc::Mesh b = pfc::read_mesh(mesh_b);
     pfc::check_mesh(m.a.mesh, pfc::mesh_info(a), input);
     pfc::check_mesh(m.b.mesh, pfc::mesh_info(b), input);
-    const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
+    pfc::DenseTimings seconds;
+    const pfc::DenseMap map = pfc::run_dense(m, a, b, params, &seconds);
     if (!text.empty()) {
       std::string bytes;
       bytes.reserve(map.a_to_b.size() * 7);
@@ -129,6 +131,11 @@ int main(int argc, char** argv) {
                 std::to_string(map.method["components"]["a"]["n_without_image"].get<int>()) + " vertices of a and " +
                 std::to_string(map.method["components"]["b"]["n_without_image"].get<int>()) +
                 " of b without an image");
+    for (const auto& [phase, s] : seconds) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%.3f s: %s", s, phase.c_str());
+      stage.debug(line);
+    }
     stage.log(std::to_string(map.a_to_b.size()) + " + " + std::to_string(map.b_to_a.size()) +
               " vertices mapped from " + std::to_string(m.pairs.size()) + " pairs, orientation " + map.orientation);
   });
