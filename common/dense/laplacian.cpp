@@ -96,7 +96,15 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
   const Eigen::SparseMatrix<double> s = inv_sqrt.asDiagonal() * lap.stiffness * inv_sqrt.asDiagonal();
   ShiftInvertLdlt op(s);
   const int ncv = std::min(n, std::max(2 * params.k + 1, params.k + 20));
-  Spectra::SymEigsShiftSolver<ShiftInvertLdlt> eigs(op, params.k, ncv, static_cast<float>(params.shift));
+  // The shift in the spectrum's own unit, one eigenvalue spacing below 0
+  // by default. Shift-invert sees 1 / (lambda - sigma), and single precision
+  // resolves those only to about 1e-7 of the largest, 1 / |sigma| (the
+  // constant function's): at sigma = -1e-3 on a unit-area mesh that largest
+  // was 1,000 and the low eigenvalues came out a few per cent off (the 4th of
+  // a cat proxy 22.5 instead of 21.6); at one spacing (-4 pi) they agree with
+  // double precision to 3e-5.
+  const double sigma = params.shift * 4 * M_PI / lap.mass.sum();
+  Spectra::SymEigsShiftSolver<ShiftInvertLdlt> eigs(op, params.k, ncv, static_cast<float>(sigma));
   eigs.init();
   eigs.compute(Spectra::SortRule::LargestMagn, params.max_iterations, static_cast<float>(params.tolerance),
                Spectra::SortRule::SmallestAlge);

@@ -29,7 +29,8 @@ Eigen::VectorXd lumped_mass(const std::vector<Mesh::Point>& points, const std::v
 
 struct EigenbasisParams {
   int k = 100;              // eigenpairs wanted (the smallest)
-  double shift = -1e-3;     // sigma of the shift-invert (below 0: W - sigma M is positive definite)
+  double shift = -1;        // sigma of the shift-invert in units of 4 pi / area (Weyl's law: the mean
+                            // spacing of the eigenvalues); below 0, W - sigma M is positive definite
   double tolerance = 1e-5;  // relative accuracy of the Lanczos iteration (Spectra; single precision:
                             // its residuals reach about 1e-6, so not much below 1e-5)
   int max_iterations = 1000;
