@@ -30,10 +30,11 @@ TEST_CASE("laplacian: unit sphere spectrum l(l+1) with multiplicities 2l+1", "[d
   for (int i = 9; i <= 15; ++i) CHECK(basis.values[i] == Approx(12).epsilon(0.03));
   for (int i = 1; i < 16; ++i) CHECK(basis.values[i] >= basis.values[i - 1]);
   // M-orthonormal to the Lanczos vectors' single precision: unit norms to
-  // rounding, the products of different vectors within 1e-4 (dense/laplacian.cpp).
+  // rounding, the products of different vectors within 1e-5 (7e-7 here;
+  // 6e-5 with the shift at -1e-3 instead of one eigenvalue spacing, dense/laplacian.cpp).
   const Eigen::MatrixXd gram = basis.vectors.transpose() * lap.mass.asDiagonal() * basis.vectors;
   CHECK((gram.diagonal() - Eigen::VectorXd::Ones(20)).cwiseAbs().maxCoeff() < 1e-12);
-  CHECK((gram - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-4);
+  CHECK((gram - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-5);
 }
 
 TEST_CASE("laplacian: scaling to unit area scales the eigenvalues by the area", "[dense][laplacian]") {
