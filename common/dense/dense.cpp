@@ -781,10 +781,22 @@ json components_json(const ComponentSummary& s, int n_without_image) {
               {"largest_ignored_ratio", s.largest_ignored_ratio}};
 }
 
-void check_size(const Mesh& mesh, const char* side, const DenseParams& params) {
-  if (static_cast<int>(mesh.n_vertices()) < params.k_end + 2)
-    throw Error(std::string("dense: mesh ") + side + " has " + std::to_string(mesh.n_vertices()) +
-                " vertices" + " in its largest component" + ", fewer than --k-end + 2");
+// The parameters for meshes of these sizes: a basis of at most #V - 2
+// eigenfunctions (the eigensolver's limit) on the smaller mesh, so k_end is
+// lowered on a mesh of fewer than k_end + 2 vertices (method.params says
+// so); fewer than k_start + 2 is refused. A mesh above coarse_vertices is
+// computed on a proxy of coarse_vertices > k_end + 1 vertices.
+DenseParams fit_to_size(const Mesh& a, const Mesh& b, const DenseParams& params) {
+  DenseParams p = params;
+  for (const auto& [mesh, side] : {std::pair<const Mesh*, const char*>{&a, "a"}, {&b, "b"}}) {
+    const int n = std::min(static_cast<int>(mesh->n_vertices()), params.coarse_vertices);
+    if (n < params.k_start + 2)
+      throw Error(std::string("dense: mesh ") + side + " has " + std::to_string(mesh->n_vertices()) +
+                  " vertices in its largest component, fewer than --k-start + 2");
+    p.k_end = std::min(p.k_end, n - 2);
+  }
+  p.augment_k_end = std::min(p.augment_k_end, p.k_end);
+  return p;
 }
 
 }  // namespace
@@ -820,9 +832,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     if (!in_b[i]) cand_b.push_back({m.b.features[i].vertex, m.b.features[i].type});
   const ComponentRestriction ra = restrict_to_largest_component(a), rb = restrict_to_largest_component(b);
   if (!ra.summary.restricts() && !rb.summary.restricts()) {
-    check_size(a, "a", params);
-    check_size(b, "b", params);
-    map_meshes(land_a, land_b, cand_a, cand_b, a, b, params, out, timings);
+    map_meshes(land_a, land_b, cand_a, cand_b, a, b, fit_to_size(a, b, params), out, timings);
     return out;
   }
   // Several components or stray vertices: the map of the largest components,
@@ -830,8 +840,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   for (const auto* r : {&ra, &rb})
     if (r->summary.n_kept == 0) throw Error(std::string("dense: mesh ") + (r == &ra ? "a" : "b") + " has no faces");
   const Submesh sa = make_submesh(a, ra.kept, "dense: mesh a"), sb = make_submesh(b, rb.kept, "dense: mesh b");
-  check_size(sa.mesh, "a", params);
-  check_size(sb.mesh, "b", params);
+  const DenseParams fitted = fit_to_size(sa.mesh, sb.mesh, params);
   std::vector<int> sub_a, sub_b, outside;
   for (size_t l = 0; l < land_a.size(); ++l) {
     const int va = sa.sub_of.at(static_cast<size_t>(land_a[l])), vb = sb.sub_of.at(static_cast<size_t>(land_b[l]));
@@ -853,7 +862,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     return kept;
   };
   DenseMap sub;
-  map_meshes(sub_a, sub_b, sub_candidates(cand_a, sa), sub_candidates(cand_b, sb), sa.mesh, sb.mesh, params, sub,
+  map_meshes(sub_a, sub_b, sub_candidates(cand_a, sa), sub_candidates(cand_b, sb), sa.mesh, sb.mesh, fitted, sub,
              timings);
   out.orientation = sub.orientation;
   out.method = sub.method;

@@ -66,9 +66,12 @@ struct DenseParams {
 // computed on the submesh of its vertices (renumbered) and translated back to
 // the input's ids; every other vertex gets "no image" (io/map.h), the result's
 // method.components says how many, and sigma3's warnings are copied.
+// A (largest component of a) mesh of fewer than k_end + 2 vertices gets a
+// basis of #V - 2 eigenfunctions: k_end (and augment_k_end) are lowered,
+// and the result's method.params.k_end says to what.
 // Throws pfc::Error (one line) on fewer than min_pairs pairs (on the kept
 // components), meshes whose fingerprints are not those recorded in `sigma3`,
-// a largest component of fewer than k_end + 2 vertices, parameters out of range.
+// a largest component of fewer than k_start + 2 vertices, parameters out of range.
 // `timings` (unless null) receives the wall seconds of each phase, in order
 // (pfc-dense -v prints them).
 using DenseTimings = std::vector<std::pair<std::string, double>>;

@@ -126,6 +126,10 @@ int main(int argc, char** argv) {
       pfc::write_file_atomic(text, bytes);
     }
     pfc::write_map(output, map, stage.producer(pfc::to_json(params)));
+    const int k_used = map.method["params"]["k_end"].get<int>();
+    if (k_used < params.k_end)
+      stage.log("note: --k-end " + std::to_string(params.k_end) + " lowered to " + std::to_string(k_used) +
+                ", the smaller mesh's vertex count - 2");
     if (map.method.contains("components"))
       stage.log("largest components only: " +
                 std::to_string(map.method["components"]["a"]["n_without_image"].get<int>()) + " vertices of a and " +

@@ -188,11 +188,27 @@ TEST_CASE("dense: refusals", "[dense]") {
   const pfc::Mesh stray = pfc::mesh_from_triangles(p, pfc::mesh_triangles(a), "stray");
   pfc::DenseParams big = params;
   big.k_end = static_cast<int>(a.n_vertices());
-  big.k_start = 20;
+  big.k_start = big.k_end - 1;
   big.coarse_vertices = big.k_end + 2;
   const pfc::Matches ms = identity_matches(stray, b, spread_vertices(a, 8));
   CHECK(contains(pfc_test::error_of([&] { pfc::run_dense(ms, stray, b, big); }),
-                 "mesh a has " + std::to_string(a.n_vertices()) + " vertices in its largest component"));
+                 "mesh a has " + std::to_string(a.n_vertices()) + " vertices in its largest component, fewer than --k-start + 2"));
+}
+
+TEST_CASE("dense: a basis larger than a small mesh is lowered to its vertex count - 2", "[dense]") {
+  // 162 vertices each (the creature at 2 subdivisions), 200 eigenfunctions asked.
+  const pfc::Mesh a = pfc::make_creature(0, 2), b = pfc::make_creature(1, 2);
+  REQUIRE(a.n_vertices() == 162);
+  pfc::DenseParams params;
+  params.k_end = 200;
+  const pfc::Matches m = identity_matches(a, b, spread_vertices(a, 12));
+  const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
+  CHECK(map.method["params"]["k_end"].get<int>() == 160);
+  CHECK(map.method["params"]["augment_k_end"].get<int>() == std::min(60, 160));
+  REQUIRE(map.a_to_b.size() == a.n_vertices());
+  // The creature's poses share their vertices: the map is near the identity.
+  CHECK(identity_error(a, map.a_to_b) < 0.01);
+  CHECK(identity_error(b, map.b_to_a) < 0.01);
 }
 
 namespace {
