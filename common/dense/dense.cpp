@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 
 #include <Eigen/Dense>
 
@@ -121,6 +122,8 @@ struct Side {
   std::vector<std::vector<int>> neighbours;    // coarse: vertex neighbours
   std::vector<int> lift_face;                  // #V(fine): coarse face holding the fine vertex (proxied)
   std::vector<std::array<double, 3>> lift_bary;  // #V(fine): its barycentrics there
+  std::unique_ptr<RowIndex> fine_index;        // proxied: the fine vertices' positions (nearest in space)
+  std::vector<std::vector<int>> fine_faces_of;  // proxied: fine faces around each fine vertex
   double sqrt_area = 1;
   Eigenbasis basis;                     // on the coarse mesh scaled to unit area
   Eigen::MatrixXd coef;                 // k_start x D: landmark functions' coefficients
@@ -170,6 +173,12 @@ void prepare(Side& s, const std::vector<int>& landmarks_fine, const DenseParams&
       }
       if (s.lift_face[v] < 0) throw Error("dense: proxy vertex " + std::to_string(r) + " has no face");
     }
+    // For the images lifted onto this mesh (pointwise_embedded), built once.
+    Eigen::MatrixXd pts(static_cast<Eigen::Index>(nf), 3);
+    for (size_t i = 0; i < nf; ++i)
+      for (int j = 0; j < 3; ++j) pts(static_cast<Eigen::Index>(i), j) = s.fine_points[i][j];
+    s.fine_index = std::make_unique<RowIndex>(pts, 3);
+    s.fine_faces_of = vertex_faces(static_cast<int>(nf), s.fine_tris);
   }
   s.sqrt_area = std::sqrt(surface_area(c));
   s.fine_sqrt_area = s.proxied ? std::sqrt(surface_area(mesh)) : s.sqrt_area;
@@ -218,65 +227,40 @@ struct Direction {
 // coarse meshes (q: #Vc(src) x k, e: #Vc(dst) x k, corresponding rows near),
 // searched from the coarse map `coarse_image` (#Vc(src) ids of dst).
 // In single precision, as ZoomOut's search (the sums of squares in float
-// over at most a few hundred coordinates).
+// over at most a few hundred coordinates). A proxied src's fine vertices
+// are combinations of their coarse face's three rows of q, so they are
+// placed face by face from dot products: each of the target's rows the
+// search meets is multiplied with the three once per face, and a fine
+// vertex then costs a few operations per distance instead of 2k + guide
+// (the same search and the same result up to rounding; 1.78M vertices on
+// 6,000 coarse ones share their face with about 150 others).
 std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, const RowMatrixF& q, const RowMatrixF& e,
                                              const std::vector<int>& coarse_image, int threads,
                                              const std::vector<int>* only) {
   const int k = static_cast<int>(q.cols());
-  auto dist2 = [&](const float* x, int v) {
-    return (Eigen::Map<const Eigen::VectorXf>(x, k) - Eigen::Map<const Eigen::VectorXf>(e.row(v).data(), k))
-        .squaredNorm();
-  };
-  std::unique_ptr<RowIndex> fine_index;  // 3D positions of the fine target (proxied dst)
-  std::vector<std::vector<int>> fine_faces_of;
-  if (dst.proxied) {
-    Eigen::MatrixXd pts(static_cast<Eigen::Index>(dst.fine_points.size()), 3);
-    for (size_t i = 0; i < dst.fine_points.size(); ++i)
-      for (int j = 0; j < 3; ++j) pts(static_cast<Eigen::Index>(i), j) = dst.fine_points[i][j];
-    fine_index.reset(new RowIndex(pts, 3));
-    fine_faces_of = vertex_faces(static_cast<int>(dst.fine_points.size()), dst.fine_tris);
-  }
-  std::vector<SurfacePoint> out(src.fine_points.size());
-  const size_t n = only ? only->size() : out.size();
-  parallel_strided(n, threads, [&](size_t job) {
-    const size_t v = only ? static_cast<size_t>((*only)[job]) : job;
-    // The query: the fine vertex's point of the embedding, and where to start looking.
-    std::vector<float> x(static_cast<size_t>(k));
-    std::array<int, 3> starts{};
-    int n_starts = 1;
-    if (src.proxied) {
-      const Triangle& t = src.tris[static_cast<size_t>(src.lift_face[v])];
-      const auto& w = src.lift_bary[v];
-      for (int j = 0; j < k; ++j)
-        x[static_cast<size_t>(j)] = static_cast<float>(w[0] * q(t[0], j) + w[1] * q(t[1], j) + w[2] * q(t[2], j));
-      for (int i = 0; i < 3; ++i) starts[static_cast<size_t>(i)] = coarse_image[static_cast<size_t>(t[i])];
-      n_starts = 3;
-    } else {
-      for (int j = 0; j < k; ++j) x[static_cast<size_t>(j)] = q(static_cast<Eigen::Index>(v), j);
-      starts[0] = coarse_image[v];
-    }
-    int best = starts[0];
-    float best_d = dist2(x.data(), best);
-    for (int i = 1; i < n_starts; ++i) {
-      const float d = dist2(x.data(), starts[static_cast<size_t>(i)]);
-      if (d < best_d) best_d = d, best = starts[static_cast<size_t>(i)];
-    }
-    for (bool moved = true; moved;) {  // descent over the target's vertices
+  // From the coarse target's vertex nearest in the embedding, by descent from
+  // `best` over its edges (dist2(v): the squared distance to vertex v's row
+  // of e), the nearest point of the faces around it (face_point(f)).
+  auto search = [&](int best, auto&& dist2, auto&& face_point) {
+    double best_d = dist2(best);
+    for (bool moved = true; moved;) {
       moved = false;
       for (int w : dst.neighbours[static_cast<size_t>(best)]) {
-        const float d = dist2(x.data(), w);
+        const double d = dist2(w);
         if (d < best_d) best_d = d, best = w, moved = true;
       }
     }
-    // The nearest point of the faces around it, in the embedding.
     int face = -1;
     std::array<double, 3> bary{1, 0, 0};
     double face_d = std::numeric_limits<double>::infinity();
     for (int f : dst.faces_of[static_cast<size_t>(best)]) {
-      const Triangle& t = dst.tris[static_cast<size_t>(f)];
-      const TrianglePoint tp = closest_on_triangle(x.data(), e.row(t[0]).data(), e.row(t[1]).data(), e.row(t[2]).data(), k);
+      const TrianglePoint tp = face_point(f);
       if (tp.dist2 < face_d) face_d = tp.dist2, face = f, bary = tp.bary;
     }
+    return std::make_pair(face, bary);
+  };
+  // The surface point of the (fine) target at barycentrics `bary` of coarse face `face`.
+  auto surface_point = [&](int face, const std::array<double, 3>& bary) {
     const Triangle& t = dst.tris[static_cast<size_t>(face)];
     const Mesh::Point p = bary[0] * dst.points[t[0]] + bary[1] * dst.points[t[1]] + bary[2] * dst.points[t[2]];
     SurfacePoint sp;
@@ -290,16 +274,108 @@ std::vector<SurfacePoint> pointwise_embedded(const Side& src, const Side& dst, c
       }
     } else {
       // Lift to the full target: its vertex nearest to the point, and the nearest point of the faces around it.
-      sp.vertex = fine_index->nearest(p.data());
+      sp.vertex = dst.fine_index->nearest(p.data());
       double nearest = std::numeric_limits<double>::infinity();
-      for (int f : fine_faces_of[static_cast<size_t>(sp.vertex)]) {
+      for (int f : dst.fine_faces_of[static_cast<size_t>(sp.vertex)]) {
         const Triangle& ft = dst.fine_tris[static_cast<size_t>(f)];
         const TrianglePoint tp = closest_on_triangle(p.data(), dst.fine_points[ft[0]].data(),
                                                      dst.fine_points[ft[1]].data(), dst.fine_points[ft[2]].data(), 3);
         if (tp.dist2 < nearest) nearest = tp.dist2, sp.face = f, sp.bary = tp.bary;
       }
     }
-    out[v] = sp;
+    return sp;
+  };
+  std::vector<SurfacePoint> out(src.fine_points.size());
+  const size_t n = only ? only->size() : out.size();
+  if (!src.proxied) {
+    parallel_strided(n, threads, [&](size_t job) {
+      const size_t v = only ? static_cast<size_t>((*only)[job]) : job;
+      const float* x = q.row(static_cast<Eigen::Index>(v)).data();
+      auto dist2 = [&](int w) {
+        return static_cast<double>(
+            (Eigen::Map<const Eigen::VectorXf>(x, k) - Eigen::Map<const Eigen::VectorXf>(e.row(w).data(), k))
+                .squaredNorm());
+      };
+      auto face_point = [&](int f) {
+        const Triangle& t = dst.tris[static_cast<size_t>(f)];
+        return closest_on_triangle(x, e.row(t[0]).data(), e.row(t[1]).data(), e.row(t[2]).data(), k);
+      };
+      const auto [face, bary] = search(coarse_image[v], dist2, face_point);
+      out[v] = surface_point(face, bary);
+    });
+    return out;
+  }
+  // Proxied src: the vertices to place, grouped by their coarse face.
+  std::vector<int> order(n);
+  for (size_t j = 0; j < n; ++j) order[j] = only ? (*only)[j] : static_cast<int>(j);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    return src.lift_face[static_cast<size_t>(x)] < src.lift_face[static_cast<size_t>(y)];
+  });
+  std::vector<size_t> group_start;
+  for (size_t j = 0; j < n; ++j)
+    if (j == 0 || src.lift_face[static_cast<size_t>(order[j])] != src.lift_face[static_cast<size_t>(order[j - 1])])
+      group_start.push_back(j);
+  group_start.push_back(n);
+  auto dot = [k](const float* x, const float* y) {
+    double d = 0;
+    for (int j = 0; j < k; ++j) d += static_cast<double>(x[j]) * static_cast<double>(y[j]);
+    return d;
+  };
+  parallel_strided(group_start.size() - 1, threads, [&](size_t g) {
+    const Triangle& t = src.tris[static_cast<size_t>(src.lift_face[static_cast<size_t>(order[group_start[g]])])];
+    const float* corner[3] = {q.row(t[0]).data(), q.row(t[1]).data(), q.row(t[2]).data()};
+    double gram[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) gram[i][j] = dot(corner[i], corner[j]);
+    // Per target vertex met: its products with the three corners and with itself.
+    std::unordered_map<int, std::array<double, 4>> with_corners;
+    auto products = [&](int v) -> const std::array<double, 4>& {
+      auto it = with_corners.find(v);
+      if (it != with_corners.end()) return it->second;
+      const float* y = e.row(v).data();
+      return with_corners.emplace(v, std::array<double, 4>{dot(corner[0], y), dot(corner[1], y), dot(corner[2], y), dot(y, y)})
+          .first->second;
+    };
+    std::unordered_map<long long, double> between;  // products of two target rows
+    auto product = [&](int u, int v) {
+      if (u == v) return products(u)[3];
+      const long long key = static_cast<long long>(std::min(u, v)) * static_cast<long long>(e.rows()) + std::max(u, v);
+      auto it = between.find(key);
+      if (it != between.end()) return it->second;
+      return between.emplace(key, dot(e.row(u).data(), e.row(v).data())).first->second;
+    };
+    for (size_t j = group_start[g]; j < group_start[g + 1]; ++j) {
+      const size_t v = static_cast<size_t>(order[j]);
+      const std::array<double, 3>& w = src.lift_bary[v];
+      double xx = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) xx += w[static_cast<size_t>(a)] * w[static_cast<size_t>(b)] * gram[a][b];
+      auto with_x = [&](int u) {
+        const std::array<double, 4>& pr = products(u);
+        return w[0] * pr[0] + w[1] * pr[1] + w[2] * pr[2];
+      };
+      auto dist2 = [&](int u) { return xx - 2 * with_x(u) + products(u)[3]; };
+      auto face_point = [&](int f) {
+        const Triangle& ft = dst.tris[static_cast<size_t>(f)];
+        std::array<double, 3> qp{};
+        std::array<std::array<double, 3>, 3> pp{};
+        for (int a = 0; a < 3; ++a) {
+          qp[static_cast<size_t>(a)] = with_x(ft[a]);
+          for (int b = 0; b < 3; ++b) pp[static_cast<size_t>(a)][static_cast<size_t>(b)] = product(ft[a], ft[b]);
+        }
+        return closest_on_triangle(qp, pp, xx);
+      };
+      // Start from the best of the corners' images.
+      int best = coarse_image[static_cast<size_t>(t[0])];
+      double best_d = dist2(best);
+      for (int i = 1; i < 3; ++i) {
+        const int c = coarse_image[static_cast<size_t>(t[i])];
+        const double d = dist2(c);
+        if (d < best_d) best_d = d, best = c;
+      }
+      const auto [face, bary] = search(best, dist2, face_point);
+      out[v] = surface_point(face, bary);
+    }
   });
   return out;
 }

@@ -401,10 +401,36 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
 
 namespace {
 
+// The barycentric coordinates of the point of a triangle nearest to q from
+// the six dot products of Ericson, Real-Time Collision Detection 5.1.5:
+// d1 = ab.ap, d2 = ac.ap, d3 = ab.bp, d4 = ac.bp, d5 = ab.cp, d6 = ac.cp
+// (ab = p1 - p0, ap = q - p0, ...), in any dimension.
+std::array<double, 3> nearest_bary(double d1, double d2, double d3, double d4, double d5, double d6) {
+  const double va = d3 * d6 - d5 * d4, vb = d5 * d2 - d1 * d6, vc = d1 * d4 - d3 * d2;
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = va + vb + vc;
+  if (!(denom > 0)) return {1, 0, 0};  // degenerate triangle: its nearest corner
+  const double v = vb / denom, w = vc / denom;
+  return {1 - v - w, v, w};
+}
+
 // In any precision of the points; the sums in double.
 template <class T>
 TrianglePoint closest_on_triangle_any(const T* q, const T* p0, const T* p1, const T* p2, int d) {
-  // Ericson, Real-Time Collision Detection 5.1.5, with dot products only (any dimension).
   double d1 = 0, d2 = 0, d3 = 0, d4 = 0, d5 = 0, d6 = 0;
   for (int k = 0; k < d; ++k) {
     const double x0 = p0[k], x1 = p1[k], x2 = p2[k], y = q[k];
@@ -418,32 +444,7 @@ TrianglePoint closest_on_triangle_any(const T* q, const T* p0, const T* p1, cons
     d6 += ac * cp;
   }
   TrianglePoint t;
-  auto set = [&](double u, double v, double w) { t.bary = {u, v, w}; };
-  const double va = d3 * d6 - d5 * d4, vb = d5 * d2 - d1 * d6, vc = d1 * d4 - d3 * d2;
-  if (d1 <= 0 && d2 <= 0) {
-    set(1, 0, 0);
-  } else if (d3 >= 0 && d4 <= d3) {
-    set(0, 1, 0);
-  } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    set(1 - v, v, 0);
-  } else if (d6 >= 0 && d5 <= d6) {
-    set(0, 0, 1);
-  } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 / (d2 - d6);
-    set(1 - w, 0, w);
-  } else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    set(0, 1 - w, w);
-  } else {
-    const double denom = va + vb + vc;
-    if (!(denom > 0)) {  // degenerate triangle: its nearest corner
-      set(1, 0, 0);
-    } else {
-      const double v = vb / denom, w = vc / denom;
-      set(1 - v - w, v, w);
-    }
-  }
+  t.bary = nearest_bary(d1, d2, d3, d4, d5, d6);
   double dist2 = 0;
   for (int k = 0; k < d; ++k) {
     const double x = t.bary[0] * static_cast<double>(p0[k]) + t.bary[1] * static_cast<double>(p1[k]) +
@@ -462,6 +463,27 @@ TrianglePoint closest_on_triangle(const double* q, const double* p0, const doubl
 
 TrianglePoint closest_on_triangle(const float* q, const float* p0, const float* p1, const float* p2, int d) {
   return closest_on_triangle_any(q, p0, p1, p2, d);
+}
+
+TrianglePoint closest_on_triangle(const std::array<double, 3>& qp, const std::array<std::array<double, 3>, 3>& pp,
+                                  double qq) {
+  // ab.ap = (p1 - p0).(q - p0) = q.p1 - p0.p1 - q.p0 + p0.p0, and so on.
+  const double d1 = qp[1] - pp[0][1] - qp[0] + pp[0][0];
+  const double d2 = qp[2] - pp[0][2] - qp[0] + pp[0][0];
+  const double d3 = qp[1] - pp[1][1] - qp[0] + pp[0][1];
+  const double d4 = qp[2] - pp[1][2] - qp[0] + pp[0][1];
+  const double d5 = qp[1] - pp[1][2] - qp[0] + pp[0][2];
+  const double d6 = qp[2] - pp[2][2] - qp[0] + pp[0][2];
+  TrianglePoint t;
+  t.bary = nearest_bary(d1, d2, d3, d4, d5, d6);
+  double d = qq;
+  for (int k = 0; k < 3; ++k) {
+    d -= 2 * t.bary[static_cast<size_t>(k)] * qp[static_cast<size_t>(k)];
+    for (int l = 0; l < 3; ++l)
+      d += t.bary[static_cast<size_t>(k)] * t.bary[static_cast<size_t>(l)] * pp[static_cast<size_t>(k)][static_cast<size_t>(l)];
+  }
+  t.dist2 = std::max(0.0, d);
+  return t;
 }
 
 }  // namespace pfc

@@ -124,5 +124,10 @@ struct TrianglePoint {
 TrianglePoint closest_on_triangle(const double* q, const double* p0, const double* p1, const double* p2, int d);
 // The same for points in single precision (the sums in double).
 TrianglePoint closest_on_triangle(const float* q, const float* p0, const float* p1, const float* p2, int d);
+// The same from dot products only: qp[k] = q.p_k, pp[k][l] = p_k.p_l, qq = q.q
+// (for queries that are combinations of a few fixed points, whose products
+// are computed once).
+TrianglePoint closest_on_triangle(const std::array<double, 3>& qp, const std::array<std::array<double, 3>, 3>& pp,
+                                  double qq);
 
 }  // namespace pfc
