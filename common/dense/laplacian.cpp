@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include <Eigen/SparseCholesky>
 #include <Spectra/SymEigsShiftSolver.h>
@@ -115,9 +115,10 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
   // Each vector normalised and its eigenvalue its Rayleigh quotient, in
   // double: accurate to the square of the vector's error, where Spectra's
   // single-precision Ritz values are good to about 1e-4. The vectors are
-  // orthogonal to about 1e-4 (a Rayleigh-Ritz step in double would make
-  // that 1e-15 at three #V x k x k products: 0.12 s for 200 eigenpairs of
-  // 5,000 vertices, most of what single precision saves).
+  // M-orthogonal to about 1e-6 (7e-7 on the sphere of the tests; a
+  // Rayleigh-Ritz step in double would make that 1e-15 at three #V x k x k
+  // products: 0.12 s for 200 eigenpairs of 5,000 vertices, most of what
+  // single precision saves).
   Eigen::MatrixXd v = eigs.eigenvectors().cast<double>();
   v.colwise().normalize();
   const Eigen::MatrixXd sv = s * v;
