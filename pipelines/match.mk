@@ -14,9 +14,13 @@
 #   <name>.desc.json    feature vectors and feature geodesics (pfc-features)
 #   sigma1.json         Hungarian assignment (pfc-assign)
 #   sigma2.json         consistent kernel (pfc-kernel)
-#   correspondences.json  final correspondences Σ3 (pfc-complete)
+#   sigma3.json         completed correspondences Σ3 (pfc-complete), with the
+#                       dense map; without it (DENSE=0 or PAIR=0) they are
+#                       correspondences.json
 #   map.json            dense map, every vertex of A to B and back (pfc-dense;
 #                       DENSE=0 skips it)
+#   correspondences.json  final correspondences: Σ3 plus the features its dense
+#                       map pairs (pfc-pair; PAIR=0 skips it)
 #   correspondences.png the picture (pfc-render; RENDER=0 skips it)
 #   transfer.png        the dense map's picture: A in a pattern of its own, B
 #                       coloured through the map (pfc-render transfer; with
@@ -65,12 +69,14 @@ PFC_ASSIGN ?= $(BIN)/pfc-assign
 PFC_KERNEL ?= $(BIN)/pfc-kernel
 PFC_COMPLETE ?= $(BIN)/pfc-complete
 PFC_DENSE ?= $(BIN)/pfc-dense
+PFC_PAIR ?= $(BIN)/pfc-pair
 PFC_EVALUATE ?= $(BIN)/pfc-evaluate
 PFC_RENDER ?= $(BIN)/pfc-render
 # RENDER=0 skips the picture of the result.
 RENDER ?= 1
-# DENSE=0 skips the dense map.
+# DENSE=0 skips the dense map (and pfc-pair); PAIR=0 only pfc-pair.
 DENSE ?= 1
+PAIR ?= 1
 
 SMOOTH_FLAGS ?=
 CURVATURE_FLAGS ?=
@@ -82,6 +88,7 @@ ASSIGN_FLAGS ?=
 KERNEL_FLAGS ?=
 COMPLETE_FLAGS ?=
 DENSE_FLAGS ?=
+PAIR_FLAGS ?=
 EVALUATE_FLAGS ?=
 RENDER_FLAGS ?=
 
@@ -90,7 +97,7 @@ RENDER_FLAGS ?=
 # recipes without a shell, saving a bash start (~6 ms) per stage; a swapped
 # stage or added flags may want bash's -eu -o pipefail, so then every recipe
 # runs through bash as above.
-STAGE_VARS := SMOOTH CURVATURE CRITICAL PERSISTENCE SAMPLE FEATURES ASSIGN KERNEL COMPLETE DENSE EVALUATE RENDER
+STAGE_VARS := SMOOTH CURVATURE CRITICAL PERSISTENCE SAMPLE FEATURES ASSIGN KERNEL COMPLETE DENSE PAIR EVALUATE RENDER
 GIVEN_STAGE_VARS := $(filter-out file undefined,$(foreach s,$(STAGE_VARS),$(origin PFC_$(s)) $(origin $(s)_FLAGS)))
 ifeq ($(GIVEN_STAGE_VARS),)
 SHELL := /bin/sh
@@ -114,15 +121,19 @@ CMD_assign      = $(PFC_ASSIGN) -q $(ASSIGN_FLAGS)
 CMD_kernel      = $(PFC_KERNEL) -q --tau $(TAU) $(KERNEL_FLAGS)
 CMD_complete    = $(PFC_COMPLETE) -q --tau $(TAU) $(COMPLETE_FLAGS)
 CMD_dense       = $(PFC_DENSE) -q --k-end $(DENSE_K) --coarse-vertices $(DENSE_COARSE) $(DENSE_FLAGS)
+CMD_pair        = $(PFC_PAIR) -q --radius $(PAIR_RADIUS) $(PAIR_FLAGS)
 CMD_render      = $(PFC_RENDER) -q matches $(RENDER_FLAGS)
 CMD_transfer    = $(PFC_RENDER) -q transfer $(RENDER_FLAGS)
 CMD_evaluate    = $(PFC_EVALUATE) --geodesic $(GEODESIC) $(EVALUATE_FLAGS) \
                   $(if $(TRUTH),--truth $(TRUTH)) $(if $(SYM),--sym $(SYM))
-STAGES := smooth curvature critical persistence sample features assign kernel complete dense evaluate render transfer
+STAGES := smooth curvature critical persistence sample features assign kernel complete dense pair evaluate render transfer
 CMD := $(OUT)/.cmd
 MCMD := $(MESH_DIR)/.cmd
 
 HAS_TRUTH := $(if $(SYM)$(TRUTH)$(EVALUATE),1)
+# pfc-complete's Σ3 is the final result unless pfc-pair extends it.
+WITH_PAIR := $(and $(filter 1,$(DENSE)),$(filter 1,$(PAIR)))
+SIGMA3 := $(OUT)/$(if $(WITH_PAIR),sigma3.json,correspondences.json)
 all: $(OUT)/correspondences.json $(if $(filter 1,$(DENSE)),$(OUT)/map.json) $(if $(HAS_TRUTH),$(OUT)/evaluation.json) \
      $(if $(filter 1,$(RENDER)),$(OUT)/correspondences.png) \
      $(if $(and $(filter 1,$(DENSE)),$(filter 1,$(RENDER))),$(OUT)/transfer.png)
@@ -187,11 +198,16 @@ $(OUT)/sigma1.json: $(MESH_DIR)/$(NAME_A).desc.json $(MESH_DIR)/$(NAME_B).desc.j
 	$(CMD_assign) $(MESH_DIR)/$(NAME_A).desc.json $(MESH_DIR)/$(NAME_B).desc.json -o $@
 $(OUT)/sigma2.json: $(OUT)/sigma1.json $(CMD)/kernel $(call tool,KERNEL)
 	$(CMD_kernel) $< -o $@
-$(OUT)/correspondences.json: $(OUT)/sigma2.json $(CMD)/complete $(call tool,COMPLETE)
+$(SIGMA3): $(OUT)/sigma2.json $(CMD)/complete $(call tool,COMPLETE)
 	$(CMD_complete) $< -o $@
 # The dense map from Σ3 on the meshes the stages read.
-$(OUT)/map.json: $(OUT)/correspondences.json $(MESH_A) $(MESH_B) $(CMD)/dense $(call tool,DENSE)
+$(OUT)/map.json: $(SIGMA3) $(MESH_A) $(MESH_B) $(CMD)/dense $(call tool,DENSE)
 	$(CMD_dense) $< --mesh-a $(MESH_A) --mesh-b $(MESH_B) -o $@
+ifneq ($(WITH_PAIR),)
+# Σ3 plus the features its dense map pairs.
+$(OUT)/correspondences.json: $(SIGMA3) $(OUT)/map.json $(MESH_A) $(MESH_B) $(CMD)/pair $(call tool,PAIR)
+	$(CMD_pair) $< --map $(OUT)/map.json --mesh-a $(MESH_A) --mesh-b $(MESH_B) -o $@
+endif
 # With the dense map, its evaluation too (tearing measured on mesh b).
 $(OUT)/evaluation.json: $(OUT)/correspondences.json $(MESH_A) $(CMD)/evaluate $(call tool,EVALUATE) $(TRUTH) $(SYM) \
                         $(if $(filter 1,$(DENSE)),$(OUT)/map.json $(MESH_B))

@@ -26,3 +26,7 @@ TAU ?= 0.75
 # of that many vertices (the map lifted to the full mesh).
 DENSE_K ?= 200
 DENSE_COARSE ?= 6000
+# pfc-pair: a feature Σ3 left unmatched pairs with the feature of its type
+# nearest to its image through the dense map (and back) within this fraction
+# of sqrt(surface area).
+PAIR_RADIUS ?= 0.0075

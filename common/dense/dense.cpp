@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "dense/assignment.h"
+#include "dense/feature_pairs.h"
 #include "dense/functional_map.h"
 #include "dense/laplacian.h"
 #include "geometry/components.h"
@@ -414,8 +415,7 @@ std::vector<SurfacePoint> pointwise_bijective(const Side& src, const Side& dst, 
 }
 
 Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
-  const Triangle& t = dst.fine_tris[static_cast<size_t>(sp.face)];
-  return sp.bary[0] * dst.fine_points[t[0]] + sp.bary[1] * dst.fine_points[t[1]] + sp.bary[2] * dst.fine_points[t[2]];
+  return surface_position(dst.fine_points, dst.fine_tris, sp);
 }
 
 // The vertex ids of `map` (images on dst's fine mesh) made one-to-one by
@@ -483,33 +483,26 @@ double direct_share(const Side& src, const Side& dst, const std::vector<SurfaceP
 
 // For each candidate of A the nearest candidate of B of its type to its
 // image, and back: the pairs that choose each other, both within
-// radius x sqrt(area) of the image (indices into cand_a, cand_b).
+// radius x sqrt(area) of the image (indices into cand_a, cand_b;
+// dense/feature_pairs.h, the rule pfc-pair uses on the final map).
 std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side& sb,
                                                       const std::vector<SurfacePoint>& a_to_b,
                                                       const std::vector<SurfacePoint>& b_to_a,
                                                       const std::vector<Candidate>& cand_a,
                                                       const std::vector<Candidate>& cand_b, double radius) {
-  auto nearest = [](const Side& dst, const Mesh::Point& p, FeatureType type, const std::vector<Candidate>& cand,
-                    double limit) {
-    int best = -1;
-    double best_d = limit * limit;
-    for (size_t j = 0; j < cand.size(); ++j) {
-      if (cand[j].type != type) continue;
-      const double d = (dst.fine_points[static_cast<size_t>(cand[j].vertex)] - p).sqrnorm();
-      if (d <= best_d) best_d = d, best = static_cast<int>(j);
+  auto points = [](const Side& own, const Side& other, const std::vector<SurfacePoint>& map,
+                   const std::vector<Candidate>& cand) {
+    std::vector<PairingPoint> out(cand.size());
+    for (size_t i = 0; i < cand.size(); ++i) {
+      out[i].at = own.fine_points[static_cast<size_t>(cand[i].vertex)];
+      out[i].type = cand[i].type;
+      out[i].has_image = true;
+      out[i].image = image_point(other, map[static_cast<size_t>(cand[i].vertex)]);
     }
-    return best;
+    return out;
   };
-  const double ra = radius * sa.fine_sqrt_area, rb = radius * sb.fine_sqrt_area;
-  std::vector<std::pair<int, int>> out;
-  for (size_t i = 0; i < cand_a.size(); ++i) {
-    const int j = nearest(sb, image_point(sb, a_to_b[static_cast<size_t>(cand_a[i].vertex)]), cand_a[i].type, cand_b, rb);
-    if (j < 0) continue;
-    const int back = nearest(sa, image_point(sa, b_to_a[static_cast<size_t>(cand_b[static_cast<size_t>(j)].vertex)]),
-                             cand_b[static_cast<size_t>(j)].type, cand_a, ra);
-    if (back == static_cast<int>(i)) out.emplace_back(static_cast<int>(i), j);
-  }
-  return out;
+  return mutual_nearest_features(points(sa, sb, a_to_b, cand_a), points(sb, sa, b_to_a, cand_b),
+                                 radius * sa.fine_sqrt_area, radius * sb.fine_sqrt_area);
 }
 
 json direction_json(const Direction& d) {

@@ -159,6 +159,7 @@ std::string origin_name(PairOrigin origin) {
     case PairOrigin::Assignment: return "assignment";
     case PairOrigin::Completion: return "completion";
     case PairOrigin::Alternative: return "alternative";
+    case PairOrigin::Dense: return "dense";
   }
   return "assignment";
 }
@@ -203,6 +204,8 @@ std::vector<MatchPair> pairs_from_json(const json& arr, const Matches& m, const 
         p.origin = PairOrigin::Completion;
       else if (o == "alternative")
         p.origin = PairOrigin::Alternative;
+      else if (o == "dense")
+        p.origin = PairOrigin::Dense;
       else
         bad(path, "unknown pair origin \"" + o + "\"");
     }

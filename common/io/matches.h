@@ -89,7 +89,8 @@ struct FeaturePair {
 };
 
 // Where a pair of a pfc.matches file comes from.
-enum class PairOrigin { Assignment, Completion, Alternative };
+// Dense: paired through the dense map by pfc-pair (dense/feature_pairs.h).
+enum class PairOrigin { Assignment, Completion, Alternative, Dense };
 
 // One correspondence of Σ1/Σ2/Σ3 with what the stages know about it.
 struct MatchPair {
@@ -129,7 +130,7 @@ struct Matches {
 //     "n_pairs": 23,
 //     "pairs": [{"a": 0, "b": 3, "vertex_a": 123, "vertex_b": 456,
 //                "type_a": "max", "type_b": "max", "cost": 0.0123,
-//                "origin": "assignment" | "completion", "score": 0.21 (sigma2/3 only)}],
+//                "origin": "assignment" | "completion" | "alternative" | "dense", "score": 0.21 (sigma2/3 only)}],
 //     "rejected": [...same shape..., sigma2 only],
 //     "proposals": [[...pairs of the same shape...], ...] (sigma2, when the kernel made some),
 //     "unmatched": {"a": [feature indices], "b": [...]},

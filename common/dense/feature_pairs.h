@@ -1,0 +1,70 @@
+#pragma once
+// Feature correspondences read off a dense map (pfc-pair, and pfc-dense's
+// rounds that add landmarks).
+//
+// Two features pair when each is the other's nearest feature of its type
+// through the map: the feature y of B nearest to the image of x, the feature
+// of A nearest to the image of y is x, and both lie within a radius (x
+// sqrt(area) of their mesh) of the other's image. The nearest feature is
+// searched among all of a mesh's features; a pair is made only of features
+// that are still open (not already paired).
+//
+// pfc-pair adds such pairs, of the features Σ3 left unmatched, to Σ3: the
+// dense map places a feature far from every Σ3 pair about as well as one near
+// them, which distances to the Σ3 points do not (docs/DESIGN.md, "Pairs read
+// off the dense map").
+#include <utility>
+#include <vector>
+
+#include "core/mesh.h"
+#include "io/map.h"
+#include "io/matches.h"
+
+namespace pfc {
+
+// One feature as the pairing sees it.
+struct PairingPoint {
+  Mesh::Point at;              // its position on its own mesh
+  FeatureType type = FeatureType::Min;
+  bool has_image = false;      // whether the map sends it anywhere
+  Mesh::Point image;           // its image on the other mesh (when has_image)
+  bool open = true;            // whether it may be paired
+};
+
+// The mutual-nearest pairs of `a` and `b` (indices into them, in a's order):
+// a[i] and b[j] open, b[j] the nearest point of b of a[i]'s type to a[i]'s
+// image and within radius_b of it, a[i] the nearest point of a of that type
+// to b[j]'s image and within radius_a of it (mesh units).
+std::vector<std::pair<int, int>> mutual_nearest_features(const std::vector<PairingPoint>& a,
+                                                         const std::vector<PairingPoint>& b, double radius_a,
+                                                         double radius_b);
+
+// The position of a surface point on `points`/`triangles` (its face's corners
+// weighted by its barycentrics).
+Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::vector<Triangle>& triangles,
+                             const SurfacePoint& p);
+
+struct MapPairsParams {
+  double radius = 0.0075;  // how near a feature must be to the other's image, x sqrt(area of its mesh)
+};
+
+// What pair_features_by_map added.
+struct MapPairs {
+  Matches matches;  // Σ3 with the added pairs (origin "dense") at the end
+  int n_added = 0;
+};
+
+// Σ3 plus the pairs the map makes of the features Σ3 left unmatched
+// (mutual_nearest_features among all of each mesh's features, the map's
+// surface points as images, features without an image skipped).
+// history["pair"] = to_json(params), summary gains "map_pairs" (n_sigma3,
+// n_added, radius, the map's orientation) and n_pairs is updated; warnings are
+// carried. A pair's cost is the larger of its two distances to the other's
+// image, / sqrt(area). Throws pfc::Error (one line) when the map or a mesh is
+// not the one the matches were made on (fingerprints), or radius <= 0.
+MapPairs pair_features_by_map(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
+                              const MapPairsParams& params, const std::string& map_path = "map");
+
+json to_json(const MapPairsParams& params);
+
+}  // namespace pfc

@@ -1,0 +1,45 @@
+// pfc-pair: Σ3 plus the feature pairs its dense map makes, of the features Σ3
+// left unmatched (common/dense/feature_pairs.h). Output: pfc.matches, stage
+// sigma3, the added pairs with origin "dense".
+#include <string>
+
+#include "core/stage.h"
+#include "dense/feature_pairs.h"
+#include "io/map.h"
+#include "io/matches.h"
+#include "io/mesh_io.h"
+
+int main(int argc, char** argv) {
+  pfc::Stage stage("pair",
+                   "Adds to Σ3 the feature points it left unmatched that its dense map pairs: a\n"
+                   "feature x of A and the feature y of B of its type nearest to x's image, kept\n"
+                   "when the feature of A of that type nearest to y's image is x and both lie within\n"
+                   "--radius x sqrt(area) of the other's image. The nearest feature is searched among\n"
+                   "all features, so a feature whose nearest is already paired stays unmatched. The\n"
+                   "map must be of the matches' meshes (pfc-dense). Output: pfc.matches (stage\n"
+                   "sigma3) with the added pairs at the end, origin \"dense\" (FORMATS.md).",
+                   argc, argv);
+  std::string input = "-", output = "-", map_path, mesh_a, mesh_b;
+  pfc::MapPairsParams params;
+  stage.add_input(input, "pfc.matches (sigma3, the one the map was made from)");
+  stage.add_output(output, "pfc.matches (sigma3)");
+  stage.app().add_option("--map", map_path, "pfc.map of the matches (pfc-dense)")->required()->type_name("FILE");
+  stage.app().add_option("--mesh-a", mesh_a, "mesh A (mesh a of the matches; fingerprint checked)")
+      ->required()->type_name("FILE");
+  stage.app().add_option("--mesh-b", mesh_b, "mesh B (mesh b of the matches; fingerprint checked)")
+      ->required()->type_name("FILE");
+  stage.app().add_option("--radius", params.radius,
+                         "REAL > 0: how near a feature must lie to the other's image, x sqrt(surface area)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  return stage.run([&] {
+    const pfc::Matches m = pfc::read_matches(input, "sigma3");
+    const pfc::DenseMap map = pfc::read_map(map_path);
+    const pfc::Mesh a = pfc::read_mesh(mesh_a);
+    const pfc::Mesh b = pfc::read_mesh(mesh_b);
+    pfc::check_mesh(m.a.mesh, pfc::mesh_info(a), input);
+    pfc::check_mesh(m.b.mesh, pfc::mesh_info(b), input);
+    const pfc::MapPairs out = pfc::pair_features_by_map(m, map, a, b, params, map_path);
+    pfc::write_matches(output, out.matches, stage.producer(pfc::to_json(params)));
+    stage.log(std::to_string(m.pairs.size()) + " + " + std::to_string(out.n_added) + " pairs through the map");
+  });
+}
