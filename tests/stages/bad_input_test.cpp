@@ -318,6 +318,8 @@ const Chain& chain() {
     step({"assign", "-q", "a.desc.json", "b.desc.json", "-o", "sigma1.json"});
     step({"kernel", "-q", "sigma1.json", "-o", "sigma2.json"});
     step({"complete", "-q", "sigma2.json", "-o", "sigma3.json"});
+    step({"dense", "-q", "sigma3.json", "--mesh-a", "a.off", "--mesh-b", "b.off", "--k-end", "40", "-o",
+          "map.json"});
     ch.ok = true;
     return ch;
   }();
@@ -348,6 +350,10 @@ std::vector<Consumer> consumers() {
       {"complete", "sigma2.json", {"-q", "@", "-o", "out.json"}, {"stage", "meshes", "sides", "pairs"}},
       {"evaluate", "sigma3.json", {"-q", "@", "--mesh-a", "a.off", "-o", "out.json"},
        {"stage", "meshes", "sides", "pairs"}},
+      {"pair", "sigma3.json", {"-q", "@", "--map", "map.json", "--mesh-a", "a.off", "--mesh-b", "b.off", "-o", "out.json"},
+       {"stage", "meshes", "sides", "pairs"}},
+      {"pair", "map.json", {"-q", "sigma3.json", "--map", "@", "--mesh-a", "a.off", "--mesh-b", "b.off", "-o", "out.json"},
+       {"meshes", "orientation", "a_to_b", "b_to_a"}},
   };
 }
 
@@ -483,6 +489,20 @@ TEST_CASE("bad input: an intermediate file made for another mesh is refused (fin
                              "-o", "out.json"}, dir.path);
     check_refused(r, "persistence", "out.json", dir.path, "a.crit.json");
   }
+  SECTION("pfc-pair: mesh b given as mesh a") {
+    const RunResult r = run({bin("pair"), "-q", d + "/sigma3.json", "--map", d + "/map.json", "--mesh-a", d + "/b.off",
+                             "--mesh-b", d + "/b.off", "-o", "out.json"}, dir.path);
+    check_refused(r, "pair", "out.json", dir.path, "sigma3.json");
+  }
+  SECTION("pfc-pair: a map of the meshes exchanged") {
+    json map = json::parse(slurp(d + "/map.json"));
+    std::swap(map["meshes"]["a"], map["meshes"]["b"]);
+    std::swap(map["a_to_b"], map["b_to_a"]);
+    spit(dir.path + "/swapped.json", map.dump());
+    const RunResult r = run({bin("pair"), "-q", d + "/sigma3.json", "--map", "swapped.json", "--mesh-a", d + "/a.off",
+                             "--mesh-b", d + "/b.off", "-o", "out.json"}, dir.path);
+    check_refused(r, "pair", "out.json", dir.path, "swapped.json");
+  }
   SECTION("pfc-evaluate --mesh-a: matches with mesh b as mesh a") {
     const RunResult r = run({bin("evaluate"), "-q", d + "/sigma3.json", "--mesh-a", d + "/b.off", "-o",
                              "out.json"}, dir.path);
@@ -519,6 +539,9 @@ TEST_CASE("bad input: vertex and feature indices out of range in JSON files are 
       {"feature in two pairs", cs[5], [](json& d) { d["pairs"][1]["a"] = d["pairs"][0]["a"]; }},
       {"wrong matches stage", cs[5], [](json& d) { d["stage"] = "sigma2"; }},
       {"side geodesics wrong size", cs[6], [](json& d) { d["sides"]["a"]["geodesics"].erase(0); }},
+      {"pair feature index 999", cs[8], [](json& d) { d["pairs"][0]["b"] = 999; }},
+      {"map face id 10^9", cs[9], [](json& d) { d["a_to_b"]["face"][0] = 1000000000; }},
+      {"map shorter than the mesh", cs[9], [](json& d) { d["b_to_a"]["vertex"].erase(0); }},
   };
   for (const Edit& e : edits) {
     TempDir dir;
