@@ -14,7 +14,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "dense/assignment.h"
-#include "dense/feature_pairs.h"
+#include "dense/pair.h"
 #include "dense/functional_map.h"
 #include "dense/laplacian.h"
 #include "geometry/components.h"
@@ -484,7 +484,7 @@ double direct_share(const Side& src, const Side& dst, const std::vector<SurfaceP
 // For each candidate of A the nearest candidate of B of its type to its
 // image, and back: the pairs that choose each other, both within
 // radius x sqrt(area) of the image (indices into cand_a, cand_b;
-// dense/feature_pairs.h, the rule pfc-pair uses on the final map).
+// dense/pair.h, the rule pfc-pair uses on the final map).
 std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side& sb,
                                                       const std::vector<SurfacePoint>& a_to_b,
                                                       const std::vector<SurfacePoint>& b_to_a,

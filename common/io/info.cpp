@@ -168,6 +168,13 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
                                      : std::string("not mixed"))
          << "\n";
     }
+    if (doc.contains("summary") && doc["summary"].is_object() && doc["summary"].contains("map_pairs") &&
+        doc["summary"]["map_pairs"].is_object()) {
+      // What pfc-pair added (dense/pair.h).
+      const json& mp = doc["summary"]["map_pairs"];
+      os << "pairs read off the dense map: " << mp.value("n_added", 0) << " added to Σ3's " << mp.value("n_sigma3", 0)
+         << " (radius " << mp.value("radius", 0.0) << " sqrt(area), origin \"dense\")\n";
+    }
   } else {
     os << "JSON document (not a pfc file: no \"format\" key)\n";
   }

@@ -374,6 +374,8 @@ Matches read_matches(const std::string& path, const std::string& stage) {
     }
   }
   if (doc.contains("history") && doc["history"].is_object()) m.history = doc["history"];
+  // Informative, but a stage that extends the matches (pfc-pair) keeps it.
+  if (doc.contains("summary") && doc["summary"].is_object()) m.summary = doc["summary"];
   if (doc.contains("warnings")) {
     const json& w = doc["warnings"];
     if (!w.is_array()) bad(path, "\"warnings\" is not an array");

@@ -89,7 +89,7 @@ struct FeaturePair {
 };
 
 // Where a pair of a pfc.matches file comes from.
-// Dense: paired through the dense map by pfc-pair (dense/feature_pairs.h).
+// Dense: paired through the dense map by pfc-pair (dense/pair.h).
 enum class PairOrigin { Assignment, Completion, Alternative, Dense };
 
 // One correspondence of Σ1/Σ2/Σ3 with what the stages know about it.
@@ -147,6 +147,7 @@ void write_matches(const std::string& path, const Matches& matches, const Produc
 // Reads a pfc.matches file; refuses another format/major version, indices out
 // of range, a feature used by two pairs, "warnings" that is not an array of
 // objects with a string "message" and (if `stage` is not empty) a different stage.
+// "history" and "summary" are read when they are objects (else left empty).
 Matches read_matches(const std::string& path, const std::string& stage = "");
 
 }  // namespace pfc

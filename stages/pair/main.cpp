@@ -1,10 +1,10 @@
 // pfc-pair: Σ3 plus the feature pairs its dense map makes, of the features Σ3
-// left unmatched (common/dense/feature_pairs.h). Output: pfc.matches, stage
+// left unmatched (common/dense/pair.h). Output: pfc.matches, stage
 // sigma3, the added pairs with origin "dense".
 #include <string>
 
 #include "core/stage.h"
-#include "dense/feature_pairs.h"
+#include "dense/pair.h"
 #include "io/map.h"
 #include "io/matches.h"
 #include "io/mesh_io.h"
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
                    "sigma3) with the added pairs at the end, origin \"dense\" (FORMATS.md).",
                    argc, argv);
   std::string input = "-", output = "-", map_path, mesh_a, mesh_b;
-  pfc::MapPairsParams params;
+  pfc::PairParams params;
   stage.add_input(input, "pfc.matches (sigma3, the one the map was made from)");
   stage.add_output(output, "pfc.matches (sigma3)");
   stage.app().add_option("--map", map_path, "pfc.map of the matches (pfc-dense)")->required()->type_name("FILE");
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     const pfc::Mesh b = pfc::read_mesh(mesh_b);
     pfc::check_mesh(m.a.mesh, pfc::mesh_info(a), input);
     pfc::check_mesh(m.b.mesh, pfc::mesh_info(b), input);
-    const pfc::MapPairs out = pfc::pair_features_by_map(m, map, a, b, params, map_path);
+    const pfc::PairResult out = pfc::run_pair(m, map, a, b, params, map_path);
     pfc::write_matches(output, out.matches, stage.producer(pfc::to_json(params)));
     stage.log(std::to_string(m.pairs.size()) + " + " + std::to_string(out.n_added) + " pairs through the map");
   });

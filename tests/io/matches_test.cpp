@@ -139,10 +139,10 @@ TEST_CASE("matches: a pfc.matches file reads back as written", "[matches]") {
   CHECK(back.history == m.history);
   // Any stage is accepted when none is asked for.
   CHECK(pfc::read_matches(path).pairs.size() == 3);
-  // Written again, the same bytes (the summary is informative: not read back).
-  CHECK(back.summary.empty());
+  // The summary is informative but read back (pfc-pair keeps pfc-complete's);
+  // written again, the same bytes.
+  CHECK(back.summary == m.summary);
   pfc::Matches again = back;
-  again.summary = m.summary;
   pfc::write_matches(dir.path + "/again.json", again, producer());
   CHECK(slurp(dir.path + "/again.json") == slurp(path));
 }

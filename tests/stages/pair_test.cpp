@@ -45,6 +45,7 @@ TEST_CASE("pfc-pair: usage, refusals, stdin, and the creature's unmatched featur
   }
   m.a.geodesics = Eigen::MatrixXd::Zero(count, count);
   m.b.geodesics = Eigen::MatrixXd::Zero(count, count);
+  m.summary = pfc::json{{"n_pairs", 12}, {"orientation", {{"kept", "direct"}, {"margin", 0.5}}}};
   pfc::write_matches(d + "/s3.json", m, {"test", {}, pfc::json::object()});
   REQUIRE(run({pfc_test::bin("dense"), "-q", "s3.json", "--mesh-a", "a.off", "--mesh-b", "b.off", "--k-end", "60",
                "-o", "map.json"}, d).code == 0);
@@ -79,6 +80,8 @@ TEST_CASE("pfc-pair: usage, refusals, stdin, and the creature's unmatched featur
   const pfc::json doc = pfc::json::parse(slurp(d + "/p.json"));
   CHECK(doc["summary"]["map_pairs"]["n_added"] == added);
   CHECK(doc["history"].contains("pair"));
+  CHECK(doc["summary"]["n_pairs"] == p.pairs.size());
+  CHECK(doc["summary"]["orientation"]["kept"] == "direct");  // pfc-complete's record, kept
   CHECK(doc["unmatched"]["a"].size() == static_cast<size_t>(count) - p.pairs.size());
 
   // From stdin: the same document.

@@ -1,4 +1,4 @@
-#include "dense/feature_pairs.h"
+#include "dense/pair.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,10 +50,10 @@ Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::
          p.bary[2] * points[static_cast<size_t>(t[2])];
 }
 
-json to_json(const MapPairsParams& params) { return json{{"radius", params.radius}}; }
+json to_json(const PairParams& params) { return json{{"radius", params.radius}}; }
 
-MapPairs pair_features_by_map(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
-                              const MapPairsParams& params, const std::string& map_path) {
+PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
+                              const PairParams& params, const std::string& map_path) {
   if (!(params.radius > 0) || !std::isfinite(params.radius)) throw Error("pair: --radius must be > 0");
   // The map and the meshes must be those the matches were made on.
   check_mesh(map.a, sigma3.a.mesh, map_path);
@@ -86,7 +86,7 @@ MapPairs pair_features_by_map(const Matches& sigma3, const DenseMap& map, const 
   const std::vector<PairingPoint> fb = points(sigma3.b, used_b, pb, map.b_to_a, pa, ta);
   const double sa = std::sqrt(surface_area(a)), sb = std::sqrt(surface_area(b));
   const std::vector<std::pair<int, int>> added = mutual_nearest_features(fa, fb, params.radius * sa, params.radius * sb);
-  MapPairs out;
+  PairResult out;
   out.matches = sigma3;
   for (const auto& [i, j] : added) {
     const PairingPoint& x = fa[static_cast<size_t>(i)];

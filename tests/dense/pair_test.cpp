@@ -1,4 +1,4 @@
-// Tests of common/dense/feature_pairs.h: the mutual-nearest rule on
+// Tests of common/dense/pair.h: the mutual-nearest rule on
 // constructed points (mutual pairs kept; a one-sided choice, another type, a
 // partner beyond the radius, a nearest feature already paired or without an
 // image refused), and Σ3 extended through a known map on the creature pair
@@ -13,7 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
-#include "dense/feature_pairs.h"
+#include "dense/pair.h"
 #include "synthetic/shape.h"
 #include "test_support.h"
 
@@ -48,7 +48,7 @@ std::vector<pfc::SurfacePoint> identity_map(const pfc::Mesh& src) {
 
 }  // namespace
 
-TEST_CASE("feature pairs: mutual nearest features of one type within the radius", "[dense][feature_pairs]") {
+TEST_CASE("feature pairs: mutual nearest features of one type within the radius", "[dense][pair]") {
   using pfc::FeatureType;
   const FeatureType mx = FeatureType::Max, mn = FeatureType::Min;
   // a0 -> b0 and back: a pair. a1's image is nearest to b1, but b1's image
@@ -79,7 +79,7 @@ TEST_CASE("feature pairs: mutual nearest features of one type within the radius"
   for (const auto& p : pairs) CHECK(p.first != 0);
 }
 
-TEST_CASE("feature pairs: Σ3 extended through the map of the creature pair", "[dense][feature_pairs]") {
+TEST_CASE("feature pairs: Σ3 extended through the map of the creature pair", "[dense][pair]") {
   const pfc::Mesh a = pfc::make_creature(0, 3), b = pfc::make_creature(1, 3);
   REQUIRE(a.n_vertices() == b.n_vertices());
   pfc::DenseMap map;
@@ -105,8 +105,8 @@ TEST_CASE("feature pairs: Σ3 extended through the map of the creature pair", "[
     if (i < 8) m.pairs.push_back({{static_cast<int>(i), static_cast<int>(i)}, 0, pfc::PairOrigin::Completion, -1});
   }
   m.summary = pfc::json{{"n_pairs", 8}, {"orientation", {{"kept", "direct"}}}};
-  pfc::MapPairsParams params;
-  const pfc::MapPairs out = pfc::pair_features_by_map(m, map, a, b, params);
+  pfc::PairParams params;
+  const pfc::PairResult out = pfc::run_pair(m, map, a, b, params);
   CHECK(out.n_added == 16);
   REQUIRE(out.matches.pairs.size() == 24);
   for (size_t i = 0; i < 8; ++i) CHECK(out.matches.pairs[i].origin == pfc::PairOrigin::Completion);
@@ -125,9 +125,9 @@ TEST_CASE("feature pairs: Σ3 extended through the map of the creature pair", "[
   const pfc::Mesh c = pfc::make_creature(2, 3);
   pfc::DenseMap other = map;
   other.b = pfc::mesh_info(c);
-  CHECK_THROWS_WITH(pfc::pair_features_by_map(m, other, a, b, params, "m.json"),
+  CHECK_THROWS_WITH(pfc::run_pair(m, other, a, b, params, "m.json"),
                     Catch::Contains("'m.json' was made for another mesh"));
-  CHECK_THROWS_WITH(pfc::pair_features_by_map(m, map, a, c, params), Catch::Contains("mesh b"));
+  CHECK_THROWS_WITH(pfc::run_pair(m, map, a, c, params), Catch::Contains("mesh b"));
   params.radius = 0;
-  CHECK_THROWS_AS(pfc::pair_features_by_map(m, map, a, b, params), pfc::Error);
+  CHECK_THROWS_AS(pfc::run_pair(m, map, a, b, params), pfc::Error);
 }

@@ -44,12 +44,12 @@ std::vector<std::pair<int, int>> mutual_nearest_features(const std::vector<Pairi
 Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::vector<Triangle>& triangles,
                              const SurfacePoint& p);
 
-struct MapPairsParams {
+struct PairParams {
   double radius = 0.0075;  // how near a feature must be to the other's image, x sqrt(area of its mesh)
 };
 
-// What pair_features_by_map added.
-struct MapPairs {
+// What run_pair added.
+struct PairResult {
   Matches matches;  // Σ3 with the added pairs (origin "dense") at the end
   int n_added = 0;
 };
@@ -62,9 +62,9 @@ struct MapPairs {
 // carried. A pair's cost is the larger of its two distances to the other's
 // image, / sqrt(area). Throws pfc::Error (one line) when the map or a mesh is
 // not the one the matches were made on (fingerprints), or radius <= 0.
-MapPairs pair_features_by_map(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
-                              const MapPairsParams& params, const std::string& map_path = "map");
+PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
+                              const PairParams& params, const std::string& map_path = "map");
 
-json to_json(const MapPairsParams& params);
+json to_json(const PairParams& params);
 
 }  // namespace pfc
