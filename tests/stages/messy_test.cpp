@@ -245,7 +245,7 @@ TEST_CASE("messy: two bodies are matched on the largest and the result says it m
   CHECK(r.err.find("pfc-complete: warning: mesh a: an ignored component has 81 % of the matched one's area") !=
         std::string::npos);
   CHECK(r.err.find("may not be trusted") != std::string::npos);
-  CHECK(load(out + "/again.json")["pairs"] == c["pairs"]);
+  CHECK(load(out + "/again.json")["pairs"] == load(out + "/sigma3.json")["pairs"]);  // pfc-complete's, before pfc-pair
   CHECK(load(out + "/again.json")["warnings"] == c["warnings"]);
   const pfc_test::RunResult ev = pfc_test::run(
       {pfc_test::bin("evaluate"), out + "/correspondences.json", "--mesh-a", out + "/a.off", "-o", out + "/ev.json"},
