@@ -94,7 +94,7 @@ def stage_commands(bin_dir, mesh, name, out, params, threads):
 def pair_commands(bin_dir, mesh_a, mesh_b, name_a, name_b, out, params, threads, sym=None, truth=None):
     t = [] if threads == 0 else ["--threads", str(threads)]
     d = lambda s: os.path.join(out, s)
-    dense = os.environ.get("DENSE", "1") != "0"  # as match.mk: the dense map, and its evaluation
+    dense = os.environ.get("DENSE", "1") != "0"  # as match.mk: the dense map, pfc-pair, the dense evaluation
     ev = [bin_dir + "/pfc-evaluate", "-q", "--geodesic", params["GEODESIC"], *t, d("correspondences.json"),
           "--mesh-a", mesh_a, "-o", d("evaluation.json")]
     if dense:
@@ -109,10 +109,13 @@ def pair_commands(bin_dir, mesh_a, mesh_b, name_a, name_b, out, params, threads,
         ("kernel", [bin_dir + "/pfc-kernel", "-q", "--tau", params["TAU"], *t, d("sigma1.json"), "-o",
                     d("sigma2.json")]),
         ("complete", [bin_dir + "/pfc-complete", "-q", "--tau", params["TAU"], *t, d("sigma2.json"),
-                      "-o", d("correspondences.json")]),
+                      "-o", d("sigma3.json" if dense else "correspondences.json")]),
     ] + ([("dense", [bin_dir + "/pfc-dense", "-q", "--k-end", params["DENSE_K"], "--coarse-vertices",
-                     params["DENSE_COARSE"], *t, d("correspondences.json"), "--mesh-a", mesh_a, "--mesh-b", mesh_b,
-                     "-o", d("map.json")])] if dense else []) + [
+                     params["DENSE_COARSE"], *t, d("sigma3.json"), "--mesh-a", mesh_a, "--mesh-b", mesh_b,
+                     "-o", d("map.json")]),
+          ("pair", [bin_dir + "/pfc-pair", "-q", "--radius", params["PAIR_RADIUS"], d("sigma3.json"),
+                    "--map", d("map.json"), "--mesh-a", mesh_a, "--mesh-b", mesh_b,
+                    "-o", d("correspondences.json")])] if dense else []) + [
         ("evaluate", ev),
     ]
 

@@ -127,11 +127,12 @@ TEST_CASE("pipeline: the benchmark prints every stage with figures, and the scal
   const auto report = load(out + "/bench/benchmark.json");
   REQUIRE(report["pairs"].size() == 1);
   const auto& pair = report["pairs"][0];
-  CHECK(pair["stages"].size() == 17);  // 6 per mesh (smooth first), 5 for the pair (the dense map among them)
+  CHECK(pair["stages"].size() == 18);  // 6 per mesh (smooth first), 6 for the pair (the dense map and pfc-pair among them)
   CHECK(pair["stages"][0]["stage"] == "smooth");
-  bool dense = false;
-  for (const auto& s : pair["stages"]) dense = dense || s["stage"] == "dense";
+  bool dense = false, paired = false;
+  for (const auto& s : pair["stages"]) dense = dense || s["stage"] == "dense", paired = paired || s["stage"] == "pair";
   CHECK(dense);
+  CHECK(paired);
   for (const auto& s : pair["stages"]) {
     INFO(s.dump());
     CHECK(s["wall_1_thread"].get<double>() > 0);
