@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -53,7 +52,7 @@ Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::
 json to_json(const PairParams& params) { return json{{"radius", params.radius}}; }
 
 PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
-                              const PairParams& params, const std::string& map_path) {
+                    const PairParams& params, const std::string& map_path) {
   if (!(params.radius > 0) || !std::isfinite(params.radius)) throw Error("pair: --radius must be > 0");
   // The map and the meshes must be those the matches were made on.
   check_mesh(map.a, sigma3.a.mesh, map_path);

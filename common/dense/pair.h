@@ -13,6 +13,7 @@
 // dense map places a feature far from every Σ3 pair about as well as one near
 // them, which distances to the Σ3 points do not (docs/DESIGN.md, "Pairs read
 // off the dense map").
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -63,7 +64,7 @@ struct PairResult {
 // image, / sqrt(area). Throws pfc::Error (one line) when the map or a mesh is
 // not the one the matches were made on (fingerprints), or radius <= 0.
 PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
-                              const PairParams& params, const std::string& map_path = "map");
+                    const PairParams& params, const std::string& map_path = "map");
 
 json to_json(const PairParams& params);
 
