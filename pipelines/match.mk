@@ -20,7 +20,9 @@
 #   map.json            dense map, every vertex of A to B and back (pfc-dense;
 #                       DENSE=0 skips it)
 #   correspondences.json  final correspondences: Σ3 plus the features its dense
-#                       map pairs (pfc-pair; PAIR=0 skips it)
+#                       map pairs (pfc-pair; PAIR=0 skips it). When pfc-dense
+#                       refuses (fewer than 4 pairs in Σ3) the run fails there
+#                       and Σ3 is in sigma3.json
 #   correspondences.png the picture (pfc-render; RENDER=0 skips it)
 #   transfer.png        the dense map's picture: A in a pattern of its own, B
 #                       coloured through the map (pfc-render transfer; with
