@@ -51,13 +51,6 @@ std::vector<std::vector<int>> vertex_neighbours(int n_vertices, const std::vecto
   return nb;
 }
 
-// Sign of the enclosed volume (+1: faces wound counter-clockwise seen from outside).
-double volume_sign(const std::vector<Mesh::Point>& p, const std::vector<Triangle>& tris) {
-  double v = 0;
-  for (const Triangle& t : tris) v += OpenMesh::dot(p[t[0]], OpenMesh::cross(p[t[1]], p[t[2]]));
-  return v >= 0 ? 1 : -1;
-}
-
 // `count` Euclidean farthest points of `p` (deterministic, from vertex 0), increasing ids; all when fewer.
 std::vector<int> farthest_points(const std::vector<Mesh::Point>& p, int count) {
   const int n = static_cast<int>(p.size());
@@ -462,34 +455,34 @@ json one_to_one_vertices(const Side& dst, const std::vector<int>& capacity, std:
   return json{{"moved", moved}, {"kept_nearest", sa.n_fallback}, {"bids", sa.bids}, {"covered", covered}};
 }
 
-// Share of src's faces whose image turns as dst's surface does (outward normals on both).
-double direct_share(const Side& src, const Side& dst, const std::vector<SurfacePoint>& map) {
-  const double sign = volume_sign(src.fine_points, src.fine_tris) * volume_sign(dst.fine_points, dst.fine_tris);
-  double agree = 0, total = 0;
-  for (const Triangle& t : src.fine_tris) {
-    const Mesh::Point p0 = image_point(dst, map[static_cast<size_t>(t[0])]);
-    const Mesh::Point n = OpenMesh::cross(image_point(dst, map[static_cast<size_t>(t[1])]) - p0,
-                                          image_point(dst, map[static_cast<size_t>(t[2])]) - p0);
-    const Triangle& ft = dst.fine_tris[static_cast<size_t>(map[static_cast<size_t>(t[0])].face)];
-    const Mesh::Point m = OpenMesh::cross(dst.fine_points[ft[1]] - dst.fine_points[ft[0]],
-                                          dst.fine_points[ft[2]] - dst.fine_points[ft[0]]);
-    const double d = OpenMesh::dot(n, m) * sign;
-    if (d == 0) continue;
-    total += 1;
-    if (d > 0) agree += 1;
-  }
-  return total > 0 ? agree / total : 0.5;
-}
-
 // For each candidate of A the nearest candidate of B of its type to its
 // image, and back: the pairs that choose each other, both within
 // radius x sqrt(area) of the image (indices into cand_a, cand_b;
 // dense/pair.h, the rule pfc-pair uses on the final map).
+// The coarse vertex map `image` (to dst's coarse vertices) as surface points
+// at a corner of a face around each image.
+std::vector<SurfacePoint> corner_points(const Side& dst, const std::vector<int>& image) {
+  std::vector<SurfacePoint> out(image.size());
+  for (size_t i = 0; i < image.size(); ++i) {
+    const int v = image[i];
+    if (v < 0 || dst.faces_of[static_cast<size_t>(v)].empty()) continue;
+    const int f = dst.faces_of[static_cast<size_t>(v)].front();
+    const Triangle& t = dst.tris[static_cast<size_t>(f)];
+    out[i].vertex = v;
+    out[i].face = f;
+    for (size_t k = 0; k < 3; ++k) out[i].bary[k] = t[k] == v ? 1 : 0;
+  }
+  return out;
+}
+
 std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side& sb,
                                                       const std::vector<SurfacePoint>& a_to_b,
                                                       const std::vector<SurfacePoint>& b_to_a,
                                                       const std::vector<Candidate>& cand_a,
-                                                      const std::vector<Candidate>& cand_b, double radius) {
+                                                      const std::vector<Candidate>& cand_b, double radius,
+                                                      const std::vector<int>* coarse_ab = nullptr,
+                                                      const std::vector<int>* coarse_ba = nullptr,
+                                                      double orientation_radius = 0) {
   auto points = [](const Side& own, const Side& other, const std::vector<SurfacePoint>& map,
                    const std::vector<Candidate>& cand) {
     std::vector<PairingPoint> out(cand.size());
@@ -501,8 +494,30 @@ std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side
     }
     return out;
   };
-  return mutual_nearest_features(points(sa, sb, a_to_b, cand_a), points(sb, sa, b_to_a, cand_b),
-                                 radius * sa.fine_sqrt_area, radius * sb.fine_sqrt_area);
+  std::vector<std::pair<int, int>> pairs = mutual_nearest_features(
+      points(sa, sb, a_to_b, cand_a), points(sb, sa, b_to_a, cand_b), radius * sa.fine_sqrt_area,
+      radius * sb.fine_sqrt_area);
+  if (orientation_radius <= 0 || !coarse_ab || !coarse_ba || pairs.empty()) return pairs;
+  // Left out where the map (ZoomOut's coarse vertex maps) turns against its
+  // own orientation, as pfc-pair does on the final map.
+  const std::vector<SurfacePoint> ab = corner_points(sb, *coarse_ab), ba = corner_points(sa, *coarse_ba);
+  const bool direct = direct_share(sa.points, sa.tris, ab, sb.points, sb.tris) +
+                          direct_share(sb.points, sb.tris, ba, sa.points, sa.tris) >= 1;
+  std::vector<int> ca, cb;
+  for (const auto& [i, j] : pairs) {
+    ca.push_back(coarse_id_of_fine(sa, cand_a[static_cast<size_t>(i)].vertex));
+    cb.push_back(coarse_id_of_fine(sb, cand_b[static_cast<size_t>(j)].vertex));
+  }
+  const std::vector<double> share_a = local_direct_share(sa.points, sa.tris, ab, sb.points, sb.tris, ca,
+                                                         orientation_radius * sa.sqrt_area);
+  const std::vector<double> share_b = local_direct_share(sb.points, sb.tris, ba, sa.points, sa.tris, cb,
+                                                         orientation_radius * sb.sqrt_area);
+  std::vector<std::pair<int, int>> kept;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const bool against = direct ? (share_a[k] < 0.5 || share_b[k] < 0.5) : (share_a[k] > 0.5 || share_b[k] > 0.5);
+    if (!against) kept.push_back(pairs[k]);
+  }
+  return kept;
 }
 
 json direction_json(const Direction& d) {
@@ -550,6 +565,7 @@ json to_json(const DenseParams& p) {
               {"scales", p.scales},       {"commutativity", p.commutativity},
               {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
               {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius},
+              {"augment_orientation_radius", p.augment_orientation_radius},
               {"augment_k_end", p.augment_k_end}, {"bijective", p.bijective},
               {"zoomout_one_to_one", p.zoomout_one_to_one}, {"one_to_one", p.one_to_one}};
 }
@@ -733,7 +749,8 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
   json rounds = json::array();
   for (int round = 0; round < params.augment_rounds; ++round) {
     const std::vector<std::pair<int, int>> added =
-        mutual_feature_pairs(sa, sb, out.a_to_b, out.b_to_a, cand_a, cand_b, params.augment_radius);
+        mutual_feature_pairs(sa, sb, out.a_to_b, out.b_to_a, cand_a, cand_b, params.augment_radius,
+                             &ab.zoom.image, &ba.zoom.image, params.augment_orientation_radius);
     lap("the maps that pair features: the features' images");
     json pairs = json::array();
     for (const auto& [i, j] : added) pairs.push_back(json::array({cand_a[static_cast<size_t>(i)].vertex, cand_b[static_cast<size_t>(j)].vertex}));
@@ -775,9 +792,9 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
                       {"b_to_a", one_to_one_vertices(sa, area_capacity(area_a, area_b), out.b_to_a)}};
     lap("one-to-one vertex ids");
   }
-  const double share_ab = direct_share(sa, sb, out.a_to_b);
-  const double share_ba = direct_share(sb, sa, out.b_to_a);
-  out.orientation = share_ab >= 0.5 ? "direct" : "mirrored";
+  const double share_ab = direct_share(sa.fine_points, sa.fine_tris, out.a_to_b, sb.fine_points, sb.fine_tris);
+  const double share_ba = direct_share(sb.fine_points, sb.fine_tris, out.b_to_a, sa.fine_points, sa.fine_tris);
+  out.orientation = share_ab + share_ba >= 1 ? "direct" : "mirrored";
   out.method = json{{"name", "functional map + zoomout"},
                     {"n_landmarks", n_sigma3},
                     {"n_landmarks_final", land_a.size()},

@@ -22,8 +22,9 @@
 //  6. the vertex ids (`one_to_one`): a corner of each image's face, distinct
 //     corners for distinct images, the assignment of least total squared
 //     distance; an image whose corners are all taken keeps its nearest one.
-// The orientation is that of the map: the share of A's faces whose image
-// turns the same way as B's surface there ("direct" above one half).
+// The orientation is that of the map: the share of the image area that turns
+// the same way as the target's surface, in both directions (direct_share in
+// dense/pair.h; "direct" when the two shares add to at least one).
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,6 +46,8 @@ struct DenseParams {
   double commutativity = 0.1;      // mu: weight of the Laplacian commutativity term (eigenvalues / lambda_k_start)
   int augment_rounds = 3;          // rounds of landmarks added from feature pairs the map makes mutually
   double augment_radius = 0.12;    // how near a feature must be to the image, x sqrt(area)
+  double augment_orientation_radius = 0;  // a pair is added only where the map turns as it does as a whole
+                                   // within this x sqrt(area) of both features (dense/pair.h; 0: no check)
   int augment_k_end = 60;          // ZoomOut's last size in the maps before the final one (they only pair features)
   bool bijective = true;           // ZoomOut of both directions together, each near the other's inverse
   bool zoomout_one_to_one = true;  // with bijective: each ZoomOut step's maps made one-to-one locally

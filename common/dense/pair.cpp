@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <string>
 
 #include "core/error.h"
@@ -25,7 +28,143 @@ int nearest_of_type(const std::vector<PairingPoint>& pts, const Mesh::Point& p, 
   return best;
 }
 
+// Compressed lists per vertex: first[v] .. first[v + 1] index `items`.
+struct Lists {
+  std::vector<int> first, items;
+};
+
+// The faces around each vertex, or (neighbours) the vertices joined to it by
+// an edge (each neighbour once per face it shares with v: harmless for the
+// shortest paths).
+Lists around(int n_vertices, const std::vector<Triangle>& tris, bool neighbours) {
+  Lists l;
+  l.first.assign(static_cast<size_t>(n_vertices) + 1, 0);
+  const int per = neighbours ? 2 : 1;
+  for (const Triangle& t : tris)
+    for (int v : t) l.first[static_cast<size_t>(v) + 1] += per;
+  for (size_t v = 0; v < static_cast<size_t>(n_vertices); ++v) l.first[v + 1] += l.first[v];
+  l.items.resize(static_cast<size_t>(l.first.back()));
+  std::vector<int> at(l.first.begin(), l.first.end() - 1);
+  for (size_t f = 0; f < tris.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const size_t v = static_cast<size_t>(tris[f][static_cast<size_t>(k)]);
+      if (neighbours) {
+        l.items[static_cast<size_t>(at[v]++)] = tris[f][static_cast<size_t>((k + 1) % 3)];
+        l.items[static_cast<size_t>(at[v]++)] = tris[f][static_cast<size_t>((k + 2) % 3)];
+      } else {
+        l.items[static_cast<size_t>(at[v]++)] = static_cast<int>(f);
+      }
+    }
+  return l;
+}
+
+// The signed area of face f's image (direct_share in pair.h), `sign` the
+// product of both meshes' enclosed-volume signs; 0 when a corner has no image.
+double image_turn(const std::vector<Triangle>& own_tris, const std::vector<SurfacePoint>& to_other,
+                  const std::vector<Mesh::Point>& other, const std::vector<Triangle>& other_tris, double sign,
+                  size_t f) {
+  const Triangle& t = own_tris[f];
+  Mesh::Point img[3], ref(0, 0, 0);
+  for (size_t k = 0; k < 3; ++k) {
+    const SurfacePoint& sp = to_other[static_cast<size_t>(t[k])];
+    if (!has_image(sp)) return 0;
+    img[k] = surface_position(other, other_tris, sp);
+    const Triangle& ft = other_tris.at(static_cast<size_t>(sp.face));
+    const Mesh::Point& q0 = other[static_cast<size_t>(ft[0])];
+    ref += OpenMesh::cross(other[static_cast<size_t>(ft[1])] - q0, other[static_cast<size_t>(ft[2])] - q0);
+  }
+  const double r = ref.norm();
+  if (!(r > 0)) return 0;
+  return 0.5 * OpenMesh::dot(OpenMesh::cross(img[1] - img[0], img[2] - img[0]), ref) / r * sign;
+}
+
 }  // namespace
+
+double direct_share(const std::vector<Mesh::Point>& own, const std::vector<Triangle>& own_tris,
+                    const std::vector<SurfacePoint>& to_other, const std::vector<Mesh::Point>& other,
+                    const std::vector<Triangle>& other_tris) {
+  if (to_other.size() != own.size()) throw Error("orientation: the map does not cover the mesh");
+  const double sign = enclosed_volume_sign(own, own_tris) * enclosed_volume_sign(other, other_tris);
+  double direct = 0, total = 0;
+  for (size_t f = 0; f < own_tris.size(); ++f) {
+    const double v = image_turn(own_tris, to_other, other, other_tris, sign, f);
+    total += std::abs(v);
+    if (v > 0) direct += v;
+  }
+  return total > 0 ? direct / total : 0.5;
+}
+
+double enclosed_volume_sign(const std::vector<Mesh::Point>& points, const std::vector<Triangle>& triangles) {
+  double v = 0;
+  for (const Triangle& t : triangles)
+    v += OpenMesh::dot(points[static_cast<size_t>(t[0])],
+                       OpenMesh::cross(points[static_cast<size_t>(t[1])], points[static_cast<size_t>(t[2])]));
+  return v >= 0 ? 1 : -1;
+}
+
+std::vector<double> local_direct_share(const std::vector<Mesh::Point>& own, const std::vector<Triangle>& own_tris,
+                                       const std::vector<SurfacePoint>& to_other,
+                                       const std::vector<Mesh::Point>& other,
+                                       const std::vector<Triangle>& other_tris, const std::vector<int>& centres,
+                                       double radius) {
+  const int n = static_cast<int>(own.size());
+  if (to_other.size() != own.size()) throw Error("orientation: the map does not cover the mesh");
+  for (int c : centres)
+    if (c < 0 || c >= n) throw Error("local orientation: vertex " + std::to_string(c) + " out of range");
+  std::vector<double> out(centres.size(), 0.5);
+  if (centres.empty()) return out;
+  const double sign = enclosed_volume_sign(own, own_tris) * enclosed_volume_sign(other, other_tris);
+  const Lists nb = around(n, own_tris, true), vf = around(n, own_tris, false);
+  // Per face its image's signed area (image_turn), computed when first met; NaN before.
+  std::vector<double> turn(own_tris.size(), std::numeric_limits<double>::quiet_NaN());
+  auto face_turn = [&](int f) {
+    double& v = turn[static_cast<size_t>(f)];
+    if (std::isnan(v)) v = image_turn(own_tris, to_other, other, other_tris, sign, static_cast<size_t>(f));
+    return v;
+  };
+  // Shortest paths along edges from each centre, up to `radius`; a face counts
+  // when all its corners are reached.
+  std::vector<double> dist(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<int> reached;
+  using Item = std::pair<double, int>;
+  for (size_t c = 0; c < centres.size(); ++c) {
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    dist[static_cast<size_t>(centres[c])] = 0;
+    heap.emplace(0.0, centres[c]);
+    reached.clear();
+    while (!heap.empty()) {
+      const auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist[static_cast<size_t>(u)]) continue;
+      reached.push_back(u);
+      for (int k = nb.first[static_cast<size_t>(u)]; k < nb.first[static_cast<size_t>(u) + 1]; ++k) {
+        const int w = nb.items[static_cast<size_t>(k)];
+        const double dw = d + (own[static_cast<size_t>(w)] - own[static_cast<size_t>(u)]).norm();
+        if (dw <= radius && dw < dist[static_cast<size_t>(w)]) {
+          dist[static_cast<size_t>(w)] = dw;
+          heap.emplace(dw, w);
+        }
+      }
+    }
+    double direct = 0, total = 0;
+    for (int u : reached)
+      for (int k = vf.first[static_cast<size_t>(u)]; k < vf.first[static_cast<size_t>(u) + 1]; ++k) {
+        const int f = vf.items[static_cast<size_t>(k)];
+        const Triangle& t = own_tris[static_cast<size_t>(f)];
+        // Each face once: from its corner of the smallest id, all corners reached.
+        if (u != std::min({t[0], t[1], t[2]})) continue;
+        if (!(dist[static_cast<size_t>(t[0])] <= radius && dist[static_cast<size_t>(t[1])] <= radius &&
+              dist[static_cast<size_t>(t[2])] <= radius))
+          continue;
+        const double v = face_turn(f);
+        total += std::abs(v);
+        if (v > 0) direct += v;
+      }
+    if (total > 0) out[c] = direct / total;
+    for (int u : reached) dist[static_cast<size_t>(u)] = std::numeric_limits<double>::infinity();
+  }
+  return out;
+}
 
 std::vector<std::pair<int, int>> mutual_nearest_features(const std::vector<PairingPoint>& a,
                                                          const std::vector<PairingPoint>& b, double radius_a,
@@ -49,11 +188,15 @@ Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::
          p.bary[2] * points[static_cast<size_t>(t[2])];
 }
 
-json to_json(const PairParams& params) { return json{{"radius", params.radius}}; }
+json to_json(const PairParams& params) {
+  return json{{"radius", params.radius}, {"orientation_radius", params.orientation_radius}};
+}
 
 PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
                     const PairParams& params, const std::string& map_path) {
   if (!(params.radius > 0) || !std::isfinite(params.radius)) throw Error("pair: --radius must be > 0");
+  if (!(params.orientation_radius >= 0) || !std::isfinite(params.orientation_radius))
+    throw Error("pair: --orientation-radius must be >= 0");
   // The map and the meshes must be those the matches were made on.
   check_mesh(map.a, sigma3.a.mesh, map_path);
   check_mesh(map.b, sigma3.b.mesh, map_path);
@@ -84,9 +227,47 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   const std::vector<PairingPoint> fa = points(sigma3.a, used_a, pa, map.a_to_b, pb, tb);
   const std::vector<PairingPoint> fb = points(sigma3.b, used_b, pb, map.b_to_a, pa, ta);
   const double sa = std::sqrt(surface_area(a)), sb = std::sqrt(surface_area(b));
-  const std::vector<std::pair<int, int>> added = mutual_nearest_features(fa, fb, params.radius * sa, params.radius * sb);
+  const std::vector<std::pair<int, int>> mutual = mutual_nearest_features(fa, fb, params.radius * sa, params.radius * sb);
   PairResult out;
   out.matches = sigma3;
+  // Where the map turns against its own orientation it mirrors a region (a
+  // leg sent to the other side's leg, turned over): pairs read off it there
+  // are mirrored too. Checked at the added pairs and, for the record, at Σ3's.
+  std::vector<std::pair<int, int>> added;
+  json reversed = json::array();
+  if (params.orientation_radius > 0) {
+    const bool direct = map.orientation != "mirrored";
+    auto against = [direct](double share) { return direct ? share < 0.5 : share > 0.5; };
+    std::vector<int> ca, cb;
+    for (const auto& [i, j] : mutual) {
+      ca.push_back(sigma3.a.features[static_cast<size_t>(i)].vertex);
+      cb.push_back(sigma3.b.features[static_cast<size_t>(j)].vertex);
+    }
+    for (const MatchPair& p : sigma3.pairs) {
+      ca.push_back(sigma3.a.features[static_cast<size_t>(p.pair.a)].vertex);
+      cb.push_back(sigma3.b.features[static_cast<size_t>(p.pair.b)].vertex);
+    }
+    const std::vector<double> share_a =
+        local_direct_share(pa, ta, map.a_to_b, pb, tb, ca, params.orientation_radius * sa);
+    const std::vector<double> share_b =
+        local_direct_share(pb, tb, map.b_to_a, pa, ta, cb, params.orientation_radius * sb);
+    for (size_t k = 0; k < ca.size(); ++k) {
+      const bool bad = against(share_a[k]) || against(share_b[k]);
+      if (k < mutual.size()) {
+        if (!bad) {
+          added.push_back(mutual[k]);
+          continue;
+        }
+        ++out.n_reversed;
+        reversed.push_back(json{{"a", mutual[k].first}, {"b", mutual[k].second},
+                                {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
+      } else if (bad) {
+        ++out.n_sigma3_reversed;
+      }
+    }
+  } else {
+    added = mutual;
+  }
   for (const auto& [i, j] : added) {
     const PairingPoint& x = fa[static_cast<size_t>(i)];
     const PairingPoint& y = fb[static_cast<size_t>(j)];
@@ -104,7 +285,11 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   s["map_pairs"] = json{{"n_sigma3", sigma3.pairs.size()},
                         {"n_added", out.n_added},
                         {"radius", params.radius},
-                        {"map_orientation", map.orientation}};
+                        {"map_orientation", map.orientation},
+                        {"orientation_radius", params.orientation_radius},
+                        {"n_reversed", out.n_reversed},
+                        {"reversed", reversed},
+                        {"n_sigma3_reversed", out.n_sigma3_reversed}};
   return out;
 }
 

@@ -45,22 +45,63 @@ std::vector<std::pair<int, int>> mutual_nearest_features(const std::vector<Pairi
 Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::vector<Triangle>& triangles,
                              const SurfacePoint& p);
 
+// The sign of the volume `points`/`triangles` enclose (+1: faces wound
+// counter-clockwise seen from outside, and for an open surface the sign of
+// the same sum).
+double enclosed_volume_sign(const std::vector<Mesh::Point>& points, const std::vector<Triangle>& triangles);
+
+// How a map turns. Each face of the source counts with the area of its image
+// triangle (its three corners' images), signed by whether that triangle turns
+// as the target's surface there ("direct": its normal and the target faces'
+// normals, both outward by the sign of the enclosed volume, point the same
+// way). Weighting by the image's area rather than counting faces keeps the
+// measure at the map's own scale: a source much finer than the target has
+// faces smaller than the map's error, whose tiny images turn either way and
+// cancel, while the regions the map carries coherently add up. Faces with a
+// corner without image are left out.
+//
+// direct_share: the direct share of all the image area (0.5 when none).
+double direct_share(const std::vector<Mesh::Point>& own, const std::vector<Triangle>& own_tris,
+                    const std::vector<SurfacePoint>& to_other, const std::vector<Mesh::Point>& other,
+                    const std::vector<Triangle>& other_tris);
+
+// local_direct_share: the same around points, for each of `centres` (vertex
+// ids of the source) over the faces within `radius` of it (mesh units,
+// shortest paths along edges; 0.5 where none). A mirrored map has shares near
+// 0; a map that is direct as a whole but mirrors a region (a leg sent to the
+// other side's leg, turned over) has shares near 0 there.
+std::vector<double> local_direct_share(const std::vector<Mesh::Point>& own, const std::vector<Triangle>& own_tris,
+                                       const std::vector<SurfacePoint>& to_other,
+                                       const std::vector<Mesh::Point>& other,
+                                       const std::vector<Triangle>& other_tris, const std::vector<int>& centres,
+                                       double radius);
+
 struct PairParams {
   double radius = 0.0075;  // how near a feature must be to the other's image, x sqrt(area of its mesh)
+  // A pair is added only where the map turns as it does as a whole, on more
+  // than half the area within this distance (x sqrt(area)) of both features;
+  // 0: no check.
+  double orientation_radius = 0.1;
 };
 
 // What run_pair added.
 struct PairResult {
   Matches matches;  // Σ3 with the added pairs (origin "dense") at the end
   int n_added = 0;
+  int n_reversed = 0;         // mutual pairs left out where the map turns the other way
+  int n_sigma3_reversed = 0;  // Σ3 pairs (kept) in such a region
 };
 
 // Σ3 plus the pairs the map makes of the features Σ3 left unmatched
 // (mutual_nearest_features among all of each mesh's features, the map's
-// surface points as images, features without an image skipped).
+// surface points as images, features without an image skipped), except
+// those around which the map turns against its own orientation
+// (local_direct_share at orientation_radius on either side: below a half
+// for a direct map, above a half for a mirrored one).
 // history["pair"] = to_json(params), summary gains "map_pairs" (n_sigma3,
-// n_added, radius, the map's orientation) and n_pairs is updated; warnings are
-// carried. A pair's cost is the larger of its two distances to the other's
+// n_added, radius, the map's orientation, the pairs left out by that check
+// and the Σ3 pairs that lie where the map turns the other way) and n_pairs is
+// updated; warnings are carried. A pair's cost is the larger of its two distances to the other's
 // image, / sqrt(area). Throws pfc::Error (one line) when the map or a mesh is
 // not the one the matches were made on (fingerprints), or radius <= 0.
 PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,

@@ -74,6 +74,11 @@ int main(int argc, char** argv) {
                   "REAL > 0: a feature farther than this x sqrt(area) from the image is not paired")
       ->capture_default_str();
   stage.app()
+      .add_option("--augment-orientation-radius", params.augment_orientation_radius,
+                  "REAL >= 0: pair features only where the map turns as it does as a whole on more than\n"
+                  "half the area within this x sqrt(area) of both (0: no check)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  stage.app()
       .add_option("--augment-k-end", params.augment_k_end,
                   "INT >= 1: eigenfunctions ZoomOut ends at in the maps before the final one (at most --k-end)")
       ->capture_default_str()->check(CLI::Range(1, 100000));

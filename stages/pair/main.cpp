@@ -15,9 +15,11 @@ int main(int argc, char** argv) {
                    "feature x of A and the feature y of B of its type nearest to x's image, kept\n"
                    "when the feature of A of that type nearest to y's image is x and both lie within\n"
                    "--radius x sqrt(area) of the other's image. The nearest feature is searched among\n"
-                   "all features, so a feature whose nearest is already paired stays unmatched. The\n"
-                   "map must be of the matches' meshes (pfc-dense). Output: pfc.matches (stage\n"
-                   "sigma3) with the added pairs at the end, origin \"dense\" (FORMATS.md).",
+                   "all features, so a feature whose nearest is already paired stays unmatched. Pairs\n"
+                   "where the map turns against its own orientation (a mirrored region) are left out\n"
+                   "(--orientation-radius). The map must be of the matches' meshes (pfc-dense).\n"
+                   "Output: pfc.matches (stage sigma3) with the added pairs at the end, origin\n"
+                   "\"dense\" (FORMATS.md).",
                    argc, argv);
   std::string input = "-", output = "-", map_path, mesh_a, mesh_b;
   pfc::PairParams params;
@@ -31,6 +33,10 @@ int main(int argc, char** argv) {
   stage.app().add_option("--radius", params.radius,
                          "REAL > 0: how near a feature must lie to the other's image, x sqrt(surface area)")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  stage.app().add_option("--orientation-radius", params.orientation_radius,
+                         "REAL >= 0: add a pair only where the map turns as it does as a whole on more than\n"
+                         "half the area within this distance (x sqrt(area)) of both features; 0: no check")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   return stage.run([&] {
     const pfc::Matches m = pfc::read_matches(input, "sigma3");
     const pfc::DenseMap map = pfc::read_map(map_path);
@@ -40,6 +46,7 @@ int main(int argc, char** argv) {
     pfc::check_mesh(m.b.mesh, pfc::mesh_info(b), input);
     const pfc::PairResult out = pfc::run_pair(m, map, a, b, params, map_path);
     pfc::write_matches(output, out.matches, stage.producer(pfc::to_json(params)));
-    stage.log(std::to_string(m.pairs.size()) + " + " + std::to_string(out.n_added) + " pairs through the map");
+    stage.log(std::to_string(m.pairs.size()) + " + " + std::to_string(out.n_added) + " pairs through the map" +
+              (out.n_reversed > 0 ? ", " + std::to_string(out.n_reversed) + " left out where it turns over" : ""));
   });
 }

@@ -5,7 +5,13 @@
 // (synthetic/shape.h, pose 0 against pose 1, true map the identity): every
 // unmatched feature with its true partner nearby is added, origin dense, the
 // matched ones untouched, decoys never chosen; another mesh's map refused.
+// How a map turns (direct_share, local_direct_share) on flat grids: the
+// identity, a map that mirrors a disc, a mirrored map, and a fine grid sent
+// to a coarse one with an error larger than its faces; pairs read off the
+// mirrored disc left out.
 #include <algorithm>
+#include <cmath>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,7 +52,149 @@ std::vector<pfc::SurfacePoint> identity_map(const pfc::Mesh& src) {
   return out;
 }
 
+// The surface point of the flat grid make_grid(size, n) at (x, y) (clamped
+// to the square): its face and barycentrics, its vertex the nearest corner.
+pfc::SurfacePoint grid_point(double size, int n, double x, double y) {
+  const double h = size / (n - 1);
+  const double u = std::clamp(x / h, 0.0, n - 1.0), v = std::clamp(y / h, 0.0, n - 1.0);
+  const int i = std::min(static_cast<int>(u), n - 2), j = std::min(static_cast<int>(v), n - 2);
+  const double fu = u - i, fv = v - j;
+  const int a = i * n + j, b = (i + 1) * n + j, c = (i + 1) * n + j + 1, d = i * n + j + 1;
+  pfc::SurfacePoint p;
+  p.face = 2 * (i * (n - 1) + j);
+  if (fu >= fv) {
+    p.bary = {1 - fu, fu - fv, fv};  // triangle (a, b, c)
+    p.vertex = fu < 0.5 ? a : (fv < 0.5 ? b : c);
+  } else {
+    p.face += 1;
+    p.bary = {1 - fv, fu, fv - fu};  // triangle (a, c, d)
+    p.vertex = fv < 0.5 ? a : (fu < 0.5 ? d : c);
+  }
+  return p;
+}
+
+// The map of grid `src` onto grid (size, n) sending each vertex p to f(p).
+template <class F>
+std::vector<pfc::SurfacePoint> grid_map(const pfc::Mesh& src, double size, int n, F f) {
+  std::vector<pfc::SurfacePoint> out;
+  for (const pfc::Mesh::Point& p : pfc::mesh_points(src)) {
+    const pfc::Mesh::Point q = f(p);
+    out.push_back(grid_point(size, n, q[0], q[1]));
+  }
+  return out;
+}
+
 }  // namespace
+
+TEST_CASE("map orientation: direct, mirrored, a mirrored disc, a fine source", "[dense][pair]") {
+  const double size = 1;
+  const int n = 41;
+  const pfc::Mesh g = pfc::make_grid(size, n);
+  const std::vector<pfc::Mesh::Point> pts = pfc::mesh_points(g);
+  const std::vector<pfc::Triangle> tris = pfc::mesh_triangles(g);
+  const int centre = 20 * n + 20, corner = 3 * n + 3;  // (0.5, 0.5) and (0.075, 0.075)
+  const auto identity = grid_map(g, size, n, [](const pfc::Mesh::Point& p) { return p; });
+  CHECK(pfc::direct_share(pts, tris, identity, pts, tris) == Approx(1));
+  auto shares = pfc::local_direct_share(pts, tris, identity, pts, tris, {centre, corner}, 0.1);
+  CHECK(shares[0] == Approx(1));
+  CHECK(shares[1] == Approx(1));
+  // Mirrored as a whole (x -> 1 - x).
+  const auto mirror = grid_map(g, size, n, [](const pfc::Mesh::Point& p) { return pfc::Mesh::Point(1 - p[0], p[1], 0); });
+  CHECK(pfc::direct_share(pts, tris, mirror, pts, tris) == Approx(0));
+  // Direct, but the disc of radius 0.25 about the centre mirrored in itself
+  // (x -> 1 - x there): near 0 inside, 1 far from it.
+  auto disc = [](const pfc::Mesh::Point& p) {
+    const double dx = p[0] - 0.5, dy = p[1] - 0.5;
+    return dx * dx + dy * dy < 0.25 * 0.25 ? pfc::Mesh::Point(1 - p[0], p[1], 0) : p;
+  };
+  const auto folded = grid_map(g, size, n, disc);
+  const double whole = pfc::direct_share(pts, tris, folded, pts, tris);
+  CHECK(whole > 0.7);
+  CHECK(whole < 0.9);  // the disc is a fifth of the square
+  shares = pfc::local_direct_share(pts, tris, folded, pts, tris, {centre, corner}, 0.1);
+  CHECK(shares[0] == Approx(0));
+  CHECK(shares[1] == Approx(1));
+  CHECK_THROWS_AS(pfc::local_direct_share(pts, tris, folded, pts, tris, {n * n}, 0.1), pfc::Error);
+  // A fine grid (161²) onto the coarse one, each image off by up to 2 fine
+  // edges at random: the fine faces' images turn either way (42 % of them
+  // over), but their signed areas mostly cancel, and the share of image area
+  // stays nearer the map's own (1) than the share of faces.
+  const int nf = 161;
+  const pfc::Mesh fine = pfc::make_grid(size, nf);
+  const std::vector<pfc::Mesh::Point> fpts = pfc::mesh_points(fine);
+  const std::vector<pfc::Triangle> ftris = pfc::mesh_triangles(fine);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-2 * size / (nf - 1), 2 * size / (nf - 1));
+  const auto noisy = grid_map(fine, size, n, [&](const pfc::Mesh::Point& p) {
+    return pfc::Mesh::Point(p[0] + jitter(rng), p[1] + jitter(rng), 0);
+  });
+  int over = 0;
+  for (const pfc::Triangle& t : ftris) {
+    pfc::Mesh::Point q[3];
+    for (size_t k = 0; k < 3; ++k) {
+      const pfc::SurfacePoint& sp = noisy[static_cast<size_t>(t[k])];
+      q[k] = pfc::surface_position(pts, tris, sp);
+    }
+    if (OpenMesh::cross(q[1] - q[0], q[2] - q[0])[2] < 0) ++over;
+  }
+  CHECK(over > static_cast<int>(ftris.size()) / 4);
+  const double by_area = pfc::direct_share(fpts, ftris, noisy, pts, tris);
+  const double by_count = 1 - static_cast<double>(over) / static_cast<double>(ftris.size());
+  CAPTURE(by_area, by_count);
+  CHECK(by_count < 0.6);  // 0.58
+  CHECK(by_area > 0.63);  // 0.66
+}
+
+TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][pair]") {
+  const double size = 1;
+  const int n = 41;
+  const pfc::Mesh g = pfc::make_grid(size, n);
+  auto disc = [](const pfc::Mesh::Point& p) {
+    const double dx = p[0] - 0.5, dy = p[1] - 0.5;
+    return dx * dx + dy * dy < 0.25 * 0.25 ? pfc::Mesh::Point(1 - p[0], p[1], 0) : p;
+  };
+  pfc::DenseMap map;
+  map.a = map.b = pfc::mesh_info(g);
+  map.orientation = "direct";
+  map.a_to_b = map.b_to_a = grid_map(g, size, n, disc);  // the disc's reflection is its own inverse
+  // Features on a at (0.45, 0.5) and (0.1, 0.1) and one Σ3 pair at (0.9, 0.9);
+  // on b at the images: (0.55, 0.5), (0.1, 0.1), (0.9, 0.9).
+  auto id = [n](int i, int j) { return i * n + j; };
+  pfc::Matches m;
+  m.stage = "sigma3";
+  m.a.mesh = m.b.mesh = map.a;
+  m.a.features = {{id(36, 36), pfc::FeatureType::Max, 0, 0}, {id(18, 20), pfc::FeatureType::Max, 0, 0},
+                  {id(4, 4), pfc::FeatureType::Max, 0, 0}};
+  m.b.features = {{id(36, 36), pfc::FeatureType::Max, 0, 0}, {id(22, 20), pfc::FeatureType::Max, 0, 0},
+                  {id(4, 4), pfc::FeatureType::Max, 0, 0}};
+  m.pairs.push_back({{0, 0}, 0, pfc::PairOrigin::Completion, -1});
+  pfc::PairParams params;
+  params.radius = 0.01;
+  pfc::PairResult out = pfc::run_pair(m, map, g, g, params);
+  CHECK(out.n_added == 1);  // (0.1, 0.1) only
+  REQUIRE(out.matches.pairs.size() == 2);
+  CHECK(out.matches.pairs[1].pair.a == 2);
+  CHECK(out.n_reversed == 1);
+  CHECK(out.n_sigma3_reversed == 0);
+  const pfc::json& rec = out.matches.summary["map_pairs"];
+  CHECK(rec["n_reversed"] == 1);
+  REQUIRE(rec["reversed"].size() == 1);
+  CHECK(rec["reversed"][0]["a"] == 1);
+  CHECK(rec["reversed"][0]["direct_share_a"].get<double>() < 0.1);
+  CHECK(out.matches.history["pair"]["orientation_radius"] == params.orientation_radius);
+  // Without the check both are added; a mirrored map takes the disc's pair
+  // and leaves out the direct one.
+  params.orientation_radius = 0;
+  CHECK(pfc::run_pair(m, map, g, g, params).n_added == 2);
+  params.orientation_radius = 0.1;
+  map.orientation = "mirrored";
+  out = pfc::run_pair(m, map, g, g, params);
+  CHECK(out.n_added == 1);
+  CHECK(out.matches.pairs.back().pair.a == 1);
+  CHECK(out.n_sigma3_reversed == 1);  // the Σ3 pair at (0.9, 0.9) turns directly
+  params.orientation_radius = -1;
+  CHECK_THROWS_AS(pfc::run_pair(m, map, g, g, params), pfc::Error);
+}
 
 TEST_CASE("feature pairs: mutual nearest features of one type within the radius", "[dense][pair]") {
   using pfc::FeatureType;
