@@ -176,6 +176,7 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   CHECK(out.matches.pairs[1].pair.a == 2);
   CHECK(out.n_reversed == 1);
   CHECK(out.n_sigma3_reversed == 0);
+  CHECK(out.matches.warnings.empty());
   const pfc::json& rec = out.matches.summary["map_pairs"];
   CHECK(rec["n_reversed"] == 1);
   REQUIRE(rec["reversed"].size() == 1);
@@ -192,6 +193,11 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   CHECK(out.n_added == 1);
   CHECK(out.matches.pairs.back().pair.a == 1);
   CHECK(out.n_sigma3_reversed == 1);  // the Σ3 pair at (0.9, 0.9) turns directly
+  // That is all of Σ3: the result is flagged.
+  REQUIRE(out.matches.warnings.size() == 1);
+  CHECK(out.matches.warnings[0]["code"] == "map_turns_over");
+  CHECK(out.matches.warnings[0]["severity"] == "untrusted");
+  CHECK(out.matches.warnings[0]["n_sigma3_reversed"] == 1);
   params.orientation_radius = -1;
   CHECK_THROWS_AS(pfc::run_pair(m, map, g, g, params), pfc::Error);
 }
