@@ -278,8 +278,8 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
     out.matches.pairs.push_back(p);
   }
   out.n_added = static_cast<int>(added.size());
-  // Most of Σ3 where its own map turns over: the result likely mixes
-  // orientations (docs/DESIGN.md, "Where the map turns over").
+  // Most of Σ3 where its own map turns over: the map and Σ3 disagree on the
+  // orientation (docs/DESIGN.md, "Where the map turns over").
   const int n3 = static_cast<int>(sigma3.pairs.size());
   if (n3 > 0 && 2 * out.n_sigma3_reversed > n3) {
     if (!out.matches.warnings.is_array()) out.matches.warnings = json::array();
@@ -289,8 +289,9 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
              {"n_sigma3", n3},
              {"n_sigma3_reversed", out.n_sigma3_reversed},
              {"message", std::to_string(out.n_sigma3_reversed) + " of Σ3's " + std::to_string(n3) +
-                             " pairs lie where the dense map turns against its own orientation: the result "
-                             "likely mixes direct and mirrored pairs there, it may not be trusted"}});
+                             " pairs lie where the dense map turns against its own orientation: the map and "
+                             "Σ3 disagree there (a mirrored region of the map, or mirrored pairs in Σ3), "
+                             "either may not be trusted"}});
   }
   out.matches.history["pair"] = to_json(params);
   json& s = out.matches.summary;
