@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "geometry/curvature.h"
 #include "io/envelope.h"
 
@@ -34,8 +35,7 @@ struct Lists {
 };
 
 // The faces around each vertex, or (neighbours) the vertices joined to it by
-// an edge (each neighbour once per face it shares with v: harmless for the
-// shortest paths).
+// an edge, each once.
 Lists around(int n_vertices, const std::vector<Triangle>& tris, bool neighbours) {
   Lists l;
   l.first.assign(static_cast<size_t>(n_vertices) + 1, 0);
@@ -55,6 +55,20 @@ Lists around(int n_vertices, const std::vector<Triangle>& tris, bool neighbours)
         l.items[static_cast<size_t>(at[v]++)] = static_cast<int>(f);
       }
     }
+  if (!neighbours) return l;
+  // Each neighbour once (it came once per face shared with v).
+  std::vector<int> first(l.first.size(), 0);
+  size_t end = 0;
+  for (size_t v = 0; v < static_cast<size_t>(n_vertices); ++v) {
+    const auto b = l.items.begin() + l.first[v], e = l.items.begin() + l.first[v + 1];
+    std::sort(b, e);
+    const auto u = std::unique(b, e);
+    first[v] = static_cast<int>(end);
+    for (auto it = b; it != u; ++it) l.items[end++] = *it;
+  }
+  first[static_cast<size_t>(n_vertices)] = static_cast<int>(end);
+  l.items.resize(end);
+  l.first.swap(first);
   return l;
 }
 
@@ -110,24 +124,32 @@ std::vector<double> local_direct_share(const std::vector<Mesh::Point>& own, cons
   const int n = static_cast<int>(own.size());
   if (to_other.size() != own.size()) throw Error("orientation: the map does not cover the mesh");
   for (int c : centres)
-    if (c < 0 || c >= n) throw Error("local orientation: vertex " + std::to_string(c) + " out of range");
+    if (c < 0 || c >= n) throw Error("orientation: vertex " + std::to_string(c) + " out of range");
   std::vector<double> out(centres.size(), 0.5);
   if (centres.empty()) return out;
   const double sign = enclosed_volume_sign(own, own_tris) * enclosed_volume_sign(other, other_tris);
   const Lists nb = around(n, own_tris, true), vf = around(n, own_tris, false);
-  // Per face its image's signed area (image_turn), computed when first met; NaN before.
-  std::vector<double> turn(own_tris.size(), std::numeric_limits<double>::quiet_NaN());
-  auto face_turn = [&](int f) {
-    double& v = turn[static_cast<size_t>(f)];
-    if (std::isnan(v)) v = image_turn(own_tris, to_other, other, other_tris, sign, static_cast<size_t>(f));
-    return v;
-  };
+  const int threads = worker_threads(0, centres.size());
+  // Per face its image's signed area (image_turn).
+  std::vector<double> turn(own_tris.size());
+  run_threads(threads, [&](int t) {
+    for (size_t f = static_cast<size_t>(t); f < own_tris.size(); f += static_cast<size_t>(threads))
+      turn[f] = image_turn(own_tris, to_other, other, other_tris, sign, f);
+  });
   // Shortest paths along edges from each centre, up to `radius`; a face counts
-  // when all its corners are reached.
-  std::vector<double> dist(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
-  std::vector<int> reached;
+  // when all its corners are reached. Centre c on thread c mod threads, each
+  // thread with its own distances.
+  struct Scratch {
+    std::vector<double> dist;
+    std::vector<int> reached;
+  };
+  std::vector<Scratch> scratch(static_cast<size_t>(threads));
+  for (Scratch& sc : scratch) sc.dist.assign(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;
-  for (size_t c = 0; c < centres.size(); ++c) {
+  parallel_strided(centres.size(), threads, [&](size_t c) {
+    Scratch& sc = scratch[c % static_cast<size_t>(threads)];
+    std::vector<double>& dist = sc.dist;
+    std::vector<int>& reached = sc.reached;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
     dist[static_cast<size_t>(centres[c])] = 0;
     heap.emplace(0.0, centres[c]);
@@ -156,13 +178,13 @@ std::vector<double> local_direct_share(const std::vector<Mesh::Point>& own, cons
         if (!(dist[static_cast<size_t>(t[0])] <= radius && dist[static_cast<size_t>(t[1])] <= radius &&
               dist[static_cast<size_t>(t[2])] <= radius))
           continue;
-        const double v = face_turn(f);
+        const double v = turn[static_cast<size_t>(f)];
         total += std::abs(v);
         if (v > 0) direct += v;
       }
     if (total > 0) out[c] = direct / total;
     for (int u : reached) dist[static_cast<size_t>(u)] = std::numeric_limits<double>::infinity();
-  }
+  });
   return out;
 }
 
