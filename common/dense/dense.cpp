@@ -887,6 +887,32 @@ DenseParams fit_to_size(const Mesh& a, const Mesh& b, const DenseParams& params)
 
 }  // namespace
 
+namespace {
+
+// The warnings of a finished map: Σ3's, and whether the map turns the other
+// way than Σ3 was kept (pfc-complete's orientation record). Σ3 is the map's
+// only source, so such a map has parts exchanged or mirrored.
+void add_map_warnings(const Matches& m, DenseMap& out) {
+  out.warnings = m.warnings;
+  // A map that turns the other way than Σ3 was kept (pfc-complete's
+  // orientation record) has parts exchanged or mirrored: Σ3 is its only
+  // source, so the map is what went wrong.
+  const json* rec = m.summary.is_object() && m.summary.contains("orientation") ? &m.summary["orientation"] : nullptr;
+  if (rec && rec->is_object() && rec->contains("kept") && (*rec)["kept"].is_string() &&
+      (*rec)["kept"].get<std::string>() != out.orientation) {
+    const std::string kept = (*rec)["kept"].get<std::string>();
+    out.warnings.push_back(json{{"code", "map_orientation_differs"},
+                                {"severity", "untrusted"},
+                                {"kept", kept},
+                                {"map_orientation", out.orientation},
+                                {"message", "the dense map turns " + out.orientation + " as a whole while Σ3 was kept " +
+                                                kept + ": parts of the map are exchanged or mirrored, it may not "
+                                                "be trusted"}});
+  }
+}
+
+}  // namespace
+
 DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params, DenseTimings* timings) {
   check_params(params);
   Eigen::initParallel();  // Eigen's matrix products set up static state on first use: before the threads do
@@ -919,6 +945,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   const ComponentRestriction ra = restrict_to_largest_component(a), rb = restrict_to_largest_component(b);
   if (!ra.summary.restricts() && !rb.summary.restricts()) {
     map_meshes(land_a, land_b, cand_a, cand_b, a, b, fit_to_size(a, b, params), out, timings);
+    add_map_warnings(m, out);
     return out;
   }
   // Several components or stray vertices: the map of the largest components,
@@ -959,7 +986,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   out.method["components"] = json{{"a", components_json(ra.summary, without_a)},
                                   {"b", components_json(rb.summary, without_b)},
                                   {"pairs_outside", outside}};
-  out.warnings = m.warnings;
+  add_map_warnings(m, out);
   return out;
 }
 

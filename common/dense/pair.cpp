@@ -300,6 +300,11 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
     out.matches.pairs.push_back(p);
   }
   out.n_added = static_cast<int>(added.size());
+  // The map's own warnings (pfc-dense's, not those it copied from Σ3) join
+  // the result's, where users look.
+  for (const json& w : map.warnings)
+    if (std::find(out.matches.warnings.begin(), out.matches.warnings.end(), w) == out.matches.warnings.end())
+      out.matches.warnings.push_back(w);
   // Most of Σ3 where its own map turns over: the map and Σ3 disagree on the
   // orientation (docs/DESIGN.md, "Where the map turns over").
   const int n3 = static_cast<int>(sigma3.pairs.size());

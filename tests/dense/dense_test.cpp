@@ -106,6 +106,18 @@ TEST_CASE("dense: creature pose 0 -> pose 1, the map is near the identity and di
     CHECK(sp.bary[0] + sp.bary[1] + sp.bary[2] == Approx(1));
   }
   CHECK(map.method["direct_share"]["a_to_b"].get<double>() > 0.9);
+  CHECK(map.warnings.empty());
+  // Σ3 recorded as kept mirrored while the map turns direct: the map says so.
+  {
+    pfc::Matches rec = m;
+    rec.summary = pfc::json{{"orientation", {{"kept", "mirrored"}}}};
+    const pfc::DenseMap flagged = pfc::run_dense(rec, a, b, params);
+    REQUIRE(flagged.warnings.size() == 1);
+    CHECK(flagged.warnings[0]["code"] == "map_orientation_differs");
+    CHECK(flagged.warnings[0]["severity"] == "untrusted");
+    rec.summary["orientation"]["kept"] = "direct";
+    CHECK(pfc::run_dense(rec, a, b, params).warnings.empty());
+  }
   // The same map on two threads.
   params.threads = 2;
   const pfc::DenseMap two = pfc::run_dense(m, a, b, params);
