@@ -302,8 +302,10 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   out.n_added = static_cast<int>(added.size());
   // The map's own warnings (pfc-dense's, not those it copied from Σ3) join
   // the result's, where users look.
+  // (Only well-formed ones: a pfc.matches warning is an object with a message.)
   for (const json& w : map.warnings)
-    if (std::find(out.matches.warnings.begin(), out.matches.warnings.end(), w) == out.matches.warnings.end())
+    if (w.is_object() && w.contains("message") && w["message"].is_string() &&
+        std::find(out.matches.warnings.begin(), out.matches.warnings.end(), w) == out.matches.warnings.end())
       out.matches.warnings.push_back(w);
   // Most of Σ3 where its own map turns over: the map and Σ3 disagree on the
   // orientation (docs/DESIGN.md, "Where the map turns over").

@@ -200,12 +200,13 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   CHECK(out.matches.warnings[0]["n_sigma3_reversed"] == 1);
   // The map's own warnings (pfc-dense's) join the result's, once.
   params.orientation_radius = 0;
-  map.warnings = pfc::json::array({{{"code", "map_orientation_differs"}, {"severity", "untrusted"}, {"message", "x"}}});
+  map.warnings = pfc::json::array({{{"code", "map_orientation_differs"}, {"severity", "untrusted"}, {"message", "x"}},
+                                   7, {{"code", "no message"}}});  // the last two not warnings: left out
   m.warnings = pfc::json::array();
   out = pfc::run_pair(m, map, g, g, params);
   REQUIRE(out.matches.warnings.size() == 1);
   CHECK(out.matches.warnings[0]["code"] == "map_orientation_differs");
-  m.warnings = map.warnings;  // already in Σ3 (copied): not twice
+  m.warnings = pfc::json::array({map.warnings[0]});  // already in Σ3 (copied): not twice
   CHECK(pfc::run_pair(m, map, g, g, params).matches.warnings.size() == 1);
   params.orientation_radius = -1;
   CHECK_THROWS_AS(pfc::run_pair(m, map, g, g, params), pfc::Error);
