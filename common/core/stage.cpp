@@ -88,6 +88,14 @@ void Stage::log(const std::string& line) const {
   if (!quiet_) std::cerr << tool_ << ": " << line << "\n";
 }
 
+void Stage::warn(const json& warning) const {
+  const std::string line = "warning: " + warning.value("message", std::string());
+  if (warning.value("severity", std::string()) == "untrusted")
+    std::cerr << tool_ << ": " << line << "\n";
+  else
+    log(line);
+}
+
 void Stage::debug(const std::string& line) const {
   if (verbose_ && !quiet_) std::cerr << tool_ << ": " << line << "\n";
 }

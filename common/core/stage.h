@@ -61,6 +61,10 @@ class Stage {
   // A log line on stderr (suppressed by -q); `verbose` lines need -v.
   void log(const std::string& line) const;
   void debug(const std::string& line) const;
+  // A warning of a pfc file ({"severity", "message", ...}, io/matches.h) as
+  // "warning: <message>": an untrusted one even under -q (-q silences
+  // progress, not a result that may not be trusted), a note like log.
+  void warn(const json& warning) const;
 
  private:
   std::string tool_;

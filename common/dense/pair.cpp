@@ -29,7 +29,10 @@ int nearest_of_type(const std::vector<PairingPoint>& pts, const Mesh::Point& p, 
   return best;
 }
 
-// Compressed lists per vertex: first[v] .. first[v + 1] index `items`.
+// Compressed lists per vertex: first[v] .. first[v + 1] index `items`. (dense.cpp
+// keeps a list per vertex for its coarse meshes; here the meshes are the
+// full ones, and at 1.78M vertices compressed lists make pfc-pair 8.8 s
+// instead of 11.0 s: docs/BENCHMARK.md.)
 struct Lists {
   std::vector<int> first, items;
 };

@@ -1,7 +1,6 @@
 // pfc-complete: the final correspondences Σ3 = Σ2 completed, verified and chosen
 // among the kernels proposed (common/matching/complete.h, selection.h, verification.h).
 // Output: pfc.matches with stage "sigma3"; added pairs have origin "completion".
-#include <iostream>
 #include <string>
 
 #include "core/stage.h"
@@ -88,14 +87,7 @@ int main(int argc, char** argv) {
       stage.log("warning: the verification stopped at its floor of " + std::to_string(params.verification.min_pairs) +
                 " pairs with pairs still contradicted; every kernel tried ended so: the result is not "
                 "verified");
-    // The warnings pfc-assign made (messy meshes): a result that may not be
-    // trusted says so even under -q (-q silences progress, not this); notes need no -q.
-    for (const pfc::json& w : m.warnings) {
-      const std::string line = "warning: " + w["message"].get<std::string>();
-      if (w.value("severity", std::string()) == "untrusted")
-        std::cerr << stage.tool() << ": " << line << "\n";
-      else
-        stage.log(line);
-    }
+    // The warnings pfc-assign made (messy meshes).
+    for (const pfc::json& w : m.warnings) stage.warn(w);
   });
 }

@@ -2,7 +2,6 @@
 // A sent to a point of B and back, grown from the feature correspondences
 // (common/dense/dense.h). Output: pfc.map; --text: the plain vertex map.
 #include <cstdio>
-#include <iostream>
 #include <string>
 
 #include "core/stage.h"
@@ -148,9 +147,7 @@ int main(int argc, char** argv) {
     }
     stage.log(std::to_string(map.a_to_b.size()) + " + " + std::to_string(map.b_to_a.size()) +
               " vertices mapped from " + std::to_string(m.pairs.size()) + " pairs, orientation " + map.orientation);
-    // Its own untrusted warnings on stderr even under -q (as pfc-complete does).
-    for (size_t k = m.warnings.size(); k < map.warnings.size(); ++k)
-      if (map.warnings[k].value("severity", std::string()) == "untrusted")
-        std::cerr << stage.tool() << ": warning: " << map.warnings[k]["message"].get<std::string>() << "\n";
+    // Its own warnings (Σ3's were told by pfc-complete).
+    for (size_t k = m.warnings.size(); k < map.warnings.size(); ++k) stage.warn(map.warnings[k]);
   });
 }

@@ -1,7 +1,6 @@
 // pfc-pair: Σ3 plus the feature pairs its dense map makes, of the features Σ3
 // left unmatched (common/dense/pair.h). Output: pfc.matches, stage
 // sigma3, the added pairs with origin "dense".
-#include <iostream>
 #include <string>
 
 #include "core/stage.h"
@@ -49,11 +48,7 @@ int main(int argc, char** argv) {
     pfc::write_matches(output, out.matches, stage.producer(pfc::to_json(params)));
     stage.log(std::to_string(m.pairs.size()) + " + " + std::to_string(out.n_added) + " pairs through the map" +
               (out.n_reversed > 0 ? ", " + std::to_string(out.n_reversed) + " left out where it turns over" : ""));
-    // A result that may not be trusted says so even under -q (as pfc-complete does).
-    for (size_t k = m.warnings.size(); k < out.matches.warnings.size(); ++k) {
-      const pfc::json& w = out.matches.warnings[k];
-      if (w.value("severity", std::string()) == "untrusted")
-        std::cerr << stage.tool() << ": warning: " << w["message"].get<std::string>() << "\n";
-    }
+    // Its own warnings and the map's (Σ3's were told by pfc-complete).
+    for (size_t k = m.warnings.size(); k < out.matches.warnings.size(); ++k) stage.warn(out.matches.warnings[k]);
   });
 }
