@@ -44,7 +44,7 @@ double circular_cost(const std::vector<double>& angles, double t) {
   return cost;
 }
 
-// The direct definition for any finite or infinite angles.
+// The direct definition for angles some of which are not finite (ties: the first).
 double circular_median_any(const std::vector<double>& angles) {
   double best = 0, best_cost = std::numeric_limits<double>::infinity();
   for (double t : angles) {
@@ -58,18 +58,13 @@ double circular_median_any(const std::vector<double>& angles) {
   return best;
 }
 
-// The direct definition for angles in [-pi, pi], the costs of four angles
-// summed side by side (four independent sums, each in the angles' order).
-double circular_median_direct(const std::vector<double>& angles) {
+// The direct definition for angles in [-pi, pi]: the cost of every angle,
+// four angles' costs summed side by side (four independent sums, each in
+// the angles' order).
+std::vector<double> circular_costs_direct(const std::vector<double>& angles) {
   const size_t n = angles.size();
   const double* a = angles.data();
-  double best = 0, best_cost = std::numeric_limits<double>::infinity();
-  auto consider = [&](double t, double cost) {
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = t;
-    }
-  };
+  std::vector<double> costs(n);
   size_t i = 0;
   for (; i + 4 <= n; i += 4) {
     const double t0 = a[i], t1 = a[i + 1], t2 = a[i + 2], t3 = a[i + 3];
@@ -81,24 +76,62 @@ double circular_median_direct(const std::vector<double>& angles) {
       c2 += abs_wrapped_difference(u, t2);
       c3 += abs_wrapped_difference(u, t3);
     }
-    consider(t0, c0);
-    consider(t1, c1);
-    consider(t2, c2);
-    consider(t3, c3);
+    costs[i] = c0;
+    costs[i + 1] = c1;
+    costs[i + 2] = c2;
+    costs[i + 3] = c3;
   }
-  for (; i < n; ++i) consider(a[i], circular_cost(angles, a[i]));
-  return best;
+  for (; i < n; ++i) costs[i] = circular_cost(angles, a[i]);
+  return costs;
 }
 
 }  // namespace
 
+double median_of_least(const std::vector<double>& angles, const std::vector<double>& costs) {
+  double least = std::numeric_limits<double>::infinity();
+  for (double c : costs) least = std::min(least, c);
+  if (!std::isfinite(least)) return 0;
+  const double tol = median_tie_tolerance(least);
+  double first = 0, sx = 0, sy = 0;
+  int tied = 0;
+  bool distinct = false;
+  for (size_t i = 0; i < angles.size(); ++i) {
+    if (!(costs[i] <= least + tol)) continue;
+    if (tied == 0) first = angles[i];
+    distinct = distinct || angles[i] != first;
+    sx += std::cos(angles[i]);
+    sy += std::sin(angles[i]);
+    ++tied;
+  }
+  if (!distinct) return first;
+  // The least cost holds on the arc between the tied angles; their mean
+  // direction lies on it unless that arc is the longer one, and then its
+  // antipode does. Antipodal ties have no mean: the first of them.
+  if (!(std::hypot(sx, sy) > 1e-9 * tied)) return first;
+  const double mid = std::atan2(sy, sx);
+  if (circular_cost(angles, mid) <= least + tol) return mid;
+  const double opposite = wrap_angle(mid + M_PI);
+  if (circular_cost(angles, opposite) <= least + tol) return opposite;
+  return first;
+}
+
 double circular_median(const std::vector<double>& angles) {
   const size_t n = angles.size();
-  for (double t : angles)
-    if (!(t >= -M_PI && t <= M_PI)) return circular_median_any(angles);
+  bool finite = true, in_range = true;
+  for (double t : angles) {
+    finite = finite && std::isfinite(t);
+    in_range = in_range && t >= -M_PI && t <= M_PI;
+  }
+  if (!finite) return circular_median_any(angles);
+  if (!in_range) {
+    // The same costs on the wrapped angles.
+    std::vector<double> wrapped(angles);
+    for (double& t : wrapped) t = wrap_angle(t);
+    return circular_median(wrapped);
+  }
   // Below this many angles the direct n^2 sums are as fast.
   constexpr size_t kDirectBelow = 160;
-  if (n < kDirectBelow) return circular_median_direct(angles);
+  if (n < kDirectBelow) return median_of_least(angles, circular_costs_direct(angles));
   // The same answer in n log n: every cost approximated from the sorted
   // angles' prefix sums (for t, the angles within pi of t add |u - t|, the
   // others 2 pi - |u - t|), and the exact cost (the direct sum, bit for bit)
@@ -128,16 +161,13 @@ double circular_median(const std::vector<double>& angles) {
     least = std::min(least, approx[i]);
   }
   const double margin = 1e-12 * (nd * nd + 1);  // >> 2 x 50 n^2 pi eps
-  double best = 0, best_cost = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < n; ++i) {
-    if (!(approx[i] <= least + margin)) continue;
-    const double cost = circular_cost(angles, angles[i]);
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = angles[i];
-    }
-  }
-  return best;
+  // The exact cost of every angle whose approximation may be within the tie
+  // tolerance of the least exact cost; the others cannot tie.
+  const double reach = least + 2 * margin + median_tie_tolerance(least + margin);
+  std::vector<double> costs(n, std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < n; ++i)
+    if (approx[i] <= reach) costs[i] = circular_cost(angles, angles[i]);
+  return median_of_least(angles, costs);
 }
 
 ObserverCheck::ObserverCheck(const FeatureSide& a, const FeatureSide& b, const ObserverParams& params)
@@ -256,15 +286,8 @@ void ObserverCheck::locate() {
       st.costs.push_back(cost);
     }
     if (static_cast<int>(st.diffs.size()) < params_.min_kept) continue;
-    // circular_median(st.diffs): the first of least cost.
-    double theta = 0, least = std::numeric_limits<double>::infinity();
-    for (size_t j = 0; j < st.diffs.size(); ++j)
-      if (st.costs[j] < least) {
-        least = st.costs[j];
-        theta = st.diffs[j];
-      }
     partner_[k] = best_q;
-    theta_[k] = theta;
+    theta_[k] = median_of_least(st.diffs, st.costs);  // circular_median(st.diffs)
   }
 }
 

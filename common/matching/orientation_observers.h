@@ -110,7 +110,7 @@ class ObserverCheck {
   // the finite angle differences in kept_'s order and the cost of each (the
   // summed wrapped distances, added in that order). K grows by appending, so
   // while the partner stays a locate adds the new pairs' terms in O(|K|) and
-  // the median (the first of least cost) is circular_median's, bit for bit.
+  // the median is circular_median's (median_of_least of these costs).
   struct MedianState {
     int partner = -1;  // -1: none
     size_t covered = 0;
@@ -122,8 +122,25 @@ class ObserverCheck {
 // The angle x wrapped into (-pi, pi].
 double wrap_angle(double x);
 
-// The circular median of `angles` (radians): the one of them whose summed
-// wrapped distance to all of them is least (ties: the first). 0 if empty.
+// The circular median of `angles` (radians; finite ones outside [-pi, pi]
+// count wrapped): the one of them whose summed wrapped distance to all of
+// them (its cost) is least. 0 if empty.
+//
+// Ties are resolved by geometry, not by rounding. With an even count the
+// least cost holds on the whole arc between the two middle angles, so those
+// two tie in exact arithmetic and the rounding of the sums alone picked one
+// (the first of least computed cost, before 2026-12-22): the pipeline's
+// results then changed with the processor's instruction set (41 of the 88
+// table pairs' Σ3). Angles whose cost is within median_tie_tolerance of the
+// least count as tied, and the median is their mean direction (the midpoint
+// of the two middle angles), or the first of them if that is not of least cost.
 double circular_median(const std::vector<double>& angles);
+
+// Costs within this of `least` tie (far above the sums' rounding, ~n^2 eps).
+inline double median_tie_tolerance(double least) { return 1e-9 * (least + 1); }
+
+// The median as circular_median resolves it, from each angle's cost
+// (costs[i] of angles[i]; infinite: not a candidate). 0 if none is finite.
+double median_of_least(const std::vector<double>& angles, const std::vector<double>& costs);
 
 }  // namespace pfc

@@ -59,18 +59,40 @@ TEST_CASE("observers: wrapped angles and the circular median", "[observers]") {
 
 namespace {
 
-// The definition of the circular median, summed directly (n^2).
+// The definition of the circular median, summed directly (n^2): the angles
+// of least cost within the tie tolerance; one of them if they are all equal,
+// else their mean direction if it is of least cost, else its antipode if
+// that is, else the first of them.
 double direct_circular_median(const std::vector<double>& angles) {
-  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  std::vector<double> cost;
   for (double t : angles) {
-    double cost = 0;
-    for (double u : angles) cost += std::abs(pfc::wrap_angle(u - t));
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = t;
-    }
+    double c = 0;
+    for (double u : angles) c += std::abs(pfc::wrap_angle(u - t));
+    cost.push_back(c);
   }
-  return best;
+  if (angles.empty()) return 0;
+  const double least = *std::min_element(cost.begin(), cost.end());
+  const double tol = pfc::median_tie_tolerance(least);
+  std::vector<double> tied;
+  for (size_t i = 0; i < angles.size(); ++i)
+    if (cost[i] <= least + tol) tied.push_back(angles[i]);
+  if (std::all_of(tied.begin(), tied.end(), [&](double t) { return t == tied[0]; })) return tied[0];
+  double sx = 0, sy = 0;
+  for (double t : tied) {
+    sx += std::cos(t);
+    sy += std::sin(t);
+  }
+  if (!(std::hypot(sx, sy) > 1e-9 * static_cast<double>(tied.size()))) return tied[0];
+  auto cost_of = [&](double t) {
+    double c = 0;
+    for (double u : angles) c += std::abs(pfc::wrap_angle(u - t));
+    return c;
+  };
+  const double mid = std::atan2(sy, sx);
+  if (cost_of(mid) <= least + tol) return mid;
+  const double opposite = pfc::wrap_angle(mid + M_PI);
+  if (cost_of(opposite) <= least + tol) return opposite;
+  return tied[0];
 }
 
 }  // namespace
@@ -93,14 +115,50 @@ TEST_CASE("observers: the circular median is the direct sum's choice, bit for bi
       angles.push_back(x);
     }
     const double fast = pfc::circular_median(angles), direct = direct_circular_median(angles);
-    CHECK(std::memcmp(&fast, &direct, sizeof fast) == 0);
+    // The same choice; the mean of tied angles to the rounding of a sum.
+    CHECK(std::abs(pfc::wrap_angle(fast - direct)) <= 1e-12);
     ++checked;
   }
   CHECK(checked == 3000);
-  // Outside [-pi, pi] (the direct definition applies as it stands).
-  std::vector<double> wide;
-  for (int i = 0; i < 40; ++i) wide.push_back(any(rng) * 3);
-  CHECK(pfc::circular_median(wide) == direct_circular_median(wide));
+}
+
+TEST_CASE("observers: a tie in the circular median does not depend on rounding", "[observers]") {
+  // An even count: every angle between the two middle ones has the least
+  // cost, and the median is their midpoint (the first of them before, which
+  // a perturbation of the last bit could turn into the second).
+  CHECK(pfc::circular_median({0.1, 0.2, 0.5, 0.9}) == Approx(0.35).margin(1e-12));
+  CHECK(pfc::circular_median({0.9, 0.5, 0.2, 0.1}) == Approx(0.35).margin(1e-12));
+  // Across the cut at pi: the middle two are 3.0 and -3.0, their midpoint pi.
+  CHECK(std::abs(pfc::wrap_angle(pfc::circular_median({2.8, 3.0, -3.0, -2.9}) - M_PI)) < 1e-12);
+  // Two antipodes tie with no mean direction: the first.
+  CHECK(pfc::circular_median({M_PI / 2, -M_PI / 2}) == M_PI / 2);
+  // Perturbed at 1e-12 in every angle, in either order, the median moves by
+  // about as much, never to the other middle angle.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> any(-M_PI, M_PI), tiny(-1e-12, 1e-12);
+  double worst = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<double> angles(2 + 2 * (trial % 20));
+    for (double& x : angles) x = any(rng) * 0.5;
+    std::vector<double> moved = angles;
+    for (double& x : moved) x += tiny(rng);
+    std::reverse(moved.begin(), moved.end());
+    worst = std::max(worst, std::abs(pfc::wrap_angle(pfc::circular_median(angles) - pfc::circular_median(moved))));
+  }
+  CHECK(worst < 1e-9);
+}
+
+TEST_CASE("observers: the circular median outside [-pi, pi]", "[observers]") {
+  // Finite angles count wrapped.
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> any(-M_PI, M_PI);
+  std::vector<double> wide, wrapped;
+  for (int i = 0; i < 41; ++i) {
+    wide.push_back(any(rng) * 3);
+    wrapped.push_back(pfc::wrap_angle(wide.back()));
+  }
+  CHECK(pfc::circular_median(wide) == pfc::circular_median(wrapped));
+  CHECK(std::abs(pfc::wrap_angle(pfc::circular_median(wide) - direct_circular_median(wide))) <= 1e-12);
 }
 
 TEST_CASE("observers: located by trilateration, true pairs seen right, mirrored pairs refused", "[observers]") {
