@@ -10,6 +10,12 @@ endif()
 
 option(PFC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PFC_BUILD_TESTS "Build the Catch2 test runner" ON)
+# Code for the processor it is built on (-march=native): the vector units'
+# full width in Eigen's products and the dense map's searches (pfc-dense on
+# a 5k pair 1.20 s instead of 1.53 s, docs/BENCHMARK.md). Binaries then run
+# only on processors with the same instruction set: OFF for binaries to copy
+# to other machines (a cluster's older nodes, a package).
+option(PFC_NATIVE "Compile for this machine's processor (-march=native)" ON)
 
 find_package(OpenMesh REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -22,6 +28,15 @@ find_package(Spectra REQUIRED)
 find_package(nanoflann REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wshadow)
+if(PFC_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native PFC_HAVE_MARCH_NATIVE)
+  if(PFC_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  else()
+    message(STATUS "pfc: the compiler has no -march=native; building for the generic processor")
+  endif()
+endif()
 if(PFC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
