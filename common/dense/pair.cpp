@@ -259,7 +259,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   // leg sent to the other side's leg, turned over): pairs read off it there
   // are mirrored too. Checked at the added pairs and, for the record, at Σ3's.
   std::vector<std::pair<int, int>> added;
-  json reversed = json::array();
+  json reversed = json::array(), sigma3_reversed = json::array();
   if (params.orientation_radius > 0) {
     const bool direct = map.orientation != "mirrored";
     auto against = [direct](double share) { return direct ? share < 0.5 : share > 0.5; };
@@ -288,6 +288,9 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
                                 {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
       } else if (bad) {
         ++out.n_sigma3_reversed;
+        const MatchPair& p = sigma3.pairs[k - mutual.size()];
+        sigma3_reversed.push_back(json{{"a", p.pair.a}, {"b", p.pair.b},
+                                       {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
       }
     }
   } else {
@@ -336,7 +339,8 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
                         {"orientation_radius", params.orientation_radius},
                         {"n_reversed", out.n_reversed},
                         {"reversed", reversed},
-                        {"n_sigma3_reversed", out.n_sigma3_reversed}};
+                        {"n_sigma3_reversed", out.n_sigma3_reversed},
+                        {"sigma3_reversed", sigma3_reversed}};
   return out;
 }
 

@@ -176,6 +176,7 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   CHECK(out.matches.pairs[1].pair.a == 2);
   CHECK(out.n_reversed == 1);
   CHECK(out.n_sigma3_reversed == 0);
+  CHECK(out.matches.summary["map_pairs"]["sigma3_reversed"].empty());
   CHECK(out.matches.warnings.empty());
   const pfc::json& rec = out.matches.summary["map_pairs"];
   CHECK(rec["n_reversed"] == 1);
@@ -193,6 +194,13 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   CHECK(out.n_added == 1);
   CHECK(out.matches.pairs.back().pair.a == 1);
   CHECK(out.n_sigma3_reversed == 1);  // the Σ3 pair at (0.9, 0.9) turns directly
+  {
+    const pfc::json& listed = out.matches.summary["map_pairs"]["sigma3_reversed"];
+    REQUIRE(listed.size() == 1);
+    CHECK(listed[0]["a"] == 0);
+    CHECK(listed[0]["b"] == 0);
+    CHECK(listed[0]["direct_share_a"].get<double>() > 0.9);
+  }
   // That is all of Σ3: the result is flagged.
   REQUIRE(out.matches.warnings.size() == 1);
   CHECK(out.matches.warnings[0]["code"] == "map_turns_over");
