@@ -455,10 +455,6 @@ json one_to_one_vertices(const Side& dst, const std::vector<int>& capacity, std:
   return json{{"moved", moved}, {"kept_nearest", sa.n_fallback}, {"bids", sa.bids}, {"covered", covered}};
 }
 
-// For each candidate of A the nearest candidate of B of its type to its
-// image, and back: the pairs that choose each other, both within
-// radius x sqrt(area) of the image (indices into cand_a, cand_b;
-// dense/pair.h, the rule pfc-pair uses on the final map).
 // The coarse vertex map `image` (to dst's coarse vertices) as surface points
 // at a corner of a face around each image.
 std::vector<SurfacePoint> corner_points(const Side& dst, const std::vector<int>& image) {
@@ -475,6 +471,12 @@ std::vector<SurfacePoint> corner_points(const Side& dst, const std::vector<int>&
   return out;
 }
 
+// For each candidate of A the nearest candidate of B of its type to its
+// image, and back: the pairs that choose each other, both within
+// radius x sqrt(area) of the image (indices into cand_a, cand_b;
+// dense/pair.h, the rule pfc-pair uses on the final map). With
+// orientation_radius > 0 and the coarse vertex maps, the pairs around which
+// they turn against their own orientation are left out, as pfc-pair does.
 std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side& sb,
                                                       const std::vector<SurfacePoint>& a_to_b,
                                                       const std::vector<SurfacePoint>& b_to_a,
@@ -498,11 +500,9 @@ std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side
       points(sa, sb, a_to_b, cand_a), points(sb, sa, b_to_a, cand_b), radius * sa.fine_sqrt_area,
       radius * sb.fine_sqrt_area);
   if (orientation_radius <= 0 || !coarse_ab || !coarse_ba || pairs.empty()) return pairs;
-  // Left out where the map (ZoomOut's coarse vertex maps) turns against its
-  // own orientation, as pfc-pair does on the final map.
   const std::vector<SurfacePoint> ab = corner_points(sb, *coarse_ab), ba = corner_points(sa, *coarse_ba);
-  const bool direct = direct_share(sa.points, sa.tris, ab, sb.points, sb.tris) +
-                          direct_share(sb.points, sb.tris, ba, sa.points, sa.tris) >= 1;
+  const bool direct = turns_direct(direct_share(sa.points, sa.tris, ab, sb.points, sb.tris),
+                                   direct_share(sb.points, sb.tris, ba, sa.points, sa.tris));
   std::vector<int> ca, cb;
   for (const auto& [i, j] : pairs) {
     ca.push_back(coarse_id_of_fine(sa, cand_a[static_cast<size_t>(i)].vertex));
@@ -514,8 +514,7 @@ std::vector<std::pair<int, int>> mutual_feature_pairs(const Side& sa, const Side
                                                          orientation_radius * sb.sqrt_area);
   std::vector<std::pair<int, int>> kept;
   for (size_t k = 0; k < pairs.size(); ++k) {
-    const bool against = direct ? (share_a[k] < 0.5 || share_b[k] < 0.5) : (share_a[k] > 0.5 || share_b[k] > 0.5);
-    if (!against) kept.push_back(pairs[k]);
+    if (!turns_against(share_a[k], direct) && !turns_against(share_b[k], direct)) kept.push_back(pairs[k]);
   }
   return kept;
 }
@@ -794,7 +793,7 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
   }
   const double share_ab = direct_share(sa.fine_points, sa.fine_tris, out.a_to_b, sb.fine_points, sb.fine_tris);
   const double share_ba = direct_share(sb.fine_points, sb.fine_tris, out.b_to_a, sa.fine_points, sa.fine_tris);
-  out.orientation = share_ab + share_ba >= 1 ? "direct" : "mirrored";
+  out.orientation = turns_direct(share_ab, share_ba) ? "direct" : "mirrored";
   out.method = json{{"name", "functional map + zoomout"},
                     {"n_landmarks", n_sigma3},
                     {"n_landmarks_final", land_a.size()},
@@ -894,9 +893,6 @@ namespace {
 // only source, so such a map has parts exchanged or mirrored.
 void add_map_warnings(const Matches& m, DenseMap& out) {
   out.warnings = m.warnings;
-  // A map that turns the other way than Σ3 was kept (pfc-complete's
-  // orientation record) has parts exchanged or mirrored: Σ3 is its only
-  // source, so the map is what went wrong.
   const json* rec = m.summary.is_object() && m.summary.contains("orientation") ? &m.summary["orientation"] : nullptr;
   if (rec && rec->is_object() && rec->contains("kept") && (*rec)["kept"].is_string() &&
       (*rec)["kept"].get<std::string>() != out.orientation) {

@@ -262,7 +262,6 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   json reversed = json::array(), sigma3_reversed = json::array();
   if (params.orientation_radius > 0) {
     const bool direct = map.orientation != "mirrored";
-    auto against = [direct](double share) { return direct ? share < 0.5 : share > 0.5; };
     std::vector<int> ca, cb;
     for (const auto& [i, j] : mutual) {
       ca.push_back(sigma3.a.features[static_cast<size_t>(i)].vertex);
@@ -277,7 +276,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
     const std::vector<double> share_b =
         local_direct_share(pb, tb, map.b_to_a, pa, ta, cb, params.orientation_radius * sb);
     for (size_t k = 0; k < ca.size(); ++k) {
-      const bool bad = against(share_a[k]) || against(share_b[k]);
+      const bool bad = turns_against(share_a[k], direct) || turns_against(share_b[k], direct);
       if (k < mutual.size()) {
         if (!bad) {
           added.push_back(mutual[k]);

@@ -76,6 +76,16 @@ std::vector<double> local_direct_share(const std::vector<Mesh::Point>& own, cons
                                        const std::vector<Triangle>& other_tris, const std::vector<int>& centres,
                                        double radius);
 
+// Whether a map turns direct as a whole: its direct shares both ways
+// (direct_share, A to B and B to A) add to at least one.
+inline bool turns_direct(double share_ab, double share_ba) { return share_ab + share_ba >= 1; }
+
+// Whether a local direct share turns against the map's whole orientation
+// (`direct`: below one half; mirrored: above).
+inline bool turns_against(double local_share, bool direct) {
+  return direct ? local_share < 0.5 : local_share > 0.5;
+}
+
 struct PairParams {
   double radius = 0.0075;  // how near a feature must be to the other's image, x sqrt(area of its mesh)
   // A pair is added only where the map turns as it does as a whole, on more
