@@ -33,6 +33,13 @@ if(PFC_NATIVE)
   check_cxx_compiler_flag(-march=native PFC_HAVE_MARCH_NATIVE)
   if(PFC_HAVE_MARCH_NATIVE)
     add_compile_options(-march=native)
+    # GCC 12 reports Eigen's AVX-512 packing (gemm_pack_lhs through
+    # _mm512_unpacklo_pd) as maybe uninitialized: a false positive of the
+    # intrinsics header, not pfc's code (a -DPFC_NATIVE=OFF build still
+    # reports the warning for pfc's own code).
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-Wno-maybe-uninitialized)
+    endif()
   else()
     message(STATUS "pfc: the compiler has no -march=native; building for the generic processor")
   endif()
