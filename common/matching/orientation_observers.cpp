@@ -92,23 +92,37 @@ double median_of_least(const std::vector<double>& angles, const std::vector<doub
   for (double c : costs) least = std::min(least, c);
   if (!std::isfinite(least)) return 0;
   const double tol = median_tie_tolerance(least);
-  double first = 0, sx = 0, sy = 0;
+  double first = 0, second = 0;
   int tied = 0;
   bool distinct = false;
   for (size_t i = 0; i < angles.size(); ++i) {
     if (!(costs[i] <= least + tol)) continue;
     if (tied == 0) first = angles[i];
+    if (tied == 1) second = angles[i];
     distinct = distinct || angles[i] != first;
-    sx += std::cos(angles[i]);
-    sy += std::sin(angles[i]);
     ++tied;
   }
   if (!distinct) return first;
   // The least cost holds on the arc between the tied angles; their mean
   // direction lies on it unless that arc is the longer one, and then its
-  // antipode does. Antipodal ties have no mean: the first of them.
-  if (!(std::hypot(sx, sy) > 1e-9 * tied)) return first;
-  const double mid = std::atan2(sy, sx);
+  // antipode does. Two tied angles (the even count's two middle ones, the
+  // common case) have it without trigonometry, on the shorter arc; two
+  // antipodes have none: the first of them.
+  double mid = 0;
+  if (tied == 2) {
+    const double half = 0.5 * wrap_angle(second - first);
+    if (!(std::abs(half) < 0.5 * M_PI - 1e-9)) return first;
+    mid = wrap_angle(first + half);
+  } else {
+    double sx = 0, sy = 0;
+    for (size_t i = 0; i < angles.size(); ++i)
+      if (costs[i] <= least + tol) {
+        sx += std::cos(angles[i]);
+        sy += std::sin(angles[i]);
+      }
+    if (!(std::hypot(sx, sy) > 1e-9 * tied)) return first;
+    mid = std::atan2(sy, sx);
+  }
   if (circular_cost(angles, mid) <= least + tol) return mid;
   const double opposite = wrap_angle(mid + M_PI);
   if (circular_cost(angles, opposite) <= least + tol) return opposite;
