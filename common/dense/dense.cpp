@@ -534,6 +534,7 @@ json side_json(const Side& s) {
               {"n_faces", static_cast<int>(s.tris.size())},
               {"proxy", s.proxied},
               {"eigensolver_restarts", s.basis.iterations},
+              {"eigenpairs_recovered", s.basis.recovered},
               {"eigenvalues_unit_area", ev},
               {"lambda_k_end", s.basis.values[s.basis.values.size() - 1]}};
 }

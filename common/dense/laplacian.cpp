@@ -45,6 +45,78 @@ class ShiftInvertLdlt {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
 };
 
+// The same operation restricted to the complement of the columns of q
+// (orthonormal, in the space of S): (I - Q Q^T) (S - sigma I)^-1 (I - Q Q^T).
+// Its largest eigenvalues are 1 / (lambda - sigma) for the eigenpairs not
+// in Q, so a second Lanczos run on it finds the eigenpairs the first one missed.
+class DeflatedShiftInvert {
+ public:
+  using Scalar = float;
+  DeflatedShiftInvert(const Eigen::SparseMatrix<double>& s, const Eigen::MatrixXd& q) : inner_(s), q_(q), x_(s.rows()) {}
+  Eigen::Index rows() const { return inner_.rows(); }
+  Eigen::Index cols() const { return inner_.cols(); }
+  void set_shift(const float& sigma) { inner_.set_shift(sigma); }
+  void perform_op(const float* x_in, float* y_out) const {
+    const Eigen::Index n = inner_.rows();
+    x_ = Eigen::Map<const Eigen::VectorXf>(x_in, n).cast<double>();
+    x_ -= q_ * (q_.transpose() * x_);
+    Eigen::VectorXf xf = x_.cast<float>();
+    inner_.perform_op(xf.data(), y_out);
+    Eigen::Map<Eigen::VectorXf> y(y_out, n);
+    x_ = y.cast<double>();
+    x_ -= q_ * (q_.transpose() * x_);
+    y = x_.cast<float>();
+  }
+
+ private:
+  ShiftInvertLdlt inner_;
+  const Eigen::MatrixXd& q_;
+  mutable Eigen::VectorXd x_;
+};
+
+// The number of eigenvalues of the symmetric s below tau: the negative pivots
+// of an LDL^T factor of s - tau I (Sylvester's law of inertia; the fill-reducing
+// permutation is a congruence, so it keeps the count). A zero pivot, tau on an
+// eigenvalue to rounding, moves tau up by a millionth of `unit` and tries again.
+int eigenvalues_below(const Eigen::SparseMatrix<double>& s, double tau, double unit) {
+  Eigen::SparseMatrix<double> id(s.rows(), s.cols());
+  id.setIdentity();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  ldlt.analyzePattern(s);
+  for (int attempt = 0; attempt < 4; ++attempt, tau += 1e-6 * unit) {
+    ldlt.factorize(s - tau * id);
+    if (ldlt.info() != Eigen::Success) continue;
+    const Eigen::VectorXd d = ldlt.vectorD();
+    if (!d.allFinite() || (d.array() == 0).any()) continue;
+    return static_cast<int>((d.array() < 0).count());
+  }
+  throw Error("eigenbasis: cannot factor the Laplacian shifted past its k-th eigenvalue");
+}
+
+// One Lanczos run on op for nev eigenpairs: the Ritz vectors, normalised, in
+// double, and the restarts it took; an error when it does not converge.
+// dim is the dimension of the space op acts on (#V, less the deflated vectors).
+struct Ritz {
+  Eigen::MatrixXd vectors;
+  int iterations = 0;
+};
+template <class Op>
+Ritz lanczos(Op& op, int nev, int dim, double sigma, const EigenbasisParams& params) {
+  const int ncv = std::min(dim, std::max(2 * nev + 1, nev + 20));
+  Spectra::SymEigsShiftSolver<Op> eigs(op, nev, ncv, static_cast<float>(sigma));
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestMagn, params.max_iterations, static_cast<float>(params.tolerance),
+               Spectra::SortRule::SmallestAlge);
+  if (eigs.info() != Spectra::CompInfo::Successful)
+    throw Error("eigenbasis: the Laplace-Beltrami eigensolver did not converge (" + std::to_string(nev) +
+                " eigenpairs)");
+  Ritz r;
+  r.vectors = eigs.eigenvectors().template cast<double>();
+  r.vectors.colwise().normalize();
+  r.iterations = static_cast<int>(eigs.num_iterations());
+  return r;
+}
+
 double clamp_cot(double c) { return std::max(-1e4, std::min(1e4, c)); }
 
 }  // namespace
@@ -94,8 +166,6 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
     if (!(lap.mass[i] > 0)) throw Error("eigenbasis: vertex " + std::to_string(i) + " has no area (unused or degenerate)");
   const Eigen::VectorXd inv_sqrt = lap.mass.cwiseSqrt().cwiseInverse();
   const Eigen::SparseMatrix<double> s = inv_sqrt.asDiagonal() * lap.stiffness * inv_sqrt.asDiagonal();
-  ShiftInvertLdlt op(s);
-  const int ncv = std::min(n, std::max(2 * params.k + 1, params.k + 20));
   // The shift in the spectrum's own unit, one eigenvalue spacing below 0
   // by default. Shift-invert sees 1 / (lambda - sigma), and single precision
   // resolves those only to about 1e-7 of the largest, 1 / |sigma| (the
@@ -103,15 +173,9 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
   // was 1,000 and the low eigenvalues came out a few per cent off (the 4th of
   // a cat proxy 22.5 instead of 21.6); at one spacing (-4 pi) they agree with
   // double precision to 3e-5.
-  const double sigma = params.shift * 4 * M_PI / lap.mass.sum();
-  Spectra::SymEigsShiftSolver<ShiftInvertLdlt> eigs(op, params.k, ncv, static_cast<float>(sigma));
-  eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, params.max_iterations, static_cast<float>(params.tolerance),
-               Spectra::SortRule::SmallestAlge);
-  if (eigs.info() != Spectra::CompInfo::Successful)
-    throw Error("eigenbasis: the Laplace-Beltrami eigensolver did not converge (" + std::to_string(params.k) +
-                " eigenpairs)");
-  Eigenbasis basis;
+  const double spacing = 4 * M_PI / lap.mass.sum();
+  const double sigma = params.shift * spacing;
+  ShiftInvertLdlt op(s);
   // Each vector normalised and its eigenvalue its Rayleigh quotient, in
   // double: accurate to the square of the vector's error, where Spectra's
   // single-precision Ritz values are good to about 1e-4. The vectors are
@@ -119,10 +183,46 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
   // Rayleigh-Ritz step in double would make that 1e-15 at three #V x k x k
   // products: 0.12 s for 200 eigenpairs of 5,000 vertices, most of what
   // single precision saves).
-  Eigen::MatrixXd v = eigs.eigenvectors().cast<double>();
-  v.colwise().normalize();
-  const Eigen::MatrixXd sv = s * v;
-  const Eigen::VectorXd quotient = (v.cwiseProduct(sv)).colwise().sum().transpose();
+  const Ritz first = lanczos(op, params.k, n, sigma, params);
+  Eigen::MatrixXd v = first.vectors;
+  int iterations = first.iterations, recovered = 0;
+  Eigen::VectorXd quotient = (v.cwiseProduct(s * v)).colwise().sum().transpose();
+  // Lanczos can miss a copy of an eigenvalue: from one start vector, a
+  // Krylov space holds one direction of each eigenspace, and the others
+  // enter only through rounding, sometimes too late (the icosphere's
+  // 7-fold l = 3 came out with a copy missing in one build and not in
+  // another). The count of eigenvalues below the k-th found one (plus a
+  // thousandth of a spacing) tells exactly how many are missing; a Lanczos
+  // run on the operator deflated of the found vectors finds them, and the k
+  // smallest of both are kept. On meshes without exact symmetry the count
+  // matches at once, and the check costs one more factorisation.
+  for (int round = 0; round < 3; ++round) {
+    const double kth = quotient.maxCoeff();
+    const int below = eigenvalues_below(s, kth + 1e-3 * spacing, spacing);
+    const int missing = below - params.k;
+    if (missing <= 0) break;
+    const int nev = std::min(missing + 2, n - params.k - 2);
+    if (nev < 1) break;
+    DeflatedShiftInvert deflated(s, v);
+    const Ritz more = lanczos(deflated, nev, n - params.k, sigma, params);
+    const Eigen::MatrixXd& extra = more.vectors;
+    iterations += more.iterations;
+    const Eigen::VectorXd extra_q = (extra.cwiseProduct(s * extra)).colwise().sum().transpose();
+    Eigen::MatrixXd all(n, v.cols() + extra.cols());
+    all << v, extra;
+    Eigen::VectorXd all_q(quotient.size() + extra_q.size());
+    all_q << quotient, extra_q;
+    std::vector<int> keep(static_cast<size_t>(all_q.size()));
+    std::iota(keep.begin(), keep.end(), 0);
+    std::stable_sort(keep.begin(), keep.end(), [&](int x, int y) { return all_q[x] < all_q[y]; });
+    keep.resize(static_cast<size_t>(params.k));
+    for (int j : keep) recovered += j >= params.k;
+    for (int j = 0; j < params.k; ++j) {
+      v.col(j) = all.col(keep[static_cast<size_t>(j)]);
+      quotient[j] = all_q[keep[static_cast<size_t>(j)]];
+    }
+  }
+  Eigenbasis basis;
   std::vector<int> order(static_cast<size_t>(quotient.size()));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return quotient[x] < quotient[y]; });
@@ -134,7 +234,8 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
     basis.vectors.col(jj) = inv_sqrt.cwiseProduct(v.col(order[j]));
   }
   basis.mass = lap.mass;
-  basis.iterations = static_cast<int>(eigs.num_iterations());
+  basis.iterations = iterations;
+  basis.recovered = recovered;
   // Sign convention (deterministic output): each eigenvector's largest |entry| positive.
   for (int j = 0; j < basis.vectors.cols(); ++j) {
     Eigen::Index at = 0;

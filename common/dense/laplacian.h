@@ -37,13 +37,17 @@ struct EigenbasisParams {
 };
 
 // The k smallest solutions of W phi = lambda M phi, lambda increasing, the
-// eigenvectors M-orthonormal (Phi^T M Phi = I). Throws pfc::Error when the
+// eigenvectors M-orthonormal (Phi^T M Phi = I). None is missed: the count of
+// eigenvalues below the k-th (Sylvester's inertia of one more factorisation)
+// is checked, and eigenpairs Lanczos missed (copies of an exactly repeated
+// eigenvalue, on symmetric meshes) are found on the deflated operator. Throws pfc::Error when the
 // solver does not converge or the mesh has fewer than k + 2 vertices.
 struct Eigenbasis {
   Eigen::VectorXd values;   // k eigenvalues, increasing (the first ~0)
   Eigen::MatrixXd vectors;  // #V x k
   Eigen::VectorXd mass;     // #V lumped masses
-  int iterations = 0;       // Lanczos restarts used
+  int iterations = 0;       // Lanczos restarts used (all runs)
+  int recovered = 0;        // eigenpairs the first Lanczos run missed and the deflated run found
 };
 Eigenbasis laplacian_eigenbasis(const Laplacian& laplacian, const EigenbasisParams& params = {});
 

@@ -4,6 +4,7 @@
 // the area; the unit-area scaling; the refusal of too small a mesh.
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
@@ -19,11 +20,11 @@ TEST_CASE("laplacian: unit sphere spectrum l(l+1) with multiplicities 2l+1", "[d
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(lap.mass.size());
   CHECK((lap.stiffness * ones).cwiseAbs().maxCoeff() < 1e-9);
   pfc::EigenbasisParams params;
-  // 20 asked, 16 checked: restarted Lanczos may miss a copy of the last
-  // eigenvalue of an exactly degenerate group (the icosphere's l = 3 splits 4 + 3).
-  params.k = 20;
+  // Exactly the groups l = 0..3: the last, 7-fold (on the icosphere it splits
+  // 4 + 3, each exactly repeated), must come out whole.
+  params.k = 16;
   const pfc::Eigenbasis basis = pfc::laplacian_eigenbasis(lap, params);
-  REQUIRE(basis.values.size() == 20);
+  REQUIRE(basis.values.size() == 16);
   CHECK(std::abs(basis.values[0]) < 1e-6);
   for (int i = 1; i <= 3; ++i) CHECK(basis.values[i] == Approx(2).epsilon(0.02));
   for (int i = 4; i <= 8; ++i) CHECK(basis.values[i] == Approx(6).epsilon(0.02));
@@ -33,8 +34,53 @@ TEST_CASE("laplacian: unit sphere spectrum l(l+1) with multiplicities 2l+1", "[d
   // rounding, the products of different vectors within 1e-5 (7e-7 here;
   // 6e-5 with the shift at -1e-3 instead of one eigenvalue spacing, dense/laplacian.cpp).
   const Eigen::MatrixXd gram = basis.vectors.transpose() * lap.mass.asDiagonal() * basis.vectors;
-  CHECK((gram.diagonal() - Eigen::VectorXd::Ones(20)).cwiseAbs().maxCoeff() < 1e-12);
-  CHECK((gram - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff() < 1e-5);
+  CHECK((gram.diagonal() - Eigen::VectorXd::Ones(16)).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((gram - Eigen::MatrixXd::Identity(16, 16)).cwiseAbs().maxCoeff() < 1e-5);
+}
+
+namespace {
+// Two copies of a mesh, at the same place, sharing no vertex: a Laplacian
+// that is two equal blocks, every eigenvalue exactly twice.
+pfc::Mesh twice(const pfc::Mesh& m) {
+  pfc::Mesh out;
+  for (int copy = 0; copy < 2; ++copy) {
+    const int base = static_cast<int>(out.n_vertices());
+    for (const auto v : m.vertices()) out.add_vertex(m.point(v));
+    for (const auto f : m.faces()) {
+      std::vector<pfc::Mesh::VertexHandle> vs;
+      for (const auto v : m.fv_range(f)) vs.push_back(pfc::Mesh::VertexHandle(base + v.idx()));
+      out.add_face(vs);
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("laplacian: no copy of a repeated eigenvalue is missed", "[dense][laplacian]") {
+  // From one start vector a Krylov space holds one direction of each
+  // eigenspace; on the icospheres (repeated eigenvalues by symmetry) and on
+  // two equal blocks (every eigenvalue twice) Lanczos alone misses copies in
+  // most of these cases (1 to 8 of them). The k smallest must match a dense
+  // solver's, and the vectors stay M-orthonormal.
+  for (int sub = 1; sub <= 2; ++sub)
+    for (int copies = 1; copies <= 2; ++copies)
+      for (int k : {4, 8, 16, 25, 40}) {
+        const pfc::Mesh one = pfc::make_icosphere(1.0, sub);
+        const pfc::Mesh m = copies == 2 ? twice(one) : one;
+        if (static_cast<int>(m.n_vertices()) < k + 30) continue;
+        const pfc::Laplacian lap = pfc::cotangent_laplacian(m);
+        pfc::EigenbasisParams params;
+        params.k = k;
+        const pfc::Eigenbasis basis = pfc::laplacian_eigenbasis(lap, params);
+        const Eigen::VectorXd inv_sqrt = lap.mass.cwiseSqrt().cwiseInverse();
+        const Eigen::MatrixXd s = inv_sqrt.asDiagonal() * Eigen::MatrixXd(lap.stiffness) * inv_sqrt.asDiagonal();
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(s);
+        INFO("subdivisions " << sub << ", copies " << copies << ", k " << k << ", recovered " << basis.recovered);
+        REQUIRE(basis.values.size() == k);
+        CHECK((basis.values - dense.eigenvalues().head(k)).cwiseAbs().maxCoeff() < 1e-6);
+        const Eigen::MatrixXd gram = basis.vectors.transpose() * basis.mass.asDiagonal() * basis.vectors;
+        CHECK((gram - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() < 1e-5);
+      }
 }
 
 TEST_CASE("laplacian: scaling to unit area scales the eigenvalues by the area", "[dense][laplacian]") {
