@@ -46,6 +46,14 @@ if(PFC_NATIVE)
 endif()
 if(PFC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Under the sanitizers GCC 12 also reports the intrinsics header's own
+  # `__m512d __Y = __Y;` (its way of making an undefined vector, reached
+  # through Eigen's ptranspose) as used uninitialized, 184 times in a full
+  # build. The sanitizer build is for what runs; the Release build keeps the
+  # warning.
+  if(PFC_NATIVE AND PFC_HAVE_MARCH_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

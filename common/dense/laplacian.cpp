@@ -77,20 +77,21 @@ class DeflatedShiftInvert {
 // The number of eigenvalues of the symmetric s below tau: the negative pivots
 // of an LDL^T factor of s - tau I (Sylvester's law of inertia; the fill-reducing
 // permutation is a congruence, so it keeps the count). A zero pivot, tau on an
-// eigenvalue to rounding, moves tau up by a millionth of `unit` and tries again.
-int eigenvalues_below(const Eigen::SparseMatrix<double>& s, double tau, double unit) {
+// eigenvalue to rounding, moves tau down by a millionth of `unit` and tries
+// again; tau is left at the value counted below.
+int eigenvalues_below(const Eigen::SparseMatrix<double>& s, double& tau, double unit) {
   Eigen::SparseMatrix<double> id(s.rows(), s.cols());
   id.setIdentity();
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   ldlt.analyzePattern(s);
-  for (int attempt = 0; attempt < 4; ++attempt, tau += 1e-6 * unit) {
+  for (int attempt = 0; attempt < 4; ++attempt, tau -= 1e-6 * unit) {
     ldlt.factorize(s - tau * id);
     if (ldlt.info() != Eigen::Success) continue;
     const Eigen::VectorXd d = ldlt.vectorD();
     if (!d.allFinite() || (d.array() == 0).any()) continue;
     return static_cast<int>((d.array() < 0).count());
   }
-  throw Error("eigenbasis: cannot factor the Laplacian shifted past its k-th eigenvalue");
+  throw Error("eigenbasis: cannot factor the Laplacian shifted to its k-th eigenvalue");
 }
 
 // One Lanczos run on op for nev eigenpairs: the Ritz vectors, normalised, in
@@ -191,18 +192,28 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
   // Krylov space holds one direction of each eigenspace, and the others
   // enter only through rounding, sometimes too late (the icosphere's
   // 7-fold l = 3 came out with a copy missing in one build and not in
-  // another). The count of eigenvalues below the k-th found one (plus a
-  // thousandth of a spacing) tells exactly how many are missing; a Lanczos
+  // another). The count of eigenvalues below the k-th found one, against
+  // the found ones there, tells exactly how many are missing; a Lanczos
   // run on the operator deflated of the found vectors finds them, and the k
-  // smallest of both are kept. On meshes without exact symmetry the count
-  // matches at once, and the check costs one more factorisation.
-  for (int round = 0; round < 3; ++round) {
-    const double kth = quotient.maxCoeff();
-    const int below = eigenvalues_below(s, kth + 1e-3 * spacing, spacing);
-    const int missing = below - params.k;
+  // smallest of both are kept; again while the count shows some missing and
+  // the last run found some (else an error, never a basis with a gap; each
+  // run finds about one copy of each repeated eigenvalue, so a 5-fold one
+  // can take several). On meshes without exact symmetry the count matches
+  // at once, and the check costs one more factorisation.
+  for (int round = 0, found = -1;; ++round) {
+    // Below the k-th found eigenvalue less a thousandth of a spacing: its own
+    // copies beyond the k-th may be left out (any k of a group that the
+    // cut splits are the k smallest), and a near tie within that thousandth
+    // is not worth a run.
+    double tau = quotient.maxCoeff() - 1e-3 * spacing;
+    const int below = eigenvalues_below(s, tau, spacing);
+    const int missing = below - static_cast<int>((quotient.array() < tau).count());
     if (missing <= 0) break;
     const int nev = std::min(missing + 2, n - params.k - 2);
-    if (nev < 1) break;
+    if (found == 0 || nev < 1 || round == 20)
+      throw Error("eigenbasis: " + std::to_string(missing) + " of the " + std::to_string(params.k) +
+                  " smallest eigenpairs not found (" + std::to_string(round) + " deflated runs)");
+    found = 0;
     DeflatedShiftInvert deflated(s, v);
     const Ritz more = lanczos(deflated, nev, n - params.k, sigma, params);
     const Eigen::MatrixXd& extra = more.vectors;
@@ -216,7 +227,8 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
     std::iota(keep.begin(), keep.end(), 0);
     std::stable_sort(keep.begin(), keep.end(), [&](int x, int y) { return all_q[x] < all_q[y]; });
     keep.resize(static_cast<size_t>(params.k));
-    for (int j : keep) recovered += j >= params.k;
+    for (int j : keep) found += j >= params.k;
+    recovered += found;
     for (int j = 0; j < params.k; ++j) {
       v.col(j) = all.col(keep[static_cast<size_t>(j)]);
       quotient[j] = all_q[keep[static_cast<size_t>(j)]];

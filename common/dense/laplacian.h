@@ -40,8 +40,10 @@ struct EigenbasisParams {
 // eigenvectors M-orthonormal (Phi^T M Phi = I). None is missed: the count of
 // eigenvalues below the k-th (Sylvester's inertia of one more factorisation)
 // is checked, and eigenpairs Lanczos missed (copies of an exactly repeated
-// eigenvalue, on symmetric meshes) are found on the deflated operator. Throws pfc::Error when the
-// solver does not converge or the mesh has fewer than k + 2 vertices.
+// eigenvalue, on symmetric meshes) are found on the deflated operator. Throws
+// pfc::Error when the solver does not converge, when eigenpairs are still
+// missing after three deflated runs, or when the mesh has fewer than k + 2
+// vertices.
 struct Eigenbasis {
   Eigen::VectorXd values;   // k eigenvalues, increasing (the first ~0)
   Eigen::MatrixXd vectors;  // #V x k

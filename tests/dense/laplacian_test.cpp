@@ -59,8 +59,8 @@ pfc::Mesh twice(const pfc::Mesh& m) {
 TEST_CASE("laplacian: no copy of a repeated eigenvalue is missed", "[dense][laplacian]") {
   // From one start vector a Krylov space holds one direction of each
   // eigenspace; on the icospheres (repeated eigenvalues by symmetry) and on
-  // two equal blocks (every eigenvalue twice) Lanczos alone misses copies in
-  // most of these cases (1 to 8 of them). The k smallest must match a dense
+  // two equal blocks (every eigenvalue twice) Lanczos alone misses 1 to 4
+  // copies in 6 of these 17 cases. The k smallest must match a dense
   // solver's, and the vectors stay M-orthonormal.
   for (int sub = 1; sub <= 2; ++sub)
     for (int copies = 1; copies <= 2; ++copies)
@@ -81,6 +81,24 @@ TEST_CASE("laplacian: no copy of a repeated eigenvalue is missed", "[dense][lapl
         const Eigen::MatrixXd gram = basis.vectors.transpose() * basis.mass.asDiagonal() * basis.vectors;
         CHECK((gram - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() < 1e-5);
       }
+}
+
+TEST_CASE("laplacian: a group the k-th eigenvalue splits is no missing eigenpair", "[dense][laplacian]") {
+  // The 12-vertex icosahedron: 0, then 2 three times, then 4.34 five
+  // times. Any k from 5 to 8 cuts that group; the k smallest are then 0,
+  // 2, 2, 2 and k - 4 copies of 4.34, found without an error.
+  const pfc::Laplacian lap = pfc::cotangent_laplacian(pfc::make_icosphere(1.0, 0));
+  for (int k = 5; k <= 9; ++k) {
+    pfc::EigenbasisParams params;
+    params.k = k;
+    const pfc::Eigenbasis basis = pfc::laplacian_eigenbasis(lap, params);
+    INFO("k " << k);
+    REQUIRE(basis.values.size() == k);
+    CHECK(std::abs(basis.values[0]) < 1e-9);
+    for (int i = 1; i <= 3; ++i) CHECK(basis.values[i] == Approx(basis.values[1]).epsilon(1e-9));
+    for (int i = 4; i < k; ++i) CHECK(basis.values[i] == Approx(basis.values[4]).epsilon(1e-9));
+    CHECK(basis.values[4] > basis.values[3] * 1.5);
+  }
 }
 
 TEST_CASE("laplacian: scaling to unit area scales the eigenvalues by the area", "[dense][laplacian]") {
