@@ -29,10 +29,13 @@ class ShiftInvertLdlt {
   Eigen::Index rows() const { return s_.rows(); }
   Eigen::Index cols() const { return s_.cols(); }
   void set_shift(const float& sigma) {
+    if (factored_ && sigma == shift_) return;  // a second run at the same shift reuses the factor
     Eigen::SparseMatrix<double> id(s_.rows(), s_.cols());
     id.setIdentity();
     ldlt_.compute(s_ - static_cast<double>(sigma) * id);
     if (ldlt_.info() != Eigen::Success) throw Error("eigenbasis: cannot factor the shifted Laplacian");
+    factored_ = true;
+    shift_ = sigma;
   }
   void perform_op(const float* x_in, float* y_out) const {
     x_ = Eigen::Map<const Eigen::VectorXf>(x_in, s_.rows()).cast<double>();
@@ -43,6 +46,8 @@ class ShiftInvertLdlt {
   const Eigen::SparseMatrix<double>& s_;
   mutable Eigen::VectorXd x_;  // the input in double (Spectra calls perform_op from one thread)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  bool factored_ = false;
+  float shift_ = 0;
 };
 
 // The same operation restricted to the complement of the columns of q
@@ -52,7 +57,7 @@ class ShiftInvertLdlt {
 class DeflatedShiftInvert {
  public:
   using Scalar = float;
-  DeflatedShiftInvert(const Eigen::SparseMatrix<double>& s, const Eigen::MatrixXd& q) : inner_(s), q_(q), x_(s.rows()) {}
+  DeflatedShiftInvert(ShiftInvertLdlt& inner, const Eigen::MatrixXd& q) : inner_(inner), q_(q), x_(inner.rows()) {}
   Eigen::Index rows() const { return inner_.rows(); }
   Eigen::Index cols() const { return inner_.cols(); }
   void set_shift(const float& sigma) { inner_.set_shift(sigma); }
@@ -69,7 +74,7 @@ class DeflatedShiftInvert {
   }
 
  private:
-  ShiftInvertLdlt inner_;
+  ShiftInvertLdlt& inner_;  // already factored at the shift: set_shift reuses it
   const Eigen::MatrixXd& q_;
   mutable Eigen::VectorXd x_;
 };
@@ -214,7 +219,7 @@ Eigenbasis laplacian_eigenbasis(const Laplacian& lap, const EigenbasisParams& pa
       throw Error("eigenbasis: " + std::to_string(missing) + " of the " + std::to_string(params.k) +
                   " smallest eigenpairs not found (" + std::to_string(round) + " deflated runs)");
     found = 0;
-    DeflatedShiftInvert deflated(s, v);
+    DeflatedShiftInvert deflated(op, v);
     const Ritz more = lanczos(deflated, nev, n - params.k, sigma, params);
     const Eigen::MatrixXd& extra = more.vectors;
     iterations += more.iterations;
