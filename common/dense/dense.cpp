@@ -1,6 +1,7 @@
 #include "dense/dense.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -384,27 +385,48 @@ std::vector<SurfacePoint> pointwise(const Side& src, const Side& dst, const Zoom
   return pointwise_embedded(src, dst, q, e, zoom.image, threads, only);
 }
 
-// The same from both directions of a bijective ZoomOut (functional_map.h,
-// zoomout_bijective), in the embedding it searched: src's vertex i at
-// [Phi_src(i) C_fwd, Phi_src(i), sqrt(w) f_src(i)] and dst's j at
-// [Phi_dst(j), Phi_dst(j) C_back, sqrt(w) f_dst(j)], f the landmark functions
-// and w the guide weight per function (none when 0).
-std::vector<SurfacePoint> pointwise_bijective(const Side& src, const Side& dst, const ZoomOutResult& fwd,
-                                              const ZoomOutResult& back, double guide_weight, int threads,
-                                              const std::vector<int>* only) {
+// A side's rows in the embedding a bijective ZoomOut (functional_map.h,
+// zoomout_bijective) searched, with C_fwd its map to the other side: as the
+// source, vertex i at [Phi(i) C_fwd, Phi(i), sqrt(w) f(i)]; as the target,
+// j at [Phi(j), Phi(j) C_fwd, sqrt(w) f(j)] (f the landmark functions, w the
+// guide weight per function; none when 0). The product Phi C_fwd is made
+// once for both.
+struct BijectiveRows {
+  RowMatrixF as_source, as_target;
+};
+
+BijectiveRows bijective_rows(const Side& side, const ZoomOutResult& fwd, double guide_weight) {
   const Eigen::Index k = fwd.c.cols();
-  const Eigen::Index nd = guide_weight > 0 ? src.functions.cols() : 0;
-  const double g = std::sqrt(guide_weight);
-  RowMatrixF q(src.basis.vectors.rows(), 2 * k + nd), e(dst.basis.vectors.rows(), 2 * k + nd);
-  q.leftCols(k) = (src.basis.vectors.leftCols(k) * fwd.c).cast<float>();
-  q.middleCols(k, k) = src.basis.vectors.leftCols(k).cast<float>();
-  e.leftCols(k) = dst.basis.vectors.leftCols(k).cast<float>();
-  e.middleCols(k, k) = (dst.basis.vectors.leftCols(k) * back.c).cast<float>();
-  if (nd > 0) {
-    q.rightCols(nd) = (g * src.functions).cast<float>();
-    e.rightCols(nd) = (g * dst.functions).cast<float>();
-  }
-  return pointwise_embedded(src, dst, q, e, fwd.image, threads, only);
+  const Eigen::Index nd = guide_weight > 0 ? side.functions.cols() : 0;
+  const Eigen::Index n = side.basis.vectors.rows();
+  BijectiveRows r;
+  r.as_source.resize(n, 2 * k + nd);
+  r.as_source.leftCols(k) = (side.basis.vectors.leftCols(k) * fwd.c).cast<float>();
+  r.as_source.middleCols(k, k) = side.basis.vectors.leftCols(k).cast<float>();
+  if (nd > 0) r.as_source.rightCols(nd) = (std::sqrt(guide_weight) * side.functions).cast<float>();
+  r.as_target.resize(n, 2 * k + nd);
+  r.as_target.leftCols(k) = r.as_source.middleCols(k, k);
+  r.as_target.middleCols(k, k) = r.as_source.leftCols(k);
+  if (nd > 0) r.as_target.rightCols(nd) = r.as_source.rightCols(nd);
+  return r;
+}
+
+// Both directions of a bijective ZoomOut as surface points, each searched in
+// the embedding ZoomOut searched: A's vertices at their rows as the source
+// against B's rows as the target (bijective_rows), and back. The two sides'
+// rows are made on two threads when `threads` > 1.
+std::array<std::vector<SurfacePoint>, 2> pointwise_bijective(const Side& sa, const Side& sb,
+                                                             const ZoomOutResult& ab, const ZoomOutResult& ba,
+                                                             double guide_weight, int threads,
+                                                             const std::vector<int>* only_a,
+                                                             const std::vector<int>* only_b) {
+  BijectiveRows ra, rb;
+  run_threads(std::min(threads, 2), [&](int t) {
+    if (threads <= 1 || t == 0) ra = bijective_rows(sa, ab, guide_weight);
+    if (threads <= 1 || t == 1) rb = bijective_rows(sb, ba, guide_weight);
+  });
+  return {pointwise_embedded(sa, sb, ra.as_source, rb.as_target, ab.image, threads, only_a),
+          pointwise_embedded(sb, sa, rb.as_source, ra.as_target, ba.image, threads, only_b)};
 }
 
 Mesh::Point image_point(const Side& dst, const SurfacePoint& sp) {
@@ -735,8 +757,10 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     for (const Candidate& c : cand_b) vb.push_back(c.vertex);
     if (params.bijective) {
       const double w = guide / std::max<Eigen::Index>(1, sa.functions.cols());
-      out.a_to_b = pointwise_bijective(sa, sb, ab.zoom, ba.zoom, w, vertex_threads, all ? nullptr : &va);
-      out.b_to_a = pointwise_bijective(sb, sa, ba.zoom, ab.zoom, w, vertex_threads, all ? nullptr : &vb);
+      std::array<std::vector<SurfacePoint>, 2> both =
+          pointwise_bijective(sa, sb, ab.zoom, ba.zoom, w, vertex_threads, all ? nullptr : &va, all ? nullptr : &vb);
+      out.a_to_b = std::move(both[0]);
+      out.b_to_a = std::move(both[1]);
     } else {
       out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads, all ? nullptr : &va);
       out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads, all ? nullptr : &vb);

@@ -123,6 +123,8 @@ namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// Rows of a row-major matrix, or of its first columns, in place.
+using RowsF = Eigen::Ref<const RowMatrixF, 0, Eigen::OuterStride<>>;
 
 // The distance ZoomOut's searches minimise between vertex i of A and vertex v of B:
 //   |q1(i) - e1(v)|^2 + |q2(i) - e2(v)|^2 + guide_weight |ga(i) - gb(v)|^2
@@ -357,33 +359,41 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
       mphi_b = (b.mass->asDiagonal() * b.phi->leftCols(params.k_end)).cast<float>();
     }
   });
+  // The bases' rows (row-major, all k_end columns) once: each step searches
+  // their first k columns in place.
+  RowMatrixF rows_a, rows_b;
+  run_threads(nt, [&](int t) {
+    if (nt == 1 || t == 0) rows_a = phi_a;
+    if (nt == 1 || t == 1) rows_b = phi_b;
+  });
+  const RowsF all_ga(ga), all_gb(gb);
   Projection project_ab(mphi_a, phi_b), project_ba(mphi_b, phi_a);
   for (int k = params.k_start;; k = std::min(params.k_end, k + params.step)) {
     // A vertex i goes where Phi_a(i) C_ab meets Phi_b(j) and Phi_b(j) C_ba comes back to Phi_a(i).
-    RowMatrixF pa, pb, fa, fb;  // Phi_a C_ab, Phi_b C_ba, Phi_a[:, :k], Phi_b[:, :k]
+    RowMatrixF pa, pb;  // Phi_a C_ab, Phi_b C_ba
+    const RowsF fa(rows_a.leftCols(k)), fb(rows_b.leftCols(k));  // Phi_a[:, :k], Phi_b[:, :k]
     double energy[2] = {0, 0};
     run_threads(nt, [&](int t) {
       if (nt == 1 || t == 0) {
         const Eigen::MatrixXf& c = project_ab.at(out[0].image, k);
         out[0].c = c.cast<double>();
-        fa = phi_a.leftCols(k);
         pa = phi_a.leftCols(k) * c;
       }
       if (nt == 1 || t == 1) {
         const Eigen::MatrixXf& c = project_ba.at(out[1].image, k);
         out[1].c = c.cast<double>();
-        fb = phi_b.leftCols(k);
         pb = phi_b.leftCols(k) * c;
       }
     });
+    const RowsF rpa(pa), rpb(pb);
     run_threads(nt, [&](int t) {
       if (nt == 1 || t == 0) {
-        const SearchDistance<RowMatrixF> dist2{pa, fb, fa, pb, ga, gb, w};
+        const SearchDistance<RowsF> dist2{rpa, fb, fa, rpb, all_ga, all_gb, w};
         energy[0] = nearest_step(dist2, *a.neighbours, *b.neighbours, out[0].image, next_ab);
         if (params.one_to_one) spread_one_to_one(dist2, *b.neighbours, cap_b, next_ab);
       }
       if (nt == 1 || t == 1) {
-        const SearchDistance<RowMatrixF> dist2{pb, fa, fb, pa, gb, ga, w};
+        const SearchDistance<RowsF> dist2{rpb, fa, fb, rpa, all_gb, all_ga, w};
         energy[1] = nearest_step(dist2, *b.neighbours, *a.neighbours, out[1].image, next_ba);
         if (params.one_to_one) spread_one_to_one(dist2, *a.neighbours, cap_a, next_ba);
       }

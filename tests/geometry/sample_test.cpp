@@ -178,8 +178,8 @@ std::string slurp(const std::string& path) {
 
 TEST_CASE("sampling: pfc-sample command line") {
   const std::string bin = std::string(PFC_BIN_DIR) + "/pfc-sample";
-  const std::string dir = "pfc_sample_cli_test";
-  REQUIRE(run("mkdir -p " + dir) == 0);
+  const pfc_test::TempDir tmp;  // not the working directory: a test leaves nothing behind
+  const std::string dir = tmp.path;
   const Mesh mesh = bumpy_patch(12, identity(13 * 13));
   pfc::write_mesh(dir + "/patch.off", mesh);
   CHECK(run(bin + " --help > " + dir + "/help.txt") == 0);
