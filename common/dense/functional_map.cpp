@@ -367,33 +367,22 @@ std::array<ZoomOutResult, 2> zoomout_bijective(const ZoomOutSide& a, const ZoomO
     if (nt == 1 || t == 1) rows_b = phi_b;
   });
   const RowsF all_ga(ga), all_gb(gb);
-  // Phi_a C_ab and Phi_b C_ba of every step in memory set aside once (as
-  // large as at k_end): fresh memory each step costs the kernel's page
-  // zeroing. The product goes to column-major storage, as an expression's
-  // temporary would, and is copied to rows for the search.
-  Eigen::VectorXf product_a(static_cast<Eigen::Index>(na) * params.k_end),
-      product_b(static_cast<Eigen::Index>(nb) * params.k_end);
-  Eigen::VectorXf rows_pa(product_a.size()), rows_pb(product_b.size());
   Projection project_ab(mphi_a, phi_b), project_ba(mphi_b, phi_a);
   for (int k = params.k_start;; k = std::min(params.k_end, k + params.step)) {
     // A vertex i goes where Phi_a(i) C_ab meets Phi_b(j) and Phi_b(j) C_ba comes back to Phi_a(i).
-    Eigen::Map<RowMatrixF> pa(rows_pa.data(), na, k), pb(rows_pb.data(), nb, k);  // Phi_a C_ab, Phi_b C_ba
+    RowMatrixF pa, pb;  // Phi_a C_ab, Phi_b C_ba
     const RowsF fa(rows_a.leftCols(k)), fb(rows_b.leftCols(k));  // Phi_a[:, :k], Phi_b[:, :k]
     double energy[2] = {0, 0};
     run_threads(nt, [&](int t) {
       if (nt == 1 || t == 0) {
         const Eigen::MatrixXf& c = project_ab.at(out[0].image, k);
         out[0].c = c.cast<double>();
-        Eigen::Map<Eigen::MatrixXf> product(product_a.data(), na, k);
-        product.noalias() = phi_a.leftCols(k) * c;
-        pa = product;
+        pa = phi_a.leftCols(k) * c;
       }
       if (nt == 1 || t == 1) {
         const Eigen::MatrixXf& c = project_ba.at(out[1].image, k);
         out[1].c = c.cast<double>();
-        Eigen::Map<Eigen::MatrixXf> product(product_b.data(), nb, k);
-        product.noalias() = phi_b.leftCols(k) * c;
-        pb = product;
+        pb = phi_b.leftCols(k) * c;
       }
     });
     const RowsF rpa(pa), rpb(pb);
