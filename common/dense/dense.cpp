@@ -572,6 +572,7 @@ void check_params(const DenseParams& p) {
     if (!(s > 0)) throw Error("dense: landmark function scales must be > 0");
   if (p.init_targets < 1) throw Error("dense: --init-targets must be >= 1");
   if (!(p.guide >= 0)) throw Error("dense: --guide must be >= 0");
+  if (!(p.turned_radius >= 0)) throw Error("dense: --turned-radius must be >= 0");
   if (!(p.commutativity >= 0)) throw Error("dense: --commutativity must be >= 0");
   if (p.augment_rounds < 0) throw Error("dense: --augment-rounds must be >= 0");
   if (!(p.augment_radius > 0)) throw Error("dense: --augment-radius must be > 0");
@@ -583,7 +584,7 @@ void check_params(const DenseParams& p) {
 
 json to_json(const DenseParams& p) {
   return json{{"min_pairs", p.min_pairs}, {"coarse_vertices", p.coarse_vertices}, {"k_start", p.k_start},
-              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide}, {"reject", p.reject},
+              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide}, {"reject", p.reject}, {"turned_radius", p.turned_radius},
               {"scales", p.scales},       {"commutativity", p.commutativity},
               {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
               {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius},
@@ -594,11 +595,14 @@ json to_json(const DenseParams& p) {
 
 namespace {
 
-// The map between two single-component meshes from the landmark vertex ids
-// land_a / land_b (Σ3's pairs): fills a_to_b, b_to_a, orientation, method.
-void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Candidate> cand_a,
-                std::vector<Candidate> cand_b, const Mesh& a, const Mesh& b, const DenseParams& params, DenseMap& out,
-                DenseTimings* timings) {
+// The map between two single-component meshes from Σ3's pairs (pairs_a[l],
+// pairs_b[l]; open_a / open_b: the features not in Σ3): fills a_to_b,
+// b_to_a, orientation, method. With turned_radius > 0, method.turned_pairs
+// says which pairs (indices l) the map turned over and whether it was made
+// again without them.
+void map_meshes(const std::vector<Candidate>& pairs_a, const std::vector<Candidate>& pairs_b,
+                std::vector<Candidate> open_a, std::vector<Candidate> open_b, const Mesh& a, const Mesh& b,
+                const DenseParams& params, DenseMap& out, DenseTimings* timings) {
   // Wall seconds since the previous lap, added to its phase (for -v).
   auto last = std::chrono::steady_clock::now();
   auto lap = [&](const char* phase) {
@@ -611,227 +615,274 @@ void map_meshes(std::vector<int> land_a, std::vector<int> land_b, std::vector<Ca
     timings->emplace_back(phase, s);
   };
   const int threads = worker_threads(params.threads, 2);
-  const size_t n_sigma3 = land_a.size();
+  const size_t n_sigma3 = pairs_a.size();
+  std::vector<int> sigma3_a, sigma3_b;  // the Σ3 pairs' vertices
+  for (size_t l = 0; l < n_sigma3; ++l) sigma3_a.push_back(pairs_a[l].vertex), sigma3_b.push_back(pairs_b[l].vertex);
   Side sa, sb;
   sa.fine = &a;
   sb.fine = &b;
   run_threads(threads, [&](int t) {
-    if (threads == 1 || t == 0) prepare(sa, land_a, params);
-    if (threads == 1 || t == 1) prepare(sb, land_b, params);
+    if (threads == 1 || t == 0) prepare(sa, sigma3_a, params);
+    if (threads == 1 || t == 1) prepare(sb, sigma3_b, params);
   });
   lap("bases and landmark functions");
-  // Eigenvalues in units of lambda_k_start of A (both meshes at unit area).
-  const double unit = std::max(1e-12, sa.basis.values[params.k_start - 1]);
-  const Eigen::VectorXd la = sa.basis.values.head(params.k_start) / unit;
-  const Eigen::VectorXd lb = sb.basis.values.head(params.k_start) / unit;
-  // Descriptors: wave kernel signatures at energies both spectra cover, each
-  // scaled to the mean M-norm of A's landmark functions times the weight.
-  Eigen::MatrixXd desc_a, desc_b;  // k_start x n coefficients
-  if (params.descriptors > 0) {
-    const Eigen::Index kk = sa.basis.values.size();
-    const double e_lo = std::log(std::max({sa.basis.values[1], sb.basis.values[1], 1e-12}));
-    const double e_hi = std::log(std::max(std::min(sa.basis.values[kk - 1], sb.basis.values[kk - 1]), 2e-12));
-    double norm = 0;
-    for (Eigen::Index j = 0; j < sa.functions.cols(); ++j)
-      norm += std::sqrt(sa.functions.col(j).cwiseAbs2().dot(sa.basis.mass));
-    norm = (sa.functions.cols() > 0 ? norm / static_cast<double>(sa.functions.cols()) : 1) * params.descriptor_weight;
-    for (Side* side : {&sa, &sb}) {
-      Eigen::MatrixXd w = wave_kernel_signatures(side->basis, params.descriptors, e_lo, e_hi);
-      for (Eigen::Index j = 0; j < w.cols(); ++j) {
-        const double n = std::sqrt(w.col(j).cwiseAbs2().dot(side->basis.mass));
-        if (n > 0) w.col(j) *= norm / n;
-      }
-      (side == &sa ? desc_a : desc_b) =
-          side->basis.vectors.leftCols(params.k_start).transpose() * side->basis.mass.asDiagonal() * w;
-    }
-  }
-  auto with_descriptors = [](const Eigen::MatrixXd& coef, const Eigen::MatrixXd& desc) {
-    if (desc.cols() == 0) return coef;
-    Eigen::MatrixXd all(coef.rows(), coef.cols() + desc.cols());
-    all << coef, desc;
-    return all;
-  };
-  Eigen::MatrixXd fit_a, fit_b;  // the fitted functions' coefficients (map_again sets them)
-  double mu = 0;
-  Direction ab, ba;
-  // With augmentation the landmark functions guide ZoomOut's search only once
-  // landmarks were added (Σ3 alone may cover one part of the shape).
-  double guide = params.augment_rounds > 0 ? 0 : params.guide;
-  // ZoomOut goes to k_end for the final map only; the maps of the rounds
-  // before it (they only pair features) stop at augment_k_end.
-  ZoomOutParams zp{params.k_start, params.k_end, params.k_step, params.zoomout_one_to_one};
-  const int k_mid = std::max(params.k_start, std::min(params.k_end, params.augment_k_end));
-  auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
-                       Direction& d) {
-    // The initial map reaches dst's farthest-point targets only (the first
-    // ZoomOut step's local search moves each image to its nearest vertex).
-    std::vector<int> image0;
-    std::vector<double> d2;
-    const Eigen::Index nt = static_cast<Eigen::Index>(dst.targets.size());
-    if (params.init == "fit") {
-      const bool forward = &src == &sa;
-      const Eigen::MatrixXd c0 =
-          fit_functional_map(forward ? fit_a : fit_b, forward ? fit_b : fit_a, ls, ld, mu, nullptr);
-      Eigen::MatrixXd t(nt, params.k_start);
-      for (Eigen::Index i = 0; i < nt; ++i)
-        t.row(i) = dst.basis.vectors.row(dst.targets[static_cast<size_t>(i)]).leftCols(params.k_start);
-      image0 = nearest_rows(src.basis.vectors.leftCols(params.k_start) * c0, t, &d2);
-    } else {
-      Eigen::MatrixXd t(nt, dst.functions.cols());
-      for (Eigen::Index i = 0; i < nt; ++i) t.row(i) = dst.functions.row(dst.targets[static_cast<size_t>(i)]);
-      image0 = nearest_rows(src.functions, t, &d2);
-    }
-    for (int& v : image0) v = dst.targets[static_cast<size_t>(v)];
-    double sum = 0;
-    for (double x : d2) sum += x;
-    d.fit_residual = sum / std::max<size_t>(1, d2.size());
-    if (params.bijective) {
-      d.zoom.image = std::move(image0);  // ZoomOut of both directions together follows
-      return;
-    }
-    d.zoom = zoomout(src.basis.vectors, src.basis.mass, dst.basis.vectors, src.neighbours, dst.neighbours, image0, zp,
-                     &src.functions, &dst.functions, guide / std::max<Eigen::Index>(1, src.functions.cols()));
-  };
-  // Both directions again from the current landmark functions.
-  auto map_again = [&](int k_end) {
-    zp.k_end = k_end;
-    fit_a = with_descriptors(sa.coef, desc_a);
-    fit_b = with_descriptors(sb.coef, desc_b);
-    mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
-    run_threads(threads, [&](int t) {
-      if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
-      if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
-    });
-    if (params.bijective) {
-      const ZoomOutSide za{&sa.basis.vectors, &sa.basis.mass, &sa.neighbours, &sa.functions};
-      const ZoomOutSide zb{&sb.basis.vectors, &sb.basis.mass, &sb.neighbours, &sb.functions};
-      std::array<ZoomOutResult, 2> both = zoomout_bijective(
-          za, zb, ab.zoom.image, ba.zoom.image, zp, guide / std::max<Eigen::Index>(1, sa.functions.cols()), threads);
-      ab.zoom = std::move(both[0]);
-      ba.zoom = std::move(both[1]);
-    }
-    lap(k_end == params.k_end ? "the final map: fit and ZoomOut" : "the maps that pair features: fit and ZoomOut");
-  };
-  map_again(params.augment_rounds > 0 ? k_mid : params.k_end);
-  // The pairs the map contradicts (either direction sends one point farther
-  // than reject sqrt(area) from its partner) are dropped and the map made again.
-  std::vector<int> dropped;
-  if (params.reject > 0) {
-    std::vector<int> kept;
-    for (size_t l = 0; l < land_a.size(); ++l) {
-      const int ca = coarse_id_of_fine(sa, land_a[l]), cb = coarse_id_of_fine(sb, land_b[l]);
-      const double dab = (sb.points[static_cast<size_t>(ab.zoom.image[static_cast<size_t>(ca)])] - sb.points[static_cast<size_t>(cb)]).norm() / sb.sqrt_area;
-      const double dba = (sa.points[static_cast<size_t>(ba.zoom.image[static_cast<size_t>(cb)])] - sa.points[static_cast<size_t>(ca)]).norm() / sa.sqrt_area;
-      (std::max(dab, dba) > params.reject ? dropped : kept).push_back(static_cast<int>(l));
-    }
-    if (!dropped.empty() && static_cast<int>(kept.size()) >= params.min_pairs) {
-      const int n_scales = static_cast<int>(params.scales.size());
+  // The map from the landmarks land_a / land_b (fine vertex ids) and the
+  // candidates cand_a / cand_b, on the sides' bases, whose landmark functions
+  // are those of land_a / land_b.
+  auto grow = [&](std::vector<int> land_a, std::vector<int> land_b, std::vector<Candidate> cand_a,
+                  std::vector<Candidate> cand_b) {
+    // Eigenvalues in units of lambda_k_start of A (both meshes at unit area).
+    const double unit = std::max(1e-12, sa.basis.values[params.k_start - 1]);
+    const Eigen::VectorXd la = sa.basis.values.head(params.k_start) / unit;
+    const Eigen::VectorXd lb = sb.basis.values.head(params.k_start) / unit;
+    // Descriptors: wave kernel signatures at energies both spectra cover, each
+    // scaled to the mean M-norm of A's landmark functions times the weight.
+    Eigen::MatrixXd desc_a, desc_b;  // k_start x n coefficients
+    if (params.descriptors > 0) {
+      const Eigen::Index kk = sa.basis.values.size();
+      const double e_lo = std::log(std::max({sa.basis.values[1], sb.basis.values[1], 1e-12}));
+      const double e_hi = std::log(std::max(std::min(sa.basis.values[kk - 1], sb.basis.values[kk - 1]), 2e-12));
+      double norm = 0;
+      for (Eigen::Index j = 0; j < sa.functions.cols(); ++j)
+        norm += std::sqrt(sa.functions.col(j).cwiseAbs2().dot(sa.basis.mass));
+      norm = (sa.functions.cols() > 0 ? norm / static_cast<double>(sa.functions.cols()) : 1) * params.descriptor_weight;
       for (Side* side : {&sa, &sb}) {
-        Eigen::MatrixXd coef(side->coef.rows(), static_cast<Eigen::Index>(kept.size()) * n_scales);
-        Eigen::MatrixXd fun(side->functions.rows(), coef.cols());
-        for (size_t j = 0; j < kept.size(); ++j)
-          for (int k = 0; k < n_scales; ++k) {
-            coef.col(static_cast<Eigen::Index>(j) * n_scales + k) = side->coef.col(kept[j] * n_scales + k);
-            fun.col(static_cast<Eigen::Index>(j) * n_scales + k) = side->functions.col(kept[j] * n_scales + k);
-          }
-        side->coef = std::move(coef);
-        side->functions = std::move(fun);
+        Eigen::MatrixXd w = wave_kernel_signatures(side->basis, params.descriptors, e_lo, e_hi);
+        for (Eigen::Index j = 0; j < w.cols(); ++j) {
+          const double n = std::sqrt(w.col(j).cwiseAbs2().dot(side->basis.mass));
+          if (n > 0) w.col(j) *= norm / n;
+        }
+        (side == &sa ? desc_a : desc_b) =
+            side->basis.vectors.leftCols(params.k_start).transpose() * side->basis.mass.asDiagonal() * w;
       }
-      std::vector<int> kept_a, kept_b;
-      for (int l : kept) kept_a.push_back(land_a[static_cast<size_t>(l)]), kept_b.push_back(land_b[static_cast<size_t>(l)]);
-      land_a.swap(kept_a);
-      land_b.swap(kept_b);
-      sa.landmarks = land_a;
-      sb.landmarks = land_b;
-      map_again(zp.k_end);
+    }
+    auto with_descriptors = [](const Eigen::MatrixXd& coef, const Eigen::MatrixXd& desc) {
+      if (desc.cols() == 0) return coef;
+      Eigen::MatrixXd all(coef.rows(), coef.cols() + desc.cols());
+      all << coef, desc;
+      return all;
+    };
+    Eigen::MatrixXd fit_a, fit_b;  // the fitted functions' coefficients (map_again sets them)
+    double mu = 0;
+    Direction ab, ba;
+    // With augmentation the landmark functions guide ZoomOut's search only once
+    // landmarks were added (Σ3 alone may cover one part of the shape).
+    double guide = params.augment_rounds > 0 ? 0 : params.guide;
+    // ZoomOut goes to k_end for the final map only; the maps of the rounds
+    // before it (they only pair features) stop at augment_k_end.
+    ZoomOutParams zp{params.k_start, params.k_end, params.k_step, params.zoomout_one_to_one};
+    const int k_mid = std::max(params.k_start, std::min(params.k_end, params.augment_k_end));
+    auto direction = [&](const Side& src, const Side& dst, const Eigen::VectorXd& ls, const Eigen::VectorXd& ld,
+                         Direction& d) {
+      // The initial map reaches dst's farthest-point targets only (the first
+      // ZoomOut step's local search moves each image to its nearest vertex).
+      std::vector<int> image0;
+      std::vector<double> d2;
+      const Eigen::Index nt = static_cast<Eigen::Index>(dst.targets.size());
+      if (params.init == "fit") {
+        const bool forward = &src == &sa;
+        const Eigen::MatrixXd c0 =
+            fit_functional_map(forward ? fit_a : fit_b, forward ? fit_b : fit_a, ls, ld, mu, nullptr);
+        Eigen::MatrixXd t(nt, params.k_start);
+        for (Eigen::Index i = 0; i < nt; ++i)
+          t.row(i) = dst.basis.vectors.row(dst.targets[static_cast<size_t>(i)]).leftCols(params.k_start);
+        image0 = nearest_rows(src.basis.vectors.leftCols(params.k_start) * c0, t, &d2);
+      } else {
+        Eigen::MatrixXd t(nt, dst.functions.cols());
+        for (Eigen::Index i = 0; i < nt; ++i) t.row(i) = dst.functions.row(dst.targets[static_cast<size_t>(i)]);
+        image0 = nearest_rows(src.functions, t, &d2);
+      }
+      for (int& v : image0) v = dst.targets[static_cast<size_t>(v)];
+      double sum = 0;
+      for (double x : d2) sum += x;
+      d.fit_residual = sum / std::max<size_t>(1, d2.size());
+      if (params.bijective) {
+        d.zoom.image = std::move(image0);  // ZoomOut of both directions together follows
+        return;
+      }
+      d.zoom = zoomout(src.basis.vectors, src.basis.mass, dst.basis.vectors, src.neighbours, dst.neighbours, image0, zp,
+                       &src.functions, &dst.functions, guide / std::max<Eigen::Index>(1, src.functions.cols()));
+    };
+    // Both directions again from the current landmark functions.
+    auto map_again = [&](int k_end) {
+      zp.k_end = k_end;
+      fit_a = with_descriptors(sa.coef, desc_a);
+      fit_b = with_descriptors(sb.coef, desc_b);
+      mu = params.commutativity * fit_a.squaredNorm() / params.k_start;
+      run_threads(threads, [&](int t) {
+        if (threads == 1 || t == 0) direction(sa, sb, la, lb, ab);
+        if (threads == 1 || t == 1) direction(sb, sa, lb, la, ba);
+      });
+      if (params.bijective) {
+        const ZoomOutSide za{&sa.basis.vectors, &sa.basis.mass, &sa.neighbours, &sa.functions};
+        const ZoomOutSide zb{&sb.basis.vectors, &sb.basis.mass, &sb.neighbours, &sb.functions};
+        std::array<ZoomOutResult, 2> both = zoomout_bijective(
+            za, zb, ab.zoom.image, ba.zoom.image, zp, guide / std::max<Eigen::Index>(1, sa.functions.cols()), threads);
+        ab.zoom = std::move(both[0]);
+        ba.zoom = std::move(both[1]);
+      }
+      lap(k_end == params.k_end ? "the final map: fit and ZoomOut" : "the maps that pair features: fit and ZoomOut");
+    };
+    map_again(params.augment_rounds > 0 ? k_mid : params.k_end);
+    // The pairs the map contradicts (either direction sends one point farther
+    // than reject sqrt(area) from its partner) are dropped and the map made again.
+    std::vector<int> dropped;
+    if (params.reject > 0) {
+      std::vector<int> kept;
+      for (size_t l = 0; l < land_a.size(); ++l) {
+        const int ca = coarse_id_of_fine(sa, land_a[l]), cb = coarse_id_of_fine(sb, land_b[l]);
+        const double dab = (sb.points[static_cast<size_t>(ab.zoom.image[static_cast<size_t>(ca)])] - sb.points[static_cast<size_t>(cb)]).norm() / sb.sqrt_area;
+        const double dba = (sa.points[static_cast<size_t>(ba.zoom.image[static_cast<size_t>(cb)])] - sa.points[static_cast<size_t>(ca)]).norm() / sa.sqrt_area;
+        (std::max(dab, dba) > params.reject ? dropped : kept).push_back(static_cast<int>(l));
+      }
+      if (!dropped.empty() && static_cast<int>(kept.size()) >= params.min_pairs) {
+        const int n_scales = static_cast<int>(params.scales.size());
+        for (Side* side : {&sa, &sb}) {
+          Eigen::MatrixXd coef(side->coef.rows(), static_cast<Eigen::Index>(kept.size()) * n_scales);
+          Eigen::MatrixXd fun(side->functions.rows(), coef.cols());
+          for (size_t j = 0; j < kept.size(); ++j)
+            for (int k = 0; k < n_scales; ++k) {
+              coef.col(static_cast<Eigen::Index>(j) * n_scales + k) = side->coef.col(kept[j] * n_scales + k);
+              fun.col(static_cast<Eigen::Index>(j) * n_scales + k) = side->functions.col(kept[j] * n_scales + k);
+            }
+          side->coef = std::move(coef);
+          side->functions = std::move(fun);
+        }
+        std::vector<int> kept_a, kept_b;
+        for (int l : kept) kept_a.push_back(land_a[static_cast<size_t>(l)]), kept_b.push_back(land_b[static_cast<size_t>(l)]);
+        land_a.swap(kept_a);
+        land_b.swap(kept_b);
+        sa.landmarks = land_a;
+        sb.landmarks = land_b;
+        map_again(zp.k_end);
+      } else {
+        dropped.clear();
+      }
+    }
+    const int vertex_threads = worker_threads(params.threads, a.n_vertices() + b.n_vertices());
+    // Every vertex's image once the map is final; before, only the candidates'.
+    bool mapped_all = false;
+    auto map_points = [&](bool all) {
+      std::vector<int> va, vb;
+      for (const Candidate& c : cand_a) va.push_back(c.vertex);
+      for (const Candidate& c : cand_b) vb.push_back(c.vertex);
+      if (params.bijective) {
+        const double w = guide / std::max<Eigen::Index>(1, sa.functions.cols());
+        std::array<std::vector<SurfacePoint>, 2> both =
+            pointwise_bijective(sa, sb, ab.zoom, ba.zoom, w, vertex_threads, all ? nullptr : &va, all ? nullptr : &vb);
+        out.a_to_b = std::move(both[0]);
+        out.b_to_a = std::move(both[1]);
+      } else {
+        out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads, all ? nullptr : &va);
+        out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads, all ? nullptr : &vb);
+      }
+      mapped_all = all;
+      lap(all ? "the final map: surface points" : "the maps that pair features: the features' images");
+    };
+    map_points(params.augment_rounds == 0);
+    // Rounds of landmarks added from the features the map pairs mutually.
+    json rounds = json::array();
+    for (int round = 0; round < params.augment_rounds; ++round) {
+      const std::vector<std::pair<int, int>> added =
+          mutual_feature_pairs(sa, sb, out.a_to_b, out.b_to_a, cand_a, cand_b, params.augment_radius,
+                               &ab.zoom.image, &ba.zoom.image, params.augment_orientation_radius);
+      lap("the maps that pair features: the features' images");
+      json pairs = json::array();
+      for (const auto& [i, j] : added) pairs.push_back(json::array({cand_a[static_cast<size_t>(i)].vertex, cand_b[static_cast<size_t>(j)].vertex}));
+      rounds.push_back(json{{"added", pairs}});
+      if (added.empty()) break;
+      std::vector<char> used_a(cand_a.size(), 0), used_b(cand_b.size(), 0);
+      for (const auto& [i, j] : added) {
+        land_a.push_back(cand_a[static_cast<size_t>(i)].vertex);
+        land_b.push_back(cand_b[static_cast<size_t>(j)].vertex);
+        used_a[static_cast<size_t>(i)] = used_b[static_cast<size_t>(j)] = 1;
+      }
+      auto keep = [](std::vector<Candidate>& c, const std::vector<char>& used) {
+        std::vector<Candidate> rest;
+        for (size_t i = 0; i < c.size(); ++i)
+          if (!used[i]) rest.push_back(c[i]);
+        c.swap(rest);
+      };
+      keep(cand_a, used_a);
+      keep(cand_b, used_b);
+      run_threads(threads, [&](int t) {
+        if (threads == 1 || t == 0) set_landmarks(sa, land_a, params);
+        if (threads == 1 || t == 1) set_landmarks(sb, land_b, params);
+      });
+      lap("landmark functions of the added pairs");
+      guide = params.guide;
+      map_again(round + 1 == params.augment_rounds ? params.k_end : k_mid);
+      map_points(round + 1 == params.augment_rounds);
+    }
+    if (zp.k_end != params.k_end) {  // the rounds ended early: the final map
+      map_again(params.k_end);
+      mapped_all = false;
+    }
+    if (!mapped_all) map_points(true);
+    json one_to_one = nullptr;
+    if (params.one_to_one) {
+      const Eigen::VectorXd area_a = lumped_mass(sa.fine_points, sa.fine_tris),
+                            area_b = lumped_mass(sb.fine_points, sb.fine_tris);
+      one_to_one = json{{"a_to_b", one_to_one_vertices(sb, area_capacity(area_b, area_a), out.a_to_b)},
+                        {"b_to_a", one_to_one_vertices(sa, area_capacity(area_a, area_b), out.b_to_a)}};
+      lap("one-to-one vertex ids");
+    }
+    const double share_ab = direct_share(sa.fine_points, sa.fine_tris, out.a_to_b, sb.fine_points, sb.fine_tris);
+    const double share_ba = direct_share(sb.fine_points, sb.fine_tris, out.b_to_a, sa.fine_points, sa.fine_tris);
+    out.orientation = turns_direct(share_ab, share_ba) ? "direct" : "mirrored";
+    out.method = json{{"name", "functional map + zoomout"},
+                      {"n_landmarks", n_sigma3},
+                      {"n_landmarks_final", land_a.size()},
+                      {"dropped_pairs", dropped},
+                      {"augment_rounds", rounds},
+                      {"n_functions", static_cast<int>(sa.coef.cols())},
+                      {"n_descriptors", static_cast<int>(desc_a.cols())},
+                      {"params", to_json(params)},
+                      {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},
+                      {"a_to_b", direction_json(ab)},
+                      {"b_to_a", direction_json(ba)},
+                      {"direct_share", json{{"a_to_b", share_ab}, {"b_to_a", share_ba}}},
+                      {"one_to_one", one_to_one}};
+  };
+  grow(sigma3_a, sigma3_b, open_a, open_b);
+  if (!(params.turned_radius > 0)) return;
+  // Σ3's pairs around which the map turns against its own orientation on
+  // both meshes: the map contradicts them (a part sent to the other side's
+  // part, turned over, follows from them), so the map is made again without
+  // them, and they become candidates like any unmatched feature.
+  // (docs/DESIGN.md, "Σ3's pairs the map turns over".)
+  const bool direct = out.orientation == "direct";
+  const std::vector<double> share_a = local_direct_share(sa.fine_points, sa.fine_tris, out.a_to_b, sb.fine_points,
+                                                         sb.fine_tris, sigma3_a, params.turned_radius * sa.fine_sqrt_area);
+  const std::vector<double> share_b = local_direct_share(sb.fine_points, sb.fine_tris, out.b_to_a, sa.fine_points,
+                                                         sa.fine_tris, sigma3_b, params.turned_radius * sb.fine_sqrt_area);
+  json turned = json::array();
+  std::vector<int> kept_a, kept_b;
+  for (size_t l = 0; l < n_sigma3; ++l) {
+    if (turns_against(share_a[l], direct) && turns_against(share_b[l], direct)) {
+      turned.push_back(json{{"pair", l}, {"direct_share_a", share_a[l]}, {"direct_share_b", share_b[l]}});
+      open_a.push_back(pairs_a[l]);
+      open_b.push_back(pairs_b[l]);
     } else {
-      dropped.clear();
+      kept_a.push_back(sigma3_a[l]);
+      kept_b.push_back(sigma3_b[l]);
     }
   }
-  const int vertex_threads = worker_threads(params.threads, a.n_vertices() + b.n_vertices());
-  // Every vertex's image once the map is final; before, only the candidates'.
-  bool mapped_all = false;
-  auto map_points = [&](bool all) {
-    std::vector<int> va, vb;
-    for (const Candidate& c : cand_a) va.push_back(c.vertex);
-    for (const Candidate& c : cand_b) vb.push_back(c.vertex);
-    if (params.bijective) {
-      const double w = guide / std::max<Eigen::Index>(1, sa.functions.cols());
-      std::array<std::vector<SurfacePoint>, 2> both =
-          pointwise_bijective(sa, sb, ab.zoom, ba.zoom, w, vertex_threads, all ? nullptr : &va, all ? nullptr : &vb);
-      out.a_to_b = std::move(both[0]);
-      out.b_to_a = std::move(both[1]);
-    } else {
-      out.a_to_b = pointwise(sa, sb, ab.zoom, vertex_threads, all ? nullptr : &va);
-      out.b_to_a = pointwise(sb, sa, ba.zoom, vertex_threads, all ? nullptr : &vb);
-    }
-    mapped_all = all;
-    lap(all ? "the final map: surface points" : "the maps that pair features: the features' images");
-  };
-  map_points(params.augment_rounds == 0);
-  // Rounds of landmarks added from the features the map pairs mutually.
-  json rounds = json::array();
-  for (int round = 0; round < params.augment_rounds; ++round) {
-    const std::vector<std::pair<int, int>> added =
-        mutual_feature_pairs(sa, sb, out.a_to_b, out.b_to_a, cand_a, cand_b, params.augment_radius,
-                             &ab.zoom.image, &ba.zoom.image, params.augment_orientation_radius);
-    lap("the maps that pair features: the features' images");
-    json pairs = json::array();
-    for (const auto& [i, j] : added) pairs.push_back(json::array({cand_a[static_cast<size_t>(i)].vertex, cand_b[static_cast<size_t>(j)].vertex}));
-    rounds.push_back(json{{"added", pairs}});
-    if (added.empty()) break;
-    std::vector<char> used_a(cand_a.size(), 0), used_b(cand_b.size(), 0);
-    for (const auto& [i, j] : added) {
-      land_a.push_back(cand_a[static_cast<size_t>(i)].vertex);
-      land_b.push_back(cand_b[static_cast<size_t>(j)].vertex);
-      used_a[static_cast<size_t>(i)] = used_b[static_cast<size_t>(j)] = 1;
-    }
-    auto keep = [](std::vector<Candidate>& c, const std::vector<char>& used) {
-      std::vector<Candidate> rest;
-      for (size_t i = 0; i < c.size(); ++i)
-        if (!used[i]) rest.push_back(c[i]);
-      c.swap(rest);
-    };
-    keep(cand_a, used_a);
-    keep(cand_b, used_b);
+  json record{{"radius", params.turned_radius},
+              {"turned", turned},
+              {"first_orientation", out.orientation},
+              {"first_direct_share", out.method["direct_share"]}};
+  const bool remap = !turned.empty() && static_cast<int>(kept_a.size()) >= params.min_pairs;
+  if (remap) {
     run_threads(threads, [&](int t) {
-      if (threads == 1 || t == 0) set_landmarks(sa, land_a, params);
-      if (threads == 1 || t == 1) set_landmarks(sb, land_b, params);
+      if (threads == 1 || t == 0) set_landmarks(sa, kept_a, params);
+      if (threads == 1 || t == 1) set_landmarks(sb, kept_b, params);
     });
     lap("landmark functions of the added pairs");
-    guide = params.guide;
-    map_again(round + 1 == params.augment_rounds ? params.k_end : k_mid);
-    map_points(round + 1 == params.augment_rounds);
+    grow(kept_a, kept_b, open_a, open_b);
   }
-  if (zp.k_end != params.k_end) {  // the rounds ended early: the final map
-    map_again(params.k_end);
-    mapped_all = false;
-  }
-  if (!mapped_all) map_points(true);
-  json one_to_one = nullptr;
-  if (params.one_to_one) {
-    const Eigen::VectorXd area_a = lumped_mass(sa.fine_points, sa.fine_tris),
-                          area_b = lumped_mass(sb.fine_points, sb.fine_tris);
-    one_to_one = json{{"a_to_b", one_to_one_vertices(sb, area_capacity(area_b, area_a), out.a_to_b)},
-                      {"b_to_a", one_to_one_vertices(sa, area_capacity(area_a, area_b), out.b_to_a)}};
-    lap("one-to-one vertex ids");
-  }
-  const double share_ab = direct_share(sa.fine_points, sa.fine_tris, out.a_to_b, sb.fine_points, sb.fine_tris);
-  const double share_ba = direct_share(sb.fine_points, sb.fine_tris, out.b_to_a, sa.fine_points, sa.fine_tris);
-  out.orientation = turns_direct(share_ab, share_ba) ? "direct" : "mirrored";
-  out.method = json{{"name", "functional map + zoomout"},
-                    {"n_landmarks", n_sigma3},
-                    {"n_landmarks_final", land_a.size()},
-                    {"dropped_pairs", dropped},
-                    {"augment_rounds", rounds},
-                    {"n_functions", static_cast<int>(sa.coef.cols())},
-                    {"n_descriptors", static_cast<int>(desc_a.cols())},
-                    {"params", to_json(params)},
-                    {"coarse", json{{"a", side_json(sa)}, {"b", side_json(sb)}}},
-                    {"a_to_b", direction_json(ab)},
-                    {"b_to_a", direction_json(ba)},
-                    {"direct_share", json{{"a_to_b", share_ab}, {"b_to_a", share_ba}}},
-                    {"one_to_one", one_to_one}};
+  record["dropped"] = remap;
+  out.method["turned_pairs"] = record;
 }
 
 // The kept vertices of a mesh as a mesh of their own, renumbered in the
@@ -932,6 +983,20 @@ void add_map_warnings(const Matches& m, DenseMap& out) {
   }
 }
 
+// method.turned_pairs.turned as Σ3's pairs: map_meshes numbered them in the
+// list it was given, whose l-th pair is Σ3's pair sigma3_index[l]; each
+// becomes {"pair": its index in Σ3, "a", "b": its features, the shares}.
+void name_turned_pairs(const Matches& m, const std::vector<int>& sigma3_index, json& method) {
+  if (!method.contains("turned_pairs")) return;
+  for (json& t : method["turned_pairs"]["turned"]) {
+    const int k = sigma3_index.at(t["pair"].get<size_t>());
+    const MatchPair& p = m.pairs.at(static_cast<size_t>(k));
+    t["pair"] = k;
+    t["a"] = p.pair.a;
+    t["b"] = p.pair.b;
+  }
+}
+
 }  // namespace
 
 DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DenseParams& params, DenseTimings* timings) {
@@ -951,11 +1016,13 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   if (static_cast<int>(m.pairs.size()) < params.min_pairs)
     throw Error("dense: " + std::to_string(m.pairs.size()) + " correspondences, the dense map needs at least " +
                 std::to_string(params.min_pairs) + " (--min-pairs)");
-  std::vector<int> land_a, land_b;
+  std::vector<Candidate> land_a, land_b;  // Σ3's pairs' points
   std::vector<char> in_a(m.a.features.size(), 0), in_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) {
-    land_a.push_back(m.a.features.at(static_cast<size_t>(p.pair.a)).vertex);
-    land_b.push_back(m.b.features.at(static_cast<size_t>(p.pair.b)).vertex);
+    const Feature& fa = m.a.features.at(static_cast<size_t>(p.pair.a));
+    const Feature& fb = m.b.features.at(static_cast<size_t>(p.pair.b));
+    land_a.push_back({fa.vertex, fa.type});
+    land_b.push_back({fb.vertex, fb.type});
     in_a[static_cast<size_t>(p.pair.a)] = in_b[static_cast<size_t>(p.pair.b)] = 1;
   }
   std::vector<Candidate> cand_a, cand_b;
@@ -966,6 +1033,9 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
   const ComponentRestriction ra = restrict_to_largest_component(a), rb = restrict_to_largest_component(b);
   if (!ra.summary.restricts() && !rb.summary.restricts()) {
     map_meshes(land_a, land_b, cand_a, cand_b, a, b, fit_to_size(a, b, params), out, timings);
+    std::vector<int> all(m.pairs.size());
+    for (size_t l = 0; l < all.size(); ++l) all[l] = static_cast<int>(l);
+    name_turned_pairs(m, all, out.method);
     add_map_warnings(m, out);
     return out;
   }
@@ -975,15 +1045,15 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     if (r->summary.n_kept == 0) throw Error(std::string("dense: mesh ") + (r == &ra ? "a" : "b") + " has no faces");
   const Submesh sa = make_submesh(a, ra.kept, "dense: mesh a"), sb = make_submesh(b, rb.kept, "dense: mesh b");
   const DenseParams fitted = fit_to_size(sa.mesh, sb.mesh, params);
-  std::vector<int> sub_a, sub_b, outside;
+  std::vector<Candidate> sub_a, sub_b;
+  std::vector<int> outside, inside;  // Σ3 pair indices
   for (size_t l = 0; l < land_a.size(); ++l) {
-    const int va = sa.sub_of.at(static_cast<size_t>(land_a[l])), vb = sb.sub_of.at(static_cast<size_t>(land_b[l]));
-    if (va < 0 || vb < 0) {
-      outside.push_back(static_cast<int>(l));
-      continue;
-    }
-    sub_a.push_back(va);
-    sub_b.push_back(vb);
+    const int va = sa.sub_of.at(static_cast<size_t>(land_a[l].vertex));
+    const int vb = sb.sub_of.at(static_cast<size_t>(land_b[l].vertex));
+    (va < 0 || vb < 0 ? outside : inside).push_back(static_cast<int>(l));
+    if (va < 0 || vb < 0) continue;
+    sub_a.push_back({va, land_a[l].type});
+    sub_b.push_back({vb, land_b[l].type});
   }
   if (static_cast<int>(sub_a.size()) < params.min_pairs)
     throw Error("dense: " + std::to_string(sub_a.size()) + " correspondences on the largest components (" +
@@ -1000,6 +1070,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
              timings);
   out.orientation = sub.orientation;
   out.method = sub.method;
+  name_turned_pairs(m, inside, out.method);
   out.a_to_b = lift_direction(sub.a_to_b, sa, sb);
   out.b_to_a = lift_direction(sub.b_to_a, sb, sa);
   const int without_a = static_cast<int>(a.n_vertices() - sa.mesh.n_vertices());

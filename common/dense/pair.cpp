@@ -217,6 +217,36 @@ json to_json(const PairParams& params) {
   return json{{"radius", params.radius}, {"orientation_radius", params.orientation_radius}};
 }
 
+namespace {
+
+// The map's record of the Σ3 pairs it was made without (pfc-dense's
+// method.turned_pairs when "dropped"), checked against Σ3: each names a pair
+// of Σ3 by its index and its two features.
+json dropped_by_map(const Matches& sigma3, const DenseMap& map, const std::string& map_path) {
+  const json none = json::array();
+  if (!map.method.is_object() || !map.method.contains("turned_pairs")) return none;
+  const json& rec = map.method["turned_pairs"];
+  const std::string bad = map_path + ": method.turned_pairs does not name pairs of these matches";
+  if (!rec.is_object() || !rec.contains("dropped") || !rec["dropped"].is_boolean() || !rec.contains("turned") ||
+      !rec["turned"].is_array())
+    throw Error(bad);
+  if (!rec["dropped"].get<bool>()) return none;
+  std::vector<char> seen(sigma3.pairs.size(), 0);
+  for (const json& t : rec["turned"]) {
+    if (!t.is_object() || !t.contains("pair") || !t["pair"].is_number_unsigned() || !t.contains("a") ||
+        !t["a"].is_number_integer() || !t.contains("b") || !t["b"].is_number_integer())
+      throw Error(bad);
+    const size_t k = t["pair"].get<size_t>();
+    if (k >= sigma3.pairs.size() || seen[k] || sigma3.pairs[k].pair.a != t["a"].get<int>() ||
+        sigma3.pairs[k].pair.b != t["b"].get<int>())
+      throw Error(bad);
+    seen[k] = 1;
+  }
+  return rec["turned"];
+}
+
+}  // namespace
+
 PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, const Mesh& b,
                     const PairParams& params, const std::string& map_path) {
   if (!(params.radius > 0) || !std::isfinite(params.radius)) throw Error("pair: --radius must be > 0");
@@ -229,8 +259,19 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   check_mesh(sigma3.b.mesh, mesh_info(b), "mesh b");
   const std::vector<Mesh::Point> pa = mesh_points(a), pb = mesh_points(b);
   const std::vector<Triangle> ta = mesh_triangles(a, "pair"), tb = mesh_triangles(b, "pair");
+  // The Σ3 pairs the map was made without (pfc-dense's turned_pairs): out of
+  // the result, their features open like any unmatched one.
+  Matches kept = sigma3;
+  const json dropped = dropped_by_map(sigma3, map, map_path);
+  if (!dropped.empty()) {
+    std::vector<char> drop(sigma3.pairs.size(), 0);
+    for (const json& t : dropped) drop[t["pair"].get<size_t>()] = 1;
+    kept.pairs.clear();
+    for (size_t k = 0; k < sigma3.pairs.size(); ++k)
+      if (!drop[k]) kept.pairs.push_back(sigma3.pairs[k]);
+  }
   std::vector<char> used_a(sigma3.a.features.size(), 0), used_b(sigma3.b.features.size(), 0);
-  for (const MatchPair& p : sigma3.pairs) used_a.at(static_cast<size_t>(p.pair.a)) = used_b.at(static_cast<size_t>(p.pair.b)) = 1;
+  for (const MatchPair& p : kept.pairs) used_a.at(static_cast<size_t>(p.pair.a)) = used_b.at(static_cast<size_t>(p.pair.b)) = 1;
   auto points = [](const FeatureSide& side, const std::vector<char>& used, const std::vector<Mesh::Point>& own,
                    const std::vector<SurfacePoint>& to_other, const std::vector<Mesh::Point>& other,
                    const std::vector<Triangle>& other_tris) {
@@ -254,7 +295,8 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   const double sa = std::sqrt(surface_area(a)), sb = std::sqrt(surface_area(b));
   const std::vector<std::pair<int, int>> mutual = mutual_nearest_features(fa, fb, params.radius * sa, params.radius * sb);
   PairResult out;
-  out.matches = sigma3;
+  out.matches = kept;
+  out.n_dropped = static_cast<int>(dropped.size());
   // Where the map turns against its own orientation it mirrors a region (a
   // leg sent to the other side's leg, turned over): pairs read off it there
   // are mirrored too. Checked at the added pairs and, for the record, at Σ3's.
@@ -267,7 +309,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
       ca.push_back(sigma3.a.features[static_cast<size_t>(i)].vertex);
       cb.push_back(sigma3.b.features[static_cast<size_t>(j)].vertex);
     }
-    for (const MatchPair& p : sigma3.pairs) {
+    for (const MatchPair& p : kept.pairs) {
       ca.push_back(sigma3.a.features[static_cast<size_t>(p.pair.a)].vertex);
       cb.push_back(sigma3.b.features[static_cast<size_t>(p.pair.b)].vertex);
     }
@@ -287,7 +329,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
                                 {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
       } else if (bad) {
         ++out.n_sigma3_reversed;
-        const MatchPair& p = sigma3.pairs[k - mutual.size()];
+        const MatchPair& p = kept.pairs[k - mutual.size()];
         sigma3_reversed.push_back(json{{"a", p.pair.a}, {"b", p.pair.b},
                                        {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
       }
@@ -314,7 +356,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
       out.matches.warnings.push_back(w);
   // Most of Σ3 where its own map turns over: the map and Σ3 disagree on the
   // orientation (docs/DESIGN.md, "Where the map turns over").
-  const int n3 = static_cast<int>(sigma3.pairs.size());
+  const int n3 = static_cast<int>(kept.pairs.size());
   if (n3 > 0 && 2 * out.n_sigma3_reversed > n3) {
     if (!out.matches.warnings.is_array()) out.matches.warnings = json::array();
     out.matches.warnings.push_back(
@@ -332,6 +374,8 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   if (!s.is_object()) s = json::object();
   s["n_pairs"] = out.matches.pairs.size();
   s["map_pairs"] = json{{"n_sigma3", sigma3.pairs.size()},
+                        {"n_dropped", out.n_dropped},
+                        {"dropped", dropped},
                         {"n_added", out.n_added},
                         {"radius", params.radius},
                         {"map_orientation", map.orientation},

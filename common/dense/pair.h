@@ -100,9 +100,11 @@ struct PairResult {
   int n_added = 0;
   int n_reversed = 0;         // mutual pairs left out where the map turns the other way
   int n_sigma3_reversed = 0;  // Σ3 pairs (kept) in such a region
+  int n_dropped = 0;          // Σ3 pairs left out because the map was made without them
 };
 
-// Σ3 plus the pairs the map makes of the features Σ3 left unmatched
+// Σ3, less the pairs the map was made without (pfc-dense's turned_pairs,
+// whose features are then open), plus the pairs the map makes of the features Σ3 left unmatched
 // (mutual_nearest_features among all of each mesh's features, the map's
 // surface points as images, features without an image skipped), except
 // those around which the map turns against its own orientation
@@ -110,7 +112,8 @@ struct PairResult {
 // for a direct map, above a half for a mirrored one).
 // history["pair"] = to_json(params), summary gains "map_pairs" (n_sigma3,
 // n_added, radius, the map's orientation, the pairs left out by that check
-// and the Σ3 pairs that lie where the map turns the other way) and n_pairs is
+// and the Σ3 pairs that lie where the map turns the other way; n_dropped and
+// dropped: the pairs left out, as the map names them) and n_pairs is
 // updated; warnings are carried. A pair's cost is the larger of its two distances to the other's
 // image, / sqrt(area). Throws pfc::Error (one line) when the map or a mesh is
 // not the one the matches were made on (fingerprints), or radius <= 0.
