@@ -233,10 +233,10 @@ json dropped_by_map(const Matches& sigma3, const DenseMap& map, const std::strin
   if (!rec["dropped"].get<bool>()) return none;
   std::vector<char> seen(sigma3.pairs.size(), 0);
   for (const json& t : rec["turned"]) {
-    if (!t.is_object() || !t.contains("pair") || !t["pair"].is_number_unsigned() || !t.contains("a") ||
-        !t["a"].is_number_integer() || !t.contains("b") || !t["b"].is_number_integer())
+    if (!t.is_object() || !t.contains("pair") || !t["pair"].is_number_integer() || t["pair"].get<long long>() < 0 ||
+        !t.contains("a") || !t["a"].is_number_integer() || !t.contains("b") || !t["b"].is_number_integer())
       throw Error(bad);
-    const size_t k = t["pair"].get<size_t>();
+    const size_t k = static_cast<size_t>(t["pair"].get<long long>());
     if (k >= sigma3.pairs.size() || seen[k] || sigma3.pairs[k].pair.a != t["a"].get<int>() ||
         sigma3.pairs[k].pair.b != t["b"].get<int>())
       throw Error(bad);
@@ -265,7 +265,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   const json dropped = dropped_by_map(sigma3, map, map_path);
   if (!dropped.empty()) {
     std::vector<char> drop(sigma3.pairs.size(), 0);
-    for (const json& t : dropped) drop[t["pair"].get<size_t>()] = 1;
+    for (const json& t : dropped) drop[static_cast<size_t>(t["pair"].get<long long>())] = 1;
     kept.pairs.clear();
     for (size_t k = 0; k < sigma3.pairs.size(); ++k)
       if (!drop[k]) kept.pairs.push_back(sigma3.pairs[k]);

@@ -8,7 +8,9 @@
 // Σ3 on one part of the shape grown by the feature points the map pairs;
 // the one-to-one steps on two meshings of the creature (each pose decimated
 // on its own): closer to the truth, more of the target reached, the vertex
-// ids corners of the image's face within the target's vertex areas.
+// ids corners of the image's face within the target's vertex areas; on an
+// ellipsoid, a Σ3 that mixes the identity with reflected pairs: the pairs the
+// map turns over are dropped and the map made again is the identity.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -460,4 +462,76 @@ TEST_CASE("dense: one-to-one ZoomOut steps bring a remeshed pair closer to the t
   INFO("coverage " << cov0 << " -> " << cov1 << ", error " << e0 << " -> " << e1);
   CHECK(cov1 > cov0);
   CHECK(e1 < 0.95 * e0);
+}
+
+TEST_CASE("dense: Σ3 pairs the map turns over are dropped and the map made again without them", "[dense]") {
+  // An ellipsoid against itself: the identity and the reflection y -> -y are
+  // both isometries, and Σ3 chooses. 10 pairs spread over x < 0.2 are the
+  // identity; 6 more, spread over x > 0.6 away from the plane y = 0, are
+  // reflected (vertex v to the vertex at v's mirror image): a result that
+  // mixes the two, each on its own part of the surface.
+  const pfc::Mesh a = pfc::make_ellipsoid(1.5, 1.0, 0.7, 4), b = a;
+  const std::vector<pfc::Mesh::Point> p = pfc::mesh_points(a);
+  auto vertex_at = [&](const pfc::Mesh::Point& q) {
+    int best = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+      if ((p[i] - q).sqrnorm() < (p[static_cast<size_t>(best)] - q).sqrnorm()) best = static_cast<int>(i);
+    return best;
+  };
+  std::vector<int> direct, reflected;
+  for (int v : spread_vertices(a, 200)) {
+    const pfc::Mesh::Point& q = p[static_cast<size_t>(v)];
+    if (q[0] < 0.2 && direct.size() < 10) direct.push_back(v);
+    if (q[0] > 0.6 && std::abs(q[1]) > 0.3 && reflected.size() < 6) reflected.push_back(v);
+  }
+  REQUIRE(direct.size() == 10);
+  REQUIRE(reflected.size() == 6);
+  pfc::Matches m = identity_matches(a, b, direct);
+  for (int v : reflected) {
+    const pfc::Mesh::Point& q = p[static_cast<size_t>(v)];
+    const int w = vertex_at(pfc::Mesh::Point(q[0], -q[1], q[2]));
+    const int k = static_cast<int>(m.a.features.size());
+    m.a.features.push_back({v, pfc::FeatureType::Max, 0, 0});
+    m.b.features.push_back({w, pfc::FeatureType::Max, 0, 0});
+    m.pairs.push_back({{k, k}, 0, pfc::PairOrigin::Assignment, -1});
+  }
+  pfc::DenseParams params = small_params();
+  params.turned_radius = 0;
+  const pfc::DenseMap mixed = pfc::run_dense(m, a, b, params);
+  CHECK_FALSE(mixed.method.contains("turned_pairs"));
+  params.turned_radius = 0.1;
+  const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
+  REQUIRE(map.method.contains("turned_pairs"));
+  const pfc::json& rec = map.method["turned_pairs"];
+  INFO(rec.dump());
+  CHECK(rec["dropped"] == true);
+  CHECK(rec["radius"] == 0.1);
+  CHECK(rec["first_direct_share"] == mixed.method["direct_share"]);
+  std::vector<int> turned;
+  for (const pfc::json& t : rec["turned"]) {
+    turned.push_back(t["pair"].get<int>());
+    CHECK(t["a"] == t["pair"]);  // identity_matches numbers pair k's features k
+    CHECK(t["direct_share_a"].get<double>() < 0.5);
+    CHECK(t["direct_share_b"].get<double>() < 0.5);
+  }
+  // Most of the reflected pairs, and no pair of the identity (measured: 5 of
+  // the 6; the map turns direct around the sixth, pair 11).
+  CHECK(turned.size() >= 4);
+  for (int k : turned) CHECK(k >= 10);
+  // Without them the map is the identity, direct, everywhere.
+  CHECK(map.orientation == "direct");
+  CHECK(map.method["direct_share"]["a_to_b"].get<double>() > 0.9);
+  CHECK(map.method["direct_share"]["b_to_a"].get<double>() > 0.9);
+  CHECK(identity_error(a, map.a_to_b) < 0.01);
+  CHECK(identity_error(a, mixed.a_to_b) > 2 * identity_error(a, map.a_to_b));
+  // A consistent Σ3 has nothing turned: the map is made once.
+  const pfc::DenseMap clean = pfc::run_dense(identity_matches(a, b, direct), a, b, params);
+  CHECK(clean.method["turned_pairs"]["turned"].empty());
+  CHECK(clean.method["turned_pairs"]["dropped"] == false);
+  // Fewer than min_pairs left: reported, not dropped.
+  params.min_pairs = static_cast<int>(m.pairs.size() - turned.size()) + 1;
+  const pfc::DenseMap kept = pfc::run_dense(m, a, b, params);
+  CHECK(kept.method["turned_pairs"]["dropped"] == false);
+  CHECK(kept.method["turned_pairs"]["turned"] == rec["turned"]);
+  CHECK(kept.method["direct_share"] == mixed.method["direct_share"]);
 }

@@ -8,7 +8,9 @@
 // How a map turns (direct_share, local_direct_share) on flat grids: the
 // identity, a map that mirrors a disc, a mirrored map, and a fine grid sent
 // to a coarse one with an error larger than its faces; pairs read off the
-// mirrored disc left out.
+// mirrored disc left out. The Σ3 pairs pfc-dense made its map without
+// (method.turned_pairs) left out, their features open again; records that do
+// not name pairs of the matches refused.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -20,6 +22,7 @@
 
 #include "core/error.h"
 #include "dense/pair.h"
+#include "io/info.h"
 #include "synthetic/shape.h"
 #include "test_support.h"
 
@@ -302,4 +305,79 @@ TEST_CASE("feature pairs: Σ3 extended through the map of the creature pair", "[
   CHECK_THROWS_WITH(pfc::run_pair(m, map, a, c, params), Catch::Contains("mesh b"));
   params.radius = 0;
   CHECK_THROWS_AS(pfc::run_pair(m, map, a, b, params), pfc::Error);
+}
+
+TEST_CASE("feature pairs: the Σ3 pairs the map was made without are left out, their features open", "[dense][pair]") {
+  const pfc::Mesh a = pfc::make_creature(0, 3), b = pfc::make_creature(1, 3);
+  pfc::DenseMap map;
+  map.a = pfc::mesh_info(a);
+  map.b = pfc::mesh_info(b);
+  map.orientation = "direct";
+  map.a_to_b = identity_map(b);
+  map.b_to_a = identity_map(a);
+  // 12 features on both meshes at the same vertices; Σ3 pairs the first 8,
+  // pair 2 wrongly (feature 2 of a with feature 9 of b).
+  pfc::Matches m;
+  m.stage = "sigma3";
+  m.a.mesh = map.a;
+  m.b.mesh = map.b;
+  const int n = static_cast<int>(a.n_vertices());
+  for (int i = 0; i < 12; ++i) {
+    const int v = static_cast<int>((static_cast<long>(i) * 7919) % n);
+    m.a.features.push_back({v, pfc::FeatureType::Max, 0, 0});
+    m.b.features.push_back({v, pfc::FeatureType::Max, 0, 0});
+  }
+  for (int i = 0; i < 8; ++i) m.pairs.push_back({{i, i == 2 ? 9 : i}, 0, pfc::PairOrigin::Completion, -1});
+  auto record = [](bool dropped, pfc::json turned) {
+    return pfc::json{{"radius", 0.1}, {"dropped", dropped}, {"turned", std::move(turned)}};
+  };
+  pfc::PairParams params;
+  map.method = pfc::json{{"turned_pairs", record(true, pfc::json::array({{{"pair", 2}, {"a", 2}, {"b", 9},
+                                                                          {"direct_share_a", 0.0},
+                                                                          {"direct_share_b", 0.0}}}))}};
+  const pfc::PairResult out = pfc::run_pair(m, map, a, b, params, "m.json");
+  CHECK(out.n_dropped == 1);
+  const pfc::json& rec = out.matches.summary["map_pairs"];
+  CHECK(rec["n_dropped"] == 1);
+  REQUIRE(rec["dropped"].size() == 1);
+  CHECK(rec["dropped"][0]["pair"] == 2);
+  CHECK(rec["n_sigma3"] == 8);
+  // Σ3 less pair 2, then what the map pairs of the open features: 2-2 (the
+  // dropped pair's a and b's feature 2 are open again), 8-8, 10-10, 11-11;
+  // b's feature 9 pairs with a's 9.
+  std::vector<std::pair<int, int>> got;
+  for (const pfc::MatchPair& p : out.matches.pairs) got.emplace_back(p.pair.a, p.pair.b);
+  for (int i : {0, 1, 3, 4, 5, 6, 7}) CHECK(std::count(got.begin(), got.end(), std::pair<int, int>(i, i)) == 1);
+  CHECK(std::count(got.begin(), got.end(), std::pair<int, int>(2, 9)) == 0);
+  for (int i : {2, 8, 9, 10, 11}) CHECK(std::count(got.begin(), got.end(), std::pair<int, int>(i, i)) == 1);
+  CHECK(out.matches.pairs.size() == 12);
+  CHECK(out.matches.summary["n_pairs"] == 12);
+  {  // pfc-info says so.
+    pfc_test::TempDir dir;
+    const std::string path = dir.path + "/c.json";
+    pfc::write_matches(path, out.matches, pfc::Producer{"test", {}, pfc::json::object()});
+    CHECK_THAT(pfc::describe_file(path), Catch::Contains("1 of Σ3's left out (the map turned them over"));
+  }
+  // "dropped": false (the map was made with them): nothing left out.
+  map.method["turned_pairs"]["dropped"] = false;
+  const pfc::PairResult kept = pfc::run_pair(m, map, a, b, params, "m.json");
+  CHECK(kept.n_dropped == 0);
+  CHECK(kept.matches.pairs.size() == 8 + 3);  // 8-8, 10-10, 11-11 (a's 9 and b's 2 nearest to each other's taken)
+  // No record (another tool's map): nothing left out.
+  map.method = pfc::json::object();
+  CHECK(pfc::run_pair(m, map, a, b, params, "m.json").n_dropped == 0);
+  // A record that does not name pairs of these matches is refused.
+  for (const pfc::json& bad : {pfc::json{{"pair", 8}, {"a", 8}, {"b", 8}}, pfc::json{{"pair", 2}, {"a", 2}, {"b", 2}},
+                               pfc::json{{"pair", -1}, {"a", 2}, {"b", 9}}, pfc::json{{"pair", 2}}}) {
+    INFO(bad.dump());
+    map.method = pfc::json{{"turned_pairs", record(true, pfc::json::array({bad}))}};
+    CHECK_THROWS_WITH(pfc::run_pair(m, map, a, b, params, "m.json"),
+                      Catch::Contains("m.json: method.turned_pairs does not name pairs of these matches"));
+  }
+  map.method = pfc::json{{"turned_pairs", {{"turned", pfc::json::array()}}}};
+  CHECK_THROWS_AS(pfc::run_pair(m, map, a, b, params, "m.json"), pfc::Error);
+  // The same pair twice.
+  const pfc::json twice{{"pair", 2}, {"a", 2}, {"b", 9}};
+  map.method = pfc::json{{"turned_pairs", record(true, pfc::json::array({twice, twice}))}};
+  CHECK_THROWS_AS(pfc::run_pair(m, map, a, b, params, "m.json"), pfc::Error);
 }
