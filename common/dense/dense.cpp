@@ -969,6 +969,21 @@ namespace {
 // only source, so such a map has parts exchanged or mirrored.
 void add_map_warnings(const Matches& m, DenseMap& out) {
   out.warnings = m.warnings;
+  // The map turned over half of Σ3 or more and was made without them: it
+  // outvoted Σ3 by area (a map turns as most of the surface does), and the
+  // two disagree on most of Σ3.
+  const json* turned = out.method.contains("turned_pairs") ? &out.method["turned_pairs"] : nullptr;
+  if (turned && (*turned)["dropped"].get<bool>()) {
+    const size_t n = (*turned)["turned"].size(), of = out.method["n_landmarks"].get<size_t>();
+    if (2 * n >= of)
+      out.warnings.push_back(json{{"code", "map_dropped_most"},
+                                  {"severity", "untrusted"},
+                                  {"n_sigma3", of},
+                                  {"n_dropped", n},
+                                  {"message", "the dense map turned over " + std::to_string(n) + " of Σ3's " +
+                                                  std::to_string(of) + " pairs and was made without them: the map "
+                                                  "and Σ3 disagree on most of it, either may not be trusted"}});
+  }
   const json* rec = m.summary.is_object() && m.summary.contains("orientation") ? &m.summary["orientation"] : nullptr;
   if (rec && rec->is_object() && rec->contains("kept") && (*rec)["kept"].is_string() &&
       (*rec)["kept"].get<std::string>() != out.orientation) {

@@ -30,7 +30,10 @@
 // them, on the same bases; method.turned_pairs records them (their Σ3 index,
 // features and local shares), the first map's orientation and direct shares,
 // and whether the map was made again ("dropped": false when none turned or
-// fewer than min_pairs would be left). pfc-pair leaves them out of the result.
+// fewer than min_pairs would be left). pfc-pair leaves the dropped ones out
+// of the result. Dropping half of Σ3 or more adds the warning
+// map_dropped_most (untrusted): the map, which turns as most of the surface
+// does, outvoted most of Σ3.
 #include <string>
 #include <utility>
 #include <vector>

@@ -534,4 +534,39 @@ TEST_CASE("dense: Σ3 pairs the map turns over are dropped and the map made agai
   CHECK(kept.method["turned_pairs"]["dropped"] == false);
   CHECK(kept.method["turned_pairs"]["turned"] == rec["turned"]);
   CHECK(kept.method["direct_share"] == mixed.method["direct_share"]);
+  // Most of Σ3 turned over: 6 pairs of the identity spread over x < 0.2 (and
+  // the other 4 as unpaired features), 8 reflected ones crowded at the end
+  // x > 1.15. The map turns as most of the surface does (direct), so it
+  // drops the 8 and is the identity again, and it says that it outvoted Σ3.
+  std::vector<int> tip;
+  for (int v : spread_vertices(a, 400)) {
+    const pfc::Mesh::Point& q = p[static_cast<size_t>(v)];
+    if (q[0] > 1.15 && std::abs(q[1]) > 0.15 && tip.size() < 8) tip.push_back(v);
+  }
+  REQUIRE(tip.size() == 8);
+  pfc::Matches most = identity_matches(a, b, std::vector<int>(direct.begin(), direct.begin() + 6));
+  for (int v : tip) {
+    const pfc::Mesh::Point& q = p[static_cast<size_t>(v)];
+    const int k = static_cast<int>(most.a.features.size());
+    most.a.features.push_back({v, pfc::FeatureType::Max, 0, 0});
+    most.b.features.push_back({vertex_at(pfc::Mesh::Point(q[0], -q[1], q[2])), pfc::FeatureType::Max, 0, 0});
+    most.pairs.push_back({{k, k}, 0, pfc::PairOrigin::Assignment, -1});
+  }
+  for (size_t i = 6; i < direct.size(); ++i) {
+    most.a.features.push_back({direct[i], pfc::FeatureType::Max, 0, 0});
+    most.b.features.push_back({direct[i], pfc::FeatureType::Max, 0, 0});
+  }
+  params.min_pairs = 4;
+  const pfc::DenseMap outvoted = pfc::run_dense(most, a, b, params);
+  INFO(outvoted.method["turned_pairs"].dump());
+  CHECK(outvoted.method["turned_pairs"]["dropped"] == true);
+  CHECK(outvoted.method["turned_pairs"]["turned"].size() == 8);
+  CHECK(outvoted.orientation == "direct");
+  CHECK(identity_error(a, outvoted.a_to_b) < 0.01);
+  REQUIRE(outvoted.warnings.size() == 1);
+  CHECK(outvoted.warnings[0]["code"] == "map_dropped_most");
+  CHECK(outvoted.warnings[0]["severity"] == "untrusted");
+  CHECK(outvoted.warnings[0]["n_dropped"] == 8);
+  CHECK(outvoted.warnings[0]["n_sigma3"] == 14);
+  CHECK(map.warnings.empty());  // 5 or 6 of 16: a minority
 }
