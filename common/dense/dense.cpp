@@ -572,7 +572,7 @@ void check_params(const DenseParams& p) {
     if (!(s > 0)) throw Error("dense: landmark function scales must be > 0");
   if (p.init_targets < 1) throw Error("dense: --init-targets must be >= 1");
   if (!(p.guide >= 0)) throw Error("dense: --guide must be >= 0");
-  if (!(p.turned_radius >= 0)) throw Error("dense: --turned-radius must be >= 0");
+  if (!(p.contradiction_radius >= 0)) throw Error("dense: --contradiction-radius must be >= 0");
   if (!(p.commutativity >= 0)) throw Error("dense: --commutativity must be >= 0");
   if (p.augment_rounds < 0) throw Error("dense: --augment-rounds must be >= 0");
   if (!(p.augment_radius > 0)) throw Error("dense: --augment-radius must be > 0");
@@ -584,7 +584,7 @@ void check_params(const DenseParams& p) {
 
 json to_json(const DenseParams& p) {
   return json{{"min_pairs", p.min_pairs}, {"coarse_vertices", p.coarse_vertices}, {"k_start", p.k_start},
-              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide}, {"reject", p.reject}, {"turned_radius", p.turned_radius},
+              {"k_end", p.k_end},         {"k_step", p.k_step},                   {"init", p.init}, {"init_targets", p.init_targets}, {"guide", p.guide}, {"reject", p.reject}, {"contradiction_radius", p.contradiction_radius},
               {"scales", p.scales},       {"commutativity", p.commutativity},
               {"descriptors", p.descriptors}, {"descriptor_weight", p.descriptor_weight},
               {"augment_rounds", p.augment_rounds}, {"augment_radius", p.augment_radius},
@@ -597,9 +597,9 @@ namespace {
 
 // The map between two single-component meshes from Σ3's pairs (pairs_a[l],
 // pairs_b[l]; open_a / open_b: the features not in Σ3): fills a_to_b,
-// b_to_a, orientation, method. With turned_radius > 0, method.turned_pairs
-// says which pairs (indices l) the map turned over and whether it was made
-// again without them.
+// b_to_a, orientation, method. With contradiction_radius > 0,
+// method.contradicted_pairs says which pairs (indices l) the map
+// contradicted and whether it was made again without them.
 void map_meshes(const std::vector<Candidate>& pairs_a, const std::vector<Candidate>& pairs_b,
                 std::vector<Candidate> open_a, std::vector<Candidate> open_b, const Mesh& a, const Mesh& b,
                 const DenseParams& params, DenseMap& out, DenseTimings* timings) {
@@ -845,34 +845,49 @@ void map_meshes(const std::vector<Candidate>& pairs_a, const std::vector<Candida
                       {"one_to_one", one_to_one}};
   };
   grow(sigma3_a, sigma3_b, open_a, open_b);
-  if (!(params.turned_radius > 0)) return;
-  // Σ3's pairs around which the map turns against its own orientation on
-  // both meshes: the map contradicts them (a part sent to the other side's
-  // part, turned over, follows from them), so the map is made again without
+  if (!(params.contradiction_radius > 0)) return;
+  // Σ3's pairs the finished map contradicts on both meshes: it turns against
+  // its own orientation around them (a part sent to the other side's part,
+  // turned over, follows from them), or it carries each point farther than
+  // the radius from its partner, both ways. The map is made again without
   // them, and they become candidates like any unmatched feature.
-  // (docs/DESIGN.md, "Σ3's pairs the map turns over".)
+  // (docs/DESIGN.md, "Σ3's pairs the map contradicts".)
   const bool direct = out.orientation == "direct";
-  const std::vector<double> share_a = local_direct_share(sa.fine_points, sa.fine_tris, out.a_to_b, sb.fine_points,
-                                                         sb.fine_tris, sigma3_a, params.turned_radius * sa.fine_sqrt_area);
-  const std::vector<double> share_b = local_direct_share(sb.fine_points, sb.fine_tris, out.b_to_a, sa.fine_points,
-                                                         sa.fine_tris, sigma3_b, params.turned_radius * sb.fine_sqrt_area);
-  json turned = json::array();
+  const double ra = params.contradiction_radius * sa.fine_sqrt_area, rb = params.contradiction_radius * sb.fine_sqrt_area;
+  const std::vector<double> share_a =
+      local_direct_share(sa.fine_points, sa.fine_tris, out.a_to_b, sb.fine_points, sb.fine_tris, sigma3_a, ra);
+  const std::vector<double> share_b =
+      local_direct_share(sb.fine_points, sb.fine_tris, out.b_to_a, sa.fine_points, sa.fine_tris, sigma3_b, rb);
+  json contradicted = json::array();
   std::vector<int> kept_a, kept_b;
   for (size_t l = 0; l < n_sigma3; ++l) {
-    if (turns_against(share_a[l], direct) && turns_against(share_b[l], direct)) {
-      turned.push_back(json{{"pair", l}, {"direct_share_a", share_a[l]}, {"direct_share_b", share_b[l]}});
+    const int va = sigma3_a[l], vb = sigma3_b[l];
+    // How far the map carries each point from its partner, x sqrt(area) of the partner's mesh.
+    const double dist_a = (image_point(sb, out.a_to_b[static_cast<size_t>(va)]) - sb.fine_points[static_cast<size_t>(vb)]).norm() /
+                          sb.fine_sqrt_area;
+    const double dist_b = (image_point(sa, out.b_to_a[static_cast<size_t>(vb)]) - sa.fine_points[static_cast<size_t>(va)]).norm() /
+                          sa.fine_sqrt_area;
+    const bool turns = turns_against(share_a[l], direct) && turns_against(share_b[l], direct);
+    const bool far = dist_a > params.contradiction_radius && dist_b > params.contradiction_radius;
+    if (turns || far) {
+      contradicted.push_back(json{{"pair", l},
+                                  {"why", turns && far ? "turned, far" : turns ? "turned" : "far"},
+                                  {"direct_share_a", share_a[l]},
+                                  {"direct_share_b", share_b[l]},
+                                  {"distance_a", dist_a},
+                                  {"distance_b", dist_b}});
       open_a.push_back(pairs_a[l]);
       open_b.push_back(pairs_b[l]);
     } else {
-      kept_a.push_back(sigma3_a[l]);
-      kept_b.push_back(sigma3_b[l]);
+      kept_a.push_back(va);
+      kept_b.push_back(vb);
     }
   }
-  json record{{"radius", params.turned_radius},
-              {"turned", turned},
+  json record{{"radius", params.contradiction_radius},
+              {"pairs", contradicted},
               {"first_orientation", out.orientation},
               {"first_direct_share", out.method["direct_share"]}};
-  const bool remap = !turned.empty() && static_cast<int>(kept_a.size()) >= params.min_pairs;
+  const bool remap = !contradicted.empty() && static_cast<int>(kept_a.size()) >= params.min_pairs;
   if (remap) {
     run_threads(threads, [&](int t) {
       if (threads == 1 || t == 0) set_landmarks(sa, kept_a, params);
@@ -882,7 +897,7 @@ void map_meshes(const std::vector<Candidate>& pairs_a, const std::vector<Candida
     grow(kept_a, kept_b, open_a, open_b);
   }
   record["dropped"] = remap;
-  out.method["turned_pairs"] = record;
+  out.method["contradicted_pairs"] = record;
 }
 
 // The kept vertices of a mesh as a mesh of their own, renumbered in the
@@ -969,18 +984,18 @@ namespace {
 // only source, so such a map has parts exchanged or mirrored.
 void add_map_warnings(const Matches& m, DenseMap& out) {
   out.warnings = m.warnings;
-  // The map turned over half of Σ3 or more and was made without them: it
+  // The map contradicted half of Σ3 or more and was made without them: it
   // outvoted Σ3 by area (a map turns as most of the surface does), and the
   // two disagree on most of Σ3.
-  const json* turned = out.method.contains("turned_pairs") ? &out.method["turned_pairs"] : nullptr;
+  const json* turned = out.method.contains("contradicted_pairs") ? &out.method["contradicted_pairs"] : nullptr;
   if (turned && (*turned)["dropped"].get<bool>()) {
-    const size_t n = (*turned)["turned"].size(), of = out.method["n_landmarks"].get<size_t>();
+    const size_t n = (*turned)["pairs"].size(), of = out.method["n_landmarks"].get<size_t>();
     if (2 * n >= of)
       out.warnings.push_back(json{{"code", "map_dropped_most"},
                                   {"severity", "untrusted"},
                                   {"n_sigma3", of},
                                   {"n_dropped", n},
-                                  {"message", "the dense map turned over " + std::to_string(n) + " of Σ3's " +
+                                  {"message", "the dense map contradicted " + std::to_string(n) + " of Σ3's " +
                                                   std::to_string(of) + " pairs and was made without them: the map "
                                                   "and Σ3 disagree on most of it, either may not be trusted"}});
   }
@@ -998,12 +1013,12 @@ void add_map_warnings(const Matches& m, DenseMap& out) {
   }
 }
 
-// method.turned_pairs.turned as Σ3's pairs: map_meshes numbered them in the
+// method.contradicted_pairs.pairs as Σ3's pairs: map_meshes numbered them in the
 // list it was given, whose l-th pair is Σ3's pair sigma3_index[l]; each
 // becomes {"pair": its index in Σ3, "a", "b": its features, the shares}.
-void name_turned_pairs(const Matches& m, const std::vector<int>& sigma3_index, json& method) {
-  if (!method.contains("turned_pairs")) return;
-  for (json& t : method["turned_pairs"]["turned"]) {
+void name_contradicted_pairs(const Matches& m, const std::vector<int>& sigma3_index, json& method) {
+  if (!method.contains("contradicted_pairs")) return;
+  for (json& t : method["contradicted_pairs"]["pairs"]) {
     const int k = sigma3_index.at(t["pair"].get<size_t>());
     const MatchPair& p = m.pairs.at(static_cast<size_t>(k));
     t["pair"] = k;
@@ -1050,7 +1065,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
     map_meshes(land_a, land_b, cand_a, cand_b, a, b, fit_to_size(a, b, params), out, timings);
     std::vector<int> all(m.pairs.size());
     for (size_t l = 0; l < all.size(); ++l) all[l] = static_cast<int>(l);
-    name_turned_pairs(m, all, out.method);
+    name_contradicted_pairs(m, all, out.method);
     add_map_warnings(m, out);
     return out;
   }
@@ -1085,7 +1100,7 @@ DenseMap run_dense(const Matches& m, const Mesh& a, const Mesh& b, const DensePa
              timings);
   out.orientation = sub.orientation;
   out.method = sub.method;
-  name_turned_pairs(m, inside, out.method);
+  name_contradicted_pairs(m, inside, out.method);
   out.a_to_b = lift_direction(sub.a_to_b, sa, sb);
   out.b_to_a = lift_direction(sub.b_to_a, sb, sa);
   const int without_a = static_cast<int>(a.n_vertices() - sa.mesh.n_vertices());

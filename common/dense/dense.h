@@ -25,15 +25,18 @@
 // The orientation is that of the map: the share of the image area that turns
 // the same way as the target's surface, in both directions (direct_share in
 // dense/pair.h; "direct" when the two shares add to at least one).
-// Then the Σ3 pairs around which the map turns against that orientation on
-// both meshes (`turned_radius`) are dropped and steps 2-6 run again without
-// them, on the same bases; method.turned_pairs records them (their Σ3 index,
-// features and local shares), the first map's orientation and direct shares,
-// and whether the map was made again ("dropped": false when none turned or
-// fewer than min_pairs would be left). pfc-pair leaves the dropped ones out
-// of the result. Dropping half of Σ3 or more adds the warning
-// map_dropped_most (untrusted): the map, which turns as most of the surface
-// does, outvoted most of Σ3.
+// Then the Σ3 pairs the map contradicts on both meshes (`contradiction_radius`
+// r): it turns against that orientation around them (local direct share
+// below a half within r sqrt(area) on both meshes), or it carries each
+// point more than r sqrt(area) from its partner, both ways. They are
+// dropped and steps 2-6 run again without them, on the same bases;
+// method.contradicted_pairs records them (their Σ3 index, features, local
+// shares, distances and why), the first map's orientation and direct
+// shares, and whether the map was made again ("dropped": false when none
+// was contradicted or fewer than min_pairs would be left). pfc-pair leaves
+// the dropped ones out of the result. Dropping half of Σ3 or more adds the
+// warning map_dropped_most (untrusted): the map, which turns as most of the
+// surface does, outvoted most of Σ3.
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,10 +71,10 @@ struct DenseParams {
   double descriptor_weight = 1;    // their weight against the landmark functions (per function, equal M-norms)
   int init_targets = 1000;         // the initial map's targets: this many farthest points of the target mesh
   double reject = 0;               // drop the Σ3 pairs the first map sends farther apart than this x sqrt(area) and map again (0: off)
-  double turned_radius = 0.1;      // the Σ3 pairs around which the finished map turns against its own
-                                   // orientation on both meshes (local direct share below a half within
-                                   // this x sqrt(area), dense/pair.h) are dropped and the map made again
-                                   // without them (0: no check)
+  double contradiction_radius = 0.1;  // the Σ3 pairs the finished map contradicts on both meshes (turns
+                                   // against its own orientation within this x sqrt(area) around them,
+                                   // dense/pair.h, or carries each farther than this x sqrt(area) from its
+                                   // partner) are dropped and the map made again without them (0: no check)
   double guide = 1000;             // weight of the landmark functions in ZoomOut's search (per function mean; with
                                    // augmentation only once landmarks were added)
   int threads = 0;                 // worker threads, 0 = all cores; the result does not depend on it

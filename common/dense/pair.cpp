@@ -220,19 +220,19 @@ json to_json(const PairParams& params) {
 namespace {
 
 // The map's record of the Σ3 pairs it was made without (pfc-dense's
-// method.turned_pairs when "dropped"), checked against Σ3: each names a pair
+// method.contradicted_pairs when "dropped"), checked against Σ3: each names a pair
 // of Σ3 by its index and its two features.
 json dropped_by_map(const Matches& sigma3, const DenseMap& map, const std::string& map_path) {
   const json none = json::array();
-  if (!map.method.is_object() || !map.method.contains("turned_pairs")) return none;
-  const json& rec = map.method["turned_pairs"];
-  const std::string bad = map_path + ": method.turned_pairs does not name pairs of these matches";
-  if (!rec.is_object() || !rec.contains("dropped") || !rec["dropped"].is_boolean() || !rec.contains("turned") ||
-      !rec["turned"].is_array())
+  if (!map.method.is_object() || !map.method.contains("contradicted_pairs")) return none;
+  const json& rec = map.method["contradicted_pairs"];
+  const std::string bad = map_path + ": method.contradicted_pairs does not name pairs of these matches";
+  if (!rec.is_object() || !rec.contains("dropped") || !rec["dropped"].is_boolean() || !rec.contains("pairs") ||
+      !rec["pairs"].is_array())
     throw Error(bad);
   if (!rec["dropped"].get<bool>()) return none;
   std::vector<char> seen(sigma3.pairs.size(), 0);
-  for (const json& t : rec["turned"]) {
+  for (const json& t : rec["pairs"]) {
     if (!t.is_object() || !t.contains("pair") || !t["pair"].is_number_integer() || t["pair"].get<long long>() < 0 ||
         !t.contains("a") || !t["a"].is_number_integer() || !t.contains("b") || !t["b"].is_number_integer())
       throw Error(bad);
@@ -242,7 +242,7 @@ json dropped_by_map(const Matches& sigma3, const DenseMap& map, const std::strin
       throw Error(bad);
     seen[k] = 1;
   }
-  return rec["turned"];
+  return rec["pairs"];
 }
 
 }  // namespace
@@ -259,7 +259,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   check_mesh(sigma3.b.mesh, mesh_info(b), "mesh b");
   const std::vector<Mesh::Point> pa = mesh_points(a), pb = mesh_points(b);
   const std::vector<Triangle> ta = mesh_triangles(a, "pair"), tb = mesh_triangles(b, "pair");
-  // The Σ3 pairs the map was made without (pfc-dense's turned_pairs): out of
+  // The Σ3 pairs the map was made without (pfc-dense's contradicted_pairs): out of
   // the result, their features open like any unmatched one.
   Matches kept = sigma3;
   const json dropped = dropped_by_map(sigma3, map, map_path);

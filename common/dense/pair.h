@@ -103,7 +103,7 @@ struct PairResult {
   int n_dropped = 0;          // Σ3 pairs left out because the map was made without them
 };
 
-// Σ3, less the pairs the map was made without (pfc-dense's turned_pairs,
+// Σ3, less the pairs the map was made without (pfc-dense's contradicted_pairs,
 // whose features are then open), plus the pairs the map makes of the features Σ3 left unmatched
 // (mutual_nearest_features among all of each mesh's features, the map's
 // surface points as images, features without an image skipped), except

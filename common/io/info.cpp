@@ -175,7 +175,7 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
       os << "pairs read off the dense map: " << mp.value("n_added", 0) << " added to Σ3's " << mp.value("n_sigma3", 0)
          << " (radius " << mp.value("radius", 0.0) << " sqrt(area), origin \"dense\")";
       if (mp.value("n_dropped", 0) > 0)
-        os << "; " << mp.value("n_dropped", 0) << " of Σ3's left out (the map turned them over and was made without them)";
+        os << "; " << mp.value("n_dropped", 0) << " of Σ3's left out (the map contradicted them and was made without them)";
       if (mp.value("n_reversed", 0) > 0 || mp.value("n_sigma3_reversed", 0) > 0)
         os << "; where the map turns over: " << mp.value("n_reversed", 0) << " left out, "
            << mp.value("n_sigma3_reversed", 0) << " of Σ3's";

@@ -109,10 +109,11 @@ int main(int argc, char** argv) {
                          "REAL >= 0, fraction of sqrt(area): drop the pairs the first map sends farther\n"
                          "from their partner and map again (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  stage.app().add_option("--turned-radius", params.turned_radius,
-                         "REAL >= 0, fraction of sqrt(area): drop the Σ3 pairs around which the map turns\n"
-                         "against its own orientation on both meshes (on more than half the area within\n"
-                         "this distance) and map again without them (0 = off)")
+  stage.app().add_option("--contradiction-radius", params.contradiction_radius,
+                         "REAL >= 0, fraction of sqrt(area): drop the Σ3 pairs the map contradicts on both\n"
+                         "meshes (it turns against its own orientation on more than half the area within\n"
+                         "this distance of them, or carries each point farther than this from its partner)\n"
+                         "and map again without them (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   stage.app().add_option("--guide", params.guide,
                          "REAL >= 0: weight of the landmark functions beside the spectral embedding in\n"
@@ -150,9 +151,9 @@ int main(int argc, char** argv) {
       std::snprintf(line, sizeof line, "%.3f s: %s", s, phase.c_str());
       stage.debug(line);
     }
-    if (map.method.contains("turned_pairs") && map.method["turned_pairs"]["dropped"].get<bool>())
-      stage.log(std::to_string(map.method["turned_pairs"]["turned"].size()) +
-                " Σ3 pairs dropped where the map turned them over; mapped again without them");
+    if (map.method.contains("contradicted_pairs") && map.method["contradicted_pairs"]["dropped"].get<bool>())
+      stage.log(std::to_string(map.method["contradicted_pairs"]["pairs"].size()) +
+                " Σ3 pairs dropped that the map contradicted; mapped again without them");
     stage.log(std::to_string(map.a_to_b.size()) + " + " + std::to_string(map.b_to_a.size()) +
               " vertices mapped from " + std::to_string(m.pairs.size()) + " pairs, orientation " + map.orientation);
     // Its own warnings (Σ3's were told by pfc-complete).

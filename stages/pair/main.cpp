@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     const pfc::PairResult out = pfc::run_pair(m, map, a, b, params, map_path);
     pfc::write_matches(output, out.matches, stage.producer(pfc::to_json(params)));
     if (out.n_dropped > 0)
-      stage.log(std::to_string(out.n_dropped) + " Σ3 pairs left out: the map turned them over and was made without them");
+      stage.log(std::to_string(out.n_dropped) + " Σ3 pairs left out: the map contradicted them and was made without them");
     stage.log(std::to_string(m.pairs.size() - out.n_dropped) + " + " + std::to_string(out.n_added) + " pairs through the map" +
               (out.n_reversed > 0 ? ", " + std::to_string(out.n_reversed) + " left out where it turns over" : ""));
     // Its own warnings and the map's (Σ3's were told by pfc-complete).

@@ -10,7 +10,8 @@
 // on its own): closer to the truth, more of the target reached, the vertex
 // ids corners of the image's face within the target's vertex areas; on an
 // ellipsoid, a Σ3 that mixes the identity with reflected pairs: the pairs the
-// map turns over are dropped and the map made again is the identity.
+// map contradicts (turned over or far) are dropped and the map made again is
+// the identity.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -464,7 +465,7 @@ TEST_CASE("dense: one-to-one ZoomOut steps bring a remeshed pair closer to the t
   CHECK(e1 < 0.95 * e0);
 }
 
-TEST_CASE("dense: Σ3 pairs the map turns over are dropped and the map made again without them", "[dense]") {
+TEST_CASE("dense: Σ3 pairs the map contradicts are dropped and the map made again without them", "[dense]") {
   // An ellipsoid against itself: the identity and the reflection y -> -y are
   // both isometries, and Σ3 chooses. 10 pairs spread over x < 0.2 are the
   // identity; 6 more, spread over x > 0.6 away from the plane y = 0, are
@@ -496,28 +497,39 @@ TEST_CASE("dense: Σ3 pairs the map turns over are dropped and the map made agai
     m.pairs.push_back({{k, k}, 0, pfc::PairOrigin::Assignment, -1});
   }
   pfc::DenseParams params = small_params();
-  params.turned_radius = 0;
+  params.contradiction_radius = 0;
   const pfc::DenseMap mixed = pfc::run_dense(m, a, b, params);
-  CHECK_FALSE(mixed.method.contains("turned_pairs"));
-  params.turned_radius = 0.1;
+  CHECK_FALSE(mixed.method.contains("contradicted_pairs"));
+  params.contradiction_radius = 0.1;
   const pfc::DenseMap map = pfc::run_dense(m, a, b, params);
-  REQUIRE(map.method.contains("turned_pairs"));
-  const pfc::json& rec = map.method["turned_pairs"];
+  REQUIRE(map.method.contains("contradicted_pairs"));
+  const pfc::json& rec = map.method["contradicted_pairs"];
   INFO(rec.dump());
   CHECK(rec["dropped"] == true);
   CHECK(rec["radius"] == 0.1);
   CHECK(rec["first_direct_share"] == mixed.method["direct_share"]);
+  // All 6 reflected pairs and no pair of the identity (measured: 5 turned
+  // over, the map direct around pair 11 but far from its partner both ways).
   std::vector<int> turned;
-  for (const pfc::json& t : rec["turned"]) {
+  int n_turned = 0, n_far = 0;
+  for (const pfc::json& t : rec["pairs"]) {
     turned.push_back(t["pair"].get<int>());
     CHECK(t["a"] == t["pair"]);  // identity_matches numbers pair k's features k
-    CHECK(t["direct_share_a"].get<double>() < 0.5);
-    CHECK(t["direct_share_b"].get<double>() < 0.5);
+    const std::string why = t["why"].get<std::string>();
+    if (why.find("turned") != std::string::npos) {
+      ++n_turned;
+      CHECK(t["direct_share_a"].get<double>() < 0.5);
+      CHECK(t["direct_share_b"].get<double>() < 0.5);
+    }
+    if (why.find("far") != std::string::npos) {
+      ++n_far;
+      CHECK(t["distance_a"].get<double>() > 0.1);
+      CHECK(t["distance_b"].get<double>() > 0.1);
+    }
   }
-  // Most of the reflected pairs, and no pair of the identity (measured: 5 of
-  // the 6; the map turns direct around the sixth, pair 11).
-  CHECK(turned.size() >= 4);
-  for (int k : turned) CHECK(k >= 10);
+  CHECK(turned == std::vector<int>{10, 11, 12, 13, 14, 15});
+  CHECK(n_turned >= 4);
+  CHECK(n_far >= 1);
   // Without them the map is the identity, direct, everywhere.
   CHECK(map.orientation == "direct");
   CHECK(map.method["direct_share"]["a_to_b"].get<double>() > 0.9);
@@ -526,13 +538,13 @@ TEST_CASE("dense: Σ3 pairs the map turns over are dropped and the map made agai
   CHECK(identity_error(a, mixed.a_to_b) > 2 * identity_error(a, map.a_to_b));
   // A consistent Σ3 has nothing turned: the map is made once.
   const pfc::DenseMap clean = pfc::run_dense(identity_matches(a, b, direct), a, b, params);
-  CHECK(clean.method["turned_pairs"]["turned"].empty());
-  CHECK(clean.method["turned_pairs"]["dropped"] == false);
+  CHECK(clean.method["contradicted_pairs"]["pairs"].empty());
+  CHECK(clean.method["contradicted_pairs"]["dropped"] == false);
   // Fewer than min_pairs left: reported, not dropped.
   params.min_pairs = static_cast<int>(m.pairs.size() - turned.size()) + 1;
   const pfc::DenseMap kept = pfc::run_dense(m, a, b, params);
-  CHECK(kept.method["turned_pairs"]["dropped"] == false);
-  CHECK(kept.method["turned_pairs"]["turned"] == rec["turned"]);
+  CHECK(kept.method["contradicted_pairs"]["dropped"] == false);
+  CHECK(kept.method["contradicted_pairs"]["pairs"] == rec["pairs"]);
   CHECK(kept.method["direct_share"] == mixed.method["direct_share"]);
   // Most of Σ3 turned over: 6 pairs of the identity spread over x < 0.2 (and
   // the other 4 as unpaired features), 8 reflected ones crowded at the end
@@ -558,9 +570,9 @@ TEST_CASE("dense: Σ3 pairs the map turns over are dropped and the map made agai
   }
   params.min_pairs = 4;
   const pfc::DenseMap outvoted = pfc::run_dense(most, a, b, params);
-  INFO(outvoted.method["turned_pairs"].dump());
-  CHECK(outvoted.method["turned_pairs"]["dropped"] == true);
-  CHECK(outvoted.method["turned_pairs"]["turned"].size() == 8);
+  INFO(outvoted.method["contradicted_pairs"].dump());
+  CHECK(outvoted.method["contradicted_pairs"]["dropped"] == true);
+  CHECK(outvoted.method["contradicted_pairs"]["pairs"].size() == 8);
   CHECK(outvoted.orientation == "direct");
   CHECK(identity_error(a, outvoted.a_to_b) < 0.01);
   REQUIRE(outvoted.warnings.size() == 1);

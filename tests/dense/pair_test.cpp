@@ -9,7 +9,7 @@
 // identity, a map that mirrors a disc, a mirrored map, and a fine grid sent
 // to a coarse one with an error larger than its faces; pairs read off the
 // mirrored disc left out. The Σ3 pairs pfc-dense made its map without
-// (method.turned_pairs) left out, their features open again; records that do
+// (method.contradicted_pairs) left out, their features open again; records that do
 // not name pairs of the matches refused.
 #include <algorithm>
 #include <cmath>
@@ -329,10 +329,10 @@ TEST_CASE("feature pairs: the Σ3 pairs the map was made without are left out, t
   }
   for (int i = 0; i < 8; ++i) m.pairs.push_back({{i, i == 2 ? 9 : i}, 0, pfc::PairOrigin::Completion, -1});
   auto record = [](bool dropped, pfc::json turned) {
-    return pfc::json{{"radius", 0.1}, {"dropped", dropped}, {"turned", std::move(turned)}};
+    return pfc::json{{"radius", 0.1}, {"dropped", dropped}, {"pairs", std::move(turned)}};
   };
   pfc::PairParams params;
-  map.method = pfc::json{{"turned_pairs", record(true, pfc::json::array({{{"pair", 2}, {"a", 2}, {"b", 9},
+  map.method = pfc::json{{"contradicted_pairs", record(true, pfc::json::array({{{"pair", 2}, {"a", 2}, {"b", 9},
                                                                           {"direct_share_a", 0.0},
                                                                           {"direct_share_b", 0.0}}}))}};
   const pfc::PairResult out = pfc::run_pair(m, map, a, b, params, "m.json");
@@ -356,10 +356,10 @@ TEST_CASE("feature pairs: the Σ3 pairs the map was made without are left out, t
     pfc_test::TempDir dir;
     const std::string path = dir.path + "/c.json";
     pfc::write_matches(path, out.matches, pfc::Producer{"test", {}, pfc::json::object()});
-    CHECK_THAT(pfc::describe_file(path), Catch::Contains("1 of Σ3's left out (the map turned them over"));
+    CHECK_THAT(pfc::describe_file(path), Catch::Contains("1 of Σ3's left out (the map contradicted them"));
   }
   // "dropped": false (the map was made with them): nothing left out.
-  map.method["turned_pairs"]["dropped"] = false;
+  map.method["contradicted_pairs"]["dropped"] = false;
   const pfc::PairResult kept = pfc::run_pair(m, map, a, b, params, "m.json");
   CHECK(kept.n_dropped == 0);
   CHECK(kept.matches.pairs.size() == 8 + 3);  // 8-8, 10-10, 11-11 (a's 9 and b's 2 nearest to each other's taken)
@@ -370,14 +370,14 @@ TEST_CASE("feature pairs: the Σ3 pairs the map was made without are left out, t
   for (const pfc::json& bad : {pfc::json{{"pair", 8}, {"a", 8}, {"b", 8}}, pfc::json{{"pair", 2}, {"a", 2}, {"b", 2}},
                                pfc::json{{"pair", -1}, {"a", 2}, {"b", 9}}, pfc::json{{"pair", 2}}}) {
     INFO(bad.dump());
-    map.method = pfc::json{{"turned_pairs", record(true, pfc::json::array({bad}))}};
+    map.method = pfc::json{{"contradicted_pairs", record(true, pfc::json::array({bad}))}};
     CHECK_THROWS_WITH(pfc::run_pair(m, map, a, b, params, "m.json"),
-                      Catch::Contains("m.json: method.turned_pairs does not name pairs of these matches"));
+                      Catch::Contains("m.json: method.contradicted_pairs does not name pairs of these matches"));
   }
-  map.method = pfc::json{{"turned_pairs", {{"turned", pfc::json::array()}}}};
+  map.method = pfc::json{{"contradicted_pairs", {{"pairs", pfc::json::array()}}}};
   CHECK_THROWS_AS(pfc::run_pair(m, map, a, b, params, "m.json"), pfc::Error);
   // The same pair twice.
   const pfc::json twice{{"pair", 2}, {"a", 2}, {"b", 9}};
-  map.method = pfc::json{{"turned_pairs", record(true, pfc::json::array({twice, twice}))}};
+  map.method = pfc::json{{"contradicted_pairs", record(true, pfc::json::array({twice, twice}))}};
   CHECK_THROWS_AS(pfc::run_pair(m, map, a, b, params, "m.json"), pfc::Error);
 }
