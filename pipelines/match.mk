@@ -19,8 +19,9 @@
 #                       correspondences.json
 #   map.json            dense map, every vertex of A to B and back (pfc-dense;
 #                       DENSE=0 skips it)
-#   correspondences.json  final correspondences: Σ3 plus the features its dense
-#                       map pairs (pfc-pair; PAIR=0 skips it). When pfc-dense
+#   correspondences.json  final correspondences: Σ3, less the pairs the dense map
+#                       contradicts (it was made without them), plus the features
+#                       the map pairs (pfc-pair; PAIR=0 skips it). When pfc-dense
 #                       refuses (fewer than 4 pairs in Σ3) the run fails there
 #                       and Σ3 is in sigma3.json
 #   correspondences.png the picture (pfc-render; RENDER=0 skips it)
