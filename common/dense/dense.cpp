@@ -887,14 +887,26 @@ void map_meshes(const std::vector<Candidate>& pairs_a, const std::vector<Candida
               {"pairs", contradicted},
               {"first_orientation", out.orientation},
               {"first_direct_share", out.method["direct_share"]}};
-  const bool remap = !contradicted.empty() && static_cast<int>(kept_a.size()) >= params.min_pairs;
+  bool remap = !contradicted.empty() && static_cast<int>(kept_a.size()) >= params.min_pairs;
   if (remap) {
+    DenseMap first = out;
     run_threads(threads, [&](int t) {
       if (threads == 1 || t == 0) set_landmarks(sa, kept_a, params);
       if (threads == 1 || t == 1) set_landmarks(sb, kept_b, params);
     });
     lap("landmark functions of the added pairs");
     grow(kept_a, kept_b, open_a, open_b);
+    // The map made again must turn as the first did, in both directions (each
+    // direct share on the same side of a half): dropping pairs the map
+    // contradicted is to remove contradictions, not to turn the map over or
+    // leave it undecided. Otherwise the first map stays, with all of Σ3.
+    const json& share = out.method["direct_share"];
+    const double ab = share["a_to_b"].get<double>(), ba = share["b_to_a"].get<double>();
+    if (direct ? !(ab > 0.5 && ba > 0.5) : !(ab < 0.5 && ba < 0.5)) {
+      record["remade"] = json{{"orientation", out.orientation}, {"direct_share", share}};
+      out = std::move(first);
+      remap = false;
+    }
   }
   record["dropped"] = remap;
   out.method["contradicted_pairs"] = record;

@@ -33,7 +33,9 @@
 // method.contradicted_pairs records them (their Σ3 index, features, local
 // shares, distances and why), the first map's orientation and direct
 // shares, and whether the map was made again ("dropped": false when none
-// was contradicted or fewer than min_pairs would be left). pfc-pair leaves
+// was contradicted, when fewer than min_pairs would be left, or when the map
+// made again did not turn as the first in both directions: then the first
+// map stays and "remade" records the other's orientation and shares). pfc-pair leaves
 // the dropped ones out of the result. Dropping half of Σ3 or more adds the
 // warning map_dropped_most (untrusted): the map, which turns as most of the
 // surface does, outvoted most of Σ3.
