@@ -889,7 +889,12 @@ void map_meshes(const std::vector<Candidate>& pairs_a, const std::vector<Candida
               {"first_direct_share", out.method["direct_share"]}};
   bool remap = !contradicted.empty() && static_cast<int>(kept_a.size()) >= params.min_pairs;
   if (remap) {
-    DenseMap first = out;
+    // The first map, kept aside (grow sets all four again).
+    DenseMap first;
+    first.a_to_b = std::move(out.a_to_b);
+    first.b_to_a = std::move(out.b_to_a);
+    first.orientation = out.orientation;
+    first.method = std::move(out.method);
     run_threads(threads, [&](int t) {
       if (threads == 1 || t == 0) set_landmarks(sa, kept_a, params);
       if (threads == 1 || t == 1) set_landmarks(sb, kept_b, params);
@@ -904,7 +909,10 @@ void map_meshes(const std::vector<Candidate>& pairs_a, const std::vector<Candida
     const double ab = share["a_to_b"].get<double>(), ba = share["b_to_a"].get<double>();
     if (direct ? !(ab > 0.5 && ba > 0.5) : !(ab < 0.5 && ba < 0.5)) {
       record["remade"] = json{{"orientation", out.orientation}, {"direct_share", share}};
-      out = std::move(first);
+      out.a_to_b = std::move(first.a_to_b);
+      out.b_to_a = std::move(first.b_to_a);
+      out.orientation = first.orientation;
+      out.method = std::move(first.method);
       remap = false;
     }
   }

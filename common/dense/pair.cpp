@@ -261,17 +261,14 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   const std::vector<Triangle> ta = mesh_triangles(a, "pair"), tb = mesh_triangles(b, "pair");
   // The Σ3 pairs the map was made without (pfc-dense's contradicted_pairs): out of
   // the result, their features open like any unmatched one.
-  Matches kept = sigma3;
   const json dropped = dropped_by_map(sigma3, map, map_path);
-  if (!dropped.empty()) {
-    std::vector<char> drop(sigma3.pairs.size(), 0);
-    for (const json& t : dropped) drop[static_cast<size_t>(t["pair"].get<long long>())] = 1;
-    kept.pairs.clear();
-    for (size_t k = 0; k < sigma3.pairs.size(); ++k)
-      if (!drop[k]) kept.pairs.push_back(sigma3.pairs[k]);
-  }
+  std::vector<char> drop(sigma3.pairs.size(), 0);
+  for (const json& t : dropped) drop[static_cast<size_t>(t["pair"].get<long long>())] = 1;
+  std::vector<MatchPair> kept;  // Σ3's pairs less the dropped ones
+  for (size_t k = 0; k < sigma3.pairs.size(); ++k)
+    if (!drop[k]) kept.push_back(sigma3.pairs[k]);
   std::vector<char> used_a(sigma3.a.features.size(), 0), used_b(sigma3.b.features.size(), 0);
-  for (const MatchPair& p : kept.pairs) used_a.at(static_cast<size_t>(p.pair.a)) = used_b.at(static_cast<size_t>(p.pair.b)) = 1;
+  for (const MatchPair& p : kept) used_a.at(static_cast<size_t>(p.pair.a)) = used_b.at(static_cast<size_t>(p.pair.b)) = 1;
   auto points = [](const FeatureSide& side, const std::vector<char>& used, const std::vector<Mesh::Point>& own,
                    const std::vector<SurfacePoint>& to_other, const std::vector<Mesh::Point>& other,
                    const std::vector<Triangle>& other_tris) {
@@ -295,7 +292,8 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   const double sa = std::sqrt(surface_area(a)), sb = std::sqrt(surface_area(b));
   const std::vector<std::pair<int, int>> mutual = mutual_nearest_features(fa, fb, params.radius * sa, params.radius * sb);
   PairResult out;
-  out.matches = kept;
+  out.matches = sigma3;
+  out.matches.pairs = kept;
   out.n_dropped = static_cast<int>(dropped.size());
   // Where the map turns against its own orientation it mirrors a region (a
   // leg sent to the other side's leg, turned over): pairs read off it there
@@ -309,7 +307,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
       ca.push_back(sigma3.a.features[static_cast<size_t>(i)].vertex);
       cb.push_back(sigma3.b.features[static_cast<size_t>(j)].vertex);
     }
-    for (const MatchPair& p : kept.pairs) {
+    for (const MatchPair& p : kept) {
       ca.push_back(sigma3.a.features[static_cast<size_t>(p.pair.a)].vertex);
       cb.push_back(sigma3.b.features[static_cast<size_t>(p.pair.b)].vertex);
     }
@@ -329,7 +327,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
                                 {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
       } else if (bad) {
         ++out.n_sigma3_reversed;
-        const MatchPair& p = kept.pairs[k - mutual.size()];
+        const MatchPair& p = kept[k - mutual.size()];
         sigma3_reversed.push_back(json{{"a", p.pair.a}, {"b", p.pair.b},
                                        {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
       }
@@ -356,7 +354,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
       out.matches.warnings.push_back(w);
   // Most of Σ3 where its own map turns over: the map and Σ3 disagree on the
   // orientation (docs/DESIGN.md, "Where the map turns over").
-  const int n3 = static_cast<int>(kept.pairs.size());
+  const int n3 = static_cast<int>(kept.size());
   if (n3 > 0 && 2 * out.n_sigma3_reversed > n3) {
     if (!out.matches.warnings.is_array()) out.matches.warnings = json::array();
     out.matches.warnings.push_back(
