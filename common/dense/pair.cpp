@@ -335,6 +335,34 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   } else {
     added = mutual;
   }
+  // A map that disagrees with Σ3 as a whole is not a source of further
+  // pairs: one of the two is wrong and nothing here tells which, so what is
+  // read off the map would add the wrong one's errors to Σ3. It disagrees
+  // when most of the Σ3 it was made from lies where it turns over
+  // (map_turns_over, below), or when it turns the other way than Σ3 was kept
+  // (pfc-dense's map_orientation_differs), unless it was made without most
+  // of Σ3 (map_dropped_most): pfc-complete's orientation record then
+  // describes the pairs the map left out, not those it was made from. The
+  // pairs such a map makes are withheld (counted and listed, with why) and
+  // Σ3 goes out as it came, less the pairs the map was made without.
+  const int n3 = static_cast<int>(kept.size());
+  const bool turns_over = n3 > 0 && 2 * out.n_sigma3_reversed > n3;
+  auto map_warns = [&](const char* code) {
+    return std::any_of(map.warnings.begin(), map.warnings.end(), [&](const json& w) {
+      return w.is_object() && w.value("severity", std::string()) == "untrusted" && w.contains("code") &&
+             w["code"] == code;
+    });
+  };
+  json withheld_because = json::array();
+  if (map_warns("map_orientation_differs") && !map_warns("map_dropped_most"))
+    withheld_because.push_back("map_orientation_differs");
+  if (turns_over) withheld_because.push_back("map_turns_over");
+  json withheld = json::array();
+  if (!withheld_because.empty()) {
+    for (const auto& [i, j] : added) withheld.push_back(json{{"a", i}, {"b", j}});
+    out.n_withheld = static_cast<int>(added.size());
+    added.clear();
+  }
   for (const auto& [i, j] : added) {
     const PairingPoint& x = fa[static_cast<size_t>(i)];
     const PairingPoint& y = fb[static_cast<size_t>(j)];
@@ -354,8 +382,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
       out.matches.warnings.push_back(w);
   // Most of Σ3 where its own map turns over: the map and Σ3 disagree on the
   // orientation (docs/DESIGN.md, "Where the map turns over").
-  const int n3 = static_cast<int>(kept.size());
-  if (n3 > 0 && 2 * out.n_sigma3_reversed > n3) {
+  if (turns_over) {
     if (!out.matches.warnings.is_array()) out.matches.warnings = json::array();
     out.matches.warnings.push_back(
         json{{"code", "map_turns_over"},
@@ -375,6 +402,9 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
                         {"n_dropped", out.n_dropped},
                         {"dropped", dropped},
                         {"n_added", out.n_added},
+                        {"n_withheld", out.n_withheld},
+                        {"withheld", withheld},
+                        {"withheld_because", withheld_because},
                         {"radius", params.radius},
                         {"map_orientation", map.orientation},
                         {"orientation_radius", params.orientation_radius},

@@ -101,6 +101,7 @@ struct PairResult {
   int n_reversed = 0;         // mutual pairs left out where the map turns the other way
   int n_sigma3_reversed = 0;  // Σ3 pairs (kept) in such a region
   int n_dropped = 0;          // Σ3 pairs left out because the map was made without them
+  int n_withheld = 0;         // pairs not added because the map disagrees with Σ3 as a whole
 };
 
 // Σ3, less the pairs the map was made without (pfc-dense's contradicted_pairs,
@@ -109,7 +110,12 @@ struct PairResult {
 // surface points as images, features without an image skipped), except
 // those around which the map turns against its own orientation
 // (local_direct_share at orientation_radius on either side: below a half
-// for a direct map, above a half for a mirrored one).
+// for a direct map, above a half for a mirrored one). Nothing is added when
+// the map disagrees with Σ3 as a whole: most of the kept Σ3 where it turns
+// over (map_turns_over, warned here), or pfc-dense's map_orientation_differs
+// unless the map was also made without most of Σ3 (map_dropped_most: the
+// orientation record is then that of the pairs it left out); those pairs are
+// withheld (summary.map_pairs.n_withheld, withheld, withheld_because).
 // history["pair"] = to_json(params), summary gains "map_pairs" (n_sigma3,
 // n_added, radius, the map's orientation, the pairs left out by that check
 // and the Σ3 pairs that lie where the map turns the other way; n_dropped and

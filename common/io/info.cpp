@@ -176,6 +176,14 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
          << " (radius " << mp.value("radius", 0.0) << " sqrt(area), origin \"dense\")";
       if (mp.value("n_dropped", 0) > 0)
         os << "; " << mp.value("n_dropped", 0) << " of Σ3's left out (the map contradicted them and was made without them)";
+      if (mp.value("n_withheld", 0) > 0 || (mp.contains("withheld_because") && mp["withheld_because"].is_array() &&
+                                             !mp["withheld_because"].empty())) {
+        os << "; " << mp.value("n_withheld", 0) << " withheld (the map disagrees with Σ3 as a whole:";
+        if (mp.contains("withheld_because") && mp["withheld_because"].is_array())
+          for (const json& c : mp["withheld_because"])
+            if (c.is_string()) os << " " << c.get<std::string>();
+        os << ")";
+      }
       if (mp.value("n_reversed", 0) > 0 || mp.value("n_sigma3_reversed", 0) > 0)
         os << "; where the map turns over: " << mp.value("n_reversed", 0) << " left out, "
            << mp.value("n_sigma3_reversed", 0) << " of Σ3's";

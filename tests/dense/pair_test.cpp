@@ -194,8 +194,23 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   params.orientation_radius = 0.1;
   map.orientation = "mirrored";
   out = pfc::run_pair(m, map, g, g, params);
-  CHECK(out.n_added == 1);
-  CHECK(out.matches.pairs.back().pair.a == 1);
+  // The disc's pair turns as the map does, but the map turns over at all of
+  // Σ3: it disagrees with Σ3 as a whole, so nothing is read off it.
+  CHECK(out.n_added == 0);
+  CHECK(out.n_withheld == 1);
+  REQUIRE(out.matches.pairs.size() == 1);
+  {
+    const pfc::json& withheld_rec = out.matches.summary["map_pairs"];
+    CHECK(withheld_rec["n_withheld"] == 1);
+    REQUIRE(withheld_rec["withheld"].size() == 1);
+    CHECK(withheld_rec["withheld"][0]["a"] == 1);
+    CHECK(withheld_rec["withheld_because"] == pfc::json::array({"map_turns_over"}));
+    pfc_test::TempDir dir;  // pfc-info says so
+    const std::string path = dir.path + "/c.json";
+    pfc::write_matches(path, out.matches, pfc::Producer{"test", {}, pfc::json::object()});
+    CHECK_THAT(pfc::describe_file(path),
+               Catch::Contains("1 withheld (the map disagrees with Σ3 as a whole: map_turns_over)"));
+  }
   CHECK(out.n_sigma3_reversed == 1);  // the Σ3 pair at (0.9, 0.9) turns directly
   {
     const pfc::json& listed = out.matches.summary["map_pairs"]["sigma3_reversed"];
@@ -217,6 +232,24 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   out = pfc::run_pair(m, map, g, g, params);
   REQUIRE(out.matches.warnings.size() == 1);
   CHECK(out.matches.warnings[0]["code"] == "map_orientation_differs");
+  // The map turns other than Σ3 was kept: both pairs it makes are withheld.
+  CHECK(out.n_added == 0);
+  CHECK(out.n_withheld == 2);
+  CHECK(out.matches.summary["map_pairs"]["withheld_because"] == pfc::json::array({"map_orientation_differs"}));
+  // Not when the map was made without most of Σ3 (the orientation record is
+  // then that of the pairs it left out), nor for another stage's warning.
+  for (const char* code : {"map_dropped_most", "large_component_ignored"}) {
+    pfc::DenseMap other = map;
+    other.warnings.push_back({{"code", code}, {"severity", "untrusted"}, {"message", "x"}});
+    const pfc::PairResult r = pfc::run_pair(m, other, g, g, params);
+    CHECK(r.n_added == (std::string(code) == "map_dropped_most" ? 2 : 0));
+    CHECK(r.n_withheld == 2 - r.n_added);
+  }
+  {
+    pfc::DenseMap other = map;
+    other.warnings = pfc::json::array({{{"code", "map_orientation_differs"}, {"severity", "note"}, {"message", "x"}}});
+    CHECK(pfc::run_pair(m, other, g, g, params).n_added == 2);
+  }
   m.warnings = pfc::json::array({map.warnings[0]});  // already in Σ3 (copied): not twice
   CHECK(pfc::run_pair(m, map, g, g, params).matches.warnings.size() == 1);
   params.orientation_radius = -1;
