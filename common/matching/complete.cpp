@@ -409,6 +409,22 @@ Matches run_complete(Matches m, const CompleteStageParams& params) {
                    {"scale", to_string(sel.scale_used)},
                    {"verified_sizes", sel.sizes}};
   if (!best.orientation.empty()) m.summary["orientation"] = best.orientation;
+  // A result whose verification stopped at its floor with pairs still
+  // contradicting each other is not verified: said where users look. (In
+  // the whole study 8 of 352 runs, all partial 3; 5 of them have C > 0.03,
+  // 3 of those C > 0.5.)
+  if (best.unverified) {
+    if (!m.warnings.is_array()) m.warnings = json::array();
+    const int floor = std::max(verify.min_pairs, 2);
+    m.warnings.push_back(json{
+        {"code", "sigma3_unverified"},
+        {"severity", "untrusted"},
+        {"n_pairs", m.pairs.size()},
+        {"min_pairs", floor},
+        {"message", "the verification stopped at its floor of " + std::to_string(floor) +
+                        " pairs with pairs still contradicting each other: Σ3 is not verified, it may not be "
+                        "trusted"}});
+  }
   return m;
 }
 

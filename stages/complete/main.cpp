@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
                    "a proposal ends with more than --select-margin times as many pairs, or Σ2's\n"
                    "result is unverified and a proposal's is verified with no fewer pairs. Unverified:\n"
                    "the verification stopped at --verify-min-pairs with pairs still contradicted;\n"
-                   "the summary's \"verification_floor\" is then true (and a warning printed, unless -q).\n"
+                   "the summary's \"verification_floor\" is then true, and the result carries the\n"
+                   "untrusted warning sigma3_unverified (printed even with -q).\n"
                    "Each verified result is judged as a whole, direct or mirrored (--resolve-orientation):\n"
                    "the pairs of the minority orientation are dropped before the choice; the summary's\n"
                    "\"orientation\" records the orientation kept, the evidence and the pairs dropped.\n"
@@ -83,11 +84,8 @@ int main(int argc, char** argv) {
                 " pair(s) inconsistent with it dropped";
       stage.log(line);
     }
-    if (s["verification_floor"].get<bool>())
-      stage.log("warning: the verification stopped at its floor of " + std::to_string(params.verification.min_pairs) +
-                " pairs with pairs still contradicted; every kernel tried ended so: the result is not "
-                "verified");
-    // The warnings pfc-assign made (messy meshes).
+    // The warnings pfc-assign made (messy meshes) and, when the result is
+    // not verified, run_complete's (sigma3_unverified).
     for (const pfc::json& w : m.warnings) stage.warn(w);
   });
 }

@@ -1,6 +1,8 @@
 // Tests of common/matching/complete.h: Σ3 adds only symmetric nearest neighbours
 // that respect tau with all of Σ2 and with one another.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -223,4 +225,57 @@ TEST_CASE("completion: confirm refuses a near miss that another point fits bette
   CHECK(has_pair(plain, 10, 11));
   REQUIRE(confirmed.size() == 1);
   CHECK(has_pair(confirmed, 11, 10));
+}
+
+TEST_CASE("pfc-complete: a result its verification cannot resolve says it is not verified", "[completion]") {
+  // Twelve points in a plane, the same on both sides; Σ2 sends each point
+  // to the next one's partner (every pair wrong), and the verification may
+  // not go below 5 pairs: it stops there with the five still contradicting
+  // each other.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uni(0.0, 10.0);
+  const int n = 12;
+  std::vector<std::array<double, 2>> at(n);
+  for (auto& p : at) p = {uni(rng), uni(rng)};
+  pfc::Matches m;
+  m.stage = "sigma2";
+  for (pfc::FeatureSide* side : {&m.a, &m.b}) {
+    side->scale = 10;
+    side->geodesics.resize(n, n);
+    for (int i = 0; i < n; ++i) {
+      side->features.push_back({i, T::Max, 0.0, 1.0});
+      for (int j = 0; j < n; ++j) side->geodesics(i, j) = std::hypot(at[i][0] - at[j][0], at[i][1] - at[j][1]);
+    }
+  }
+  auto sigma2 = [&](bool right) {
+    pfc::Matches s = m;
+    for (int i = 0; i < n; ++i) {
+      pfc::MatchPair p;
+      p.pair = {i, right ? i : (i + 1) % n};
+      s.pairs.push_back(p);
+    }
+    return s;
+  };
+  pfc::CompleteStageParams params;
+  params.tau = 0.75;
+  params.verification.min_pairs = 5;
+  params.orientation.enabled = false;
+  params.observers.enabled = false;
+  params.selection.extend = false;
+  const pfc::Matches wrong = pfc::run_complete(sigma2(false), params);
+  REQUIRE(wrong.summary["verification_floor"].get<bool>());
+  REQUIRE(wrong.warnings.is_array());
+  REQUIRE(wrong.warnings.size() == 1);
+  const pfc::json& w = wrong.warnings[0];
+  CHECK(w["code"] == "sigma3_unverified");
+  CHECK(w["severity"] == "untrusted");
+  CHECK(w["n_pairs"] == wrong.pairs.size());
+  CHECK(w["min_pairs"] == 5);
+  // The right Σ2 is verified: no warning (and the ones it came with stay).
+  pfc::Matches right_in = sigma2(true);
+  right_in.warnings = pfc::json::array({{{"code", "components_ignored"}, {"severity", "note"}, {"message", "x"}}});
+  const pfc::Matches right = pfc::run_complete(right_in, params);
+  CHECK_FALSE(right.summary["verification_floor"].get<bool>());
+  REQUIRE(right.warnings.size() == 1);
+  CHECK(right.warnings[0]["code"] == "components_ignored");
 }
