@@ -10,7 +10,9 @@ When evaluation.json has a "dense" block (pfc-evaluate --map, the dense map of
 pfc-dense), the dense columns follow: "dC" its C, "o" its orientation (d =
 direct, m = mirrored), "w.05" the share of vertices within 0.05 d_g, "cov" the
 share of B's vertices that are an image, "tear" the share of A's edges that
-tear. With --cumulative FILE the per-pair cumulative curves (dense) go to FILE as gnuplot
+tear, "iso" how much the truth itself changes geodesic distances (mean
+relative change; the dense block's truth_isometry: a map that keeps
+distances cannot follow a truth that does not). With --cumulative FILE the per-pair cumulative curves (dense) go to FILE as gnuplot
 data (pipelines/dense_cumulative.gp plots it).
 
   table.py [--cumulative FILE.dat] OUT_DIR..."""
@@ -65,7 +67,7 @@ def main(args):
     rows = []
     header = ("pair", "|X|", "|X~|", "|S1|", "|S2|", "kern", "k#", "|S3|", "correct", "symm", "mism", "C",
               "wall s")
-    dense_header = " %8s %1s %6s %6s %6s" % ("dC", "o", "w.05", "cov", "tear") if has_dense else ""
+    dense_header = " %8s %1s %6s %6s %6s %5s" % ("dC", "o", "w.05", "cov", "tear", "iso") if has_dense else ""
     print("%-22s %5s %5s %5s %5s %5s %3s %5s %7s %5s %5s %8s %7s" % header + dense_header)
     n_all = n_good = n_short = 0
     cs = []
@@ -103,9 +105,10 @@ def main(args):
         if has_dense and dn:
             dense.append(dn)
             tear = dn.get("tearing", {}).get("share")
-            dense_cells = " %8.4f %1s %6.3f %6.3f %6s" % (
+            iso = dn.get("truth_isometry", {}).get("mean_relative")
+            dense_cells = " %8.4f %1s %6.3f %6.3f %6s %5s" % (
                 dn["C"], dn["orientation"][0], dn.get("within_0.05", float("nan")), dn["coverage"],
-                "-" if tear is None else "%.4f" % tear)
+                "-" if tear is None else "%.4f" % tear, "-" if iso is None else "%.3f" % iso)
         elif has_dense:
             dense_cells = " %8s" % "-"
         print("%-22s %5d %5d %5d %5d %5d %3d %5d %7d %5d %5d %8.4f %7s" % (
@@ -119,13 +122,16 @@ def main(args):
     if dense:
         dcs = [x["C"] for x in dense]
         tears = [x["tearing"]["share"] for x in dense if "tearing" in x]
+        isos = [x["truth_isometry"]["mean_relative"] for x in dense if "truth_isometry" in x]
         print("dense: mean C %.4f, worst %.4f, pairs with dense C <= 0.03: %d of %d, direct: %d of %d, "
               "mean within 0.05 d_g %.3f, coverage mean %.3f min %.3f%s" % (
                   sum(dcs) / len(dcs), max(dcs), sum(1 for c in dcs if c <= 0.03), len(dcs),
                   sum(1 for x in dense if x["orientation"] == "direct"), len(dense),
                   sum(x.get("within_0.05", 0) for x in dense) / len(dense),
                   sum(x["coverage"] for x in dense) / len(dense), min(x["coverage"] for x in dense),
-                  (", tearing mean %.4f max %.4f" % (sum(tears) / len(tears), max(tears))) if tears else ""))
+                  (", tearing mean %.4f max %.4f" % (sum(tears) / len(tears), max(tears))) if tears else "")
+              + ((", the truth changes distances by %.3f on average (%.3f to %.3f)" %
+                  (sum(isos) / len(isos), min(isos), max(isos))) if isos else ""))
     if cumulative:
         write_cumulative(cumulative, dirs)
 

@@ -231,6 +231,50 @@ std::pair<int, int> count_torn_edges(const Mesh& mesh_a, const std::vector<int>&
   return {torn, n_edges};
 }
 
+TruthIsometry truth_isometry(const GeodesicSolver& solver_a, const GeodesicSolver& solver_b,
+                             const std::vector<int>& truth, const std::vector<int>& sources_b, double scale,
+                             double diameter, int threads) {
+  if (static_cast<int>(truth.size()) != solver_b.n_vertices())
+    throw Error("truth isometry: the truth map has " + std::to_string(truth.size()) + " entries, mesh b " +
+                std::to_string(solver_b.n_vertices()) + " vertices");
+  if (!(diameter > 0) || !(scale > 0)) throw Error("truth isometry: the diameter and the scale must be > 0");
+  std::vector<int> sources;
+  for (int s : sources_b)
+    if (truth.at(static_cast<size_t>(s)) >= 0) sources.push_back(s);
+  struct Sums {
+    long n = 0, n_far = 0;
+    double abs = 0, rel = 0;
+  };
+  std::vector<Sums> per(sources.size());
+  parallel_strided(sources.size(), worker_threads(threads, sources.size()), [&](size_t k) {
+    const int s = sources[k];
+    const std::vector<double> db = solver_b.distances({s});
+    const std::vector<double> da = solver_a.distances({truth[static_cast<size_t>(s)]});
+    Sums& sum = per[k];
+    for (size_t v = 0; v < truth.size(); ++v) {
+      const int t = truth[v];
+      if (t < 0 || static_cast<int>(v) == s) continue;
+      const double a = da.at(static_cast<size_t>(t)), b = scale * db[v];
+      if (!std::isfinite(a) || !std::isfinite(b)) continue;  // unreachable (another component)
+      const double d = std::abs(a - b);
+      ++sum.n;
+      sum.abs += d;
+      if (a > 0.1 * diameter) {
+        ++sum.n_far;
+        sum.rel += d / a;
+      }
+    }
+  });
+  Sums all;
+  for (const Sums& p : per) all.n += p.n, all.n_far += p.n_far, all.abs += p.abs, all.rel += p.rel;
+  TruthIsometry out;
+  out.n_sources = static_cast<int>(sources.size());
+  out.n_pairs = all.n;
+  out.mean_distortion = all.n > 0 ? all.abs / static_cast<double>(all.n) / diameter : 0;
+  out.mean_relative = all.n_far > 0 ? all.rel / static_cast<double>(all.n_far) : 0;
+  return out;
+}
+
 DenseEvaluation run_dense_evaluate(const DenseMap& map, const std::string& map_path, const Mesh& mesh_a,
                                    const Mesh* mesh_b, const std::vector<int>& truth,
                                    const std::vector<int>& sym, double diameter, GeodesicMethod geodesic,
@@ -274,6 +318,21 @@ DenseEvaluation run_dense_evaluate(const DenseMap& map, const std::string& map_p
     ev.n_torn = torn.first;
     ev.n_edges = torn.second;
     ev.tearing = torn.second > 0 ? static_cast<double>(torn.first) / torn.second : 0;
+    // The truth's isometry; no truth is the identity (one vertex order).
+    std::vector<int> identity;
+    if (truth.empty() && mesh_b->n_vertices() == mesh_a.n_vertices()) {
+      identity.resize(mesh_b->n_vertices());
+      for (size_t v = 0; v < identity.size(); ++v) identity[v] = static_cast<int>(v);
+    }
+    const std::vector<int>& t = truth.empty() ? identity : truth;
+    if (!t.empty() && params.isometry_sources > 0) {
+      SamplingParams sp;
+      sp.count = std::min<int>(params.isometry_sources, static_cast<int>(mesh_b->n_vertices()));
+      const std::vector<int> sources = farthest_point_samples(solver_b, *mesh_b, sp, kept_b).samples;
+      ev.isometry = truth_isometry(solver, solver_b, t, sources,
+                                   std::sqrt(surface_area(mesh_a) / surface_area(*mesh_b)), diameter, params.threads);
+      ev.has_isometry = true;
+    }
   }
   return ev;
 }
@@ -288,6 +347,11 @@ std::string dense_evaluation_summary(const DenseEvaluation& ev) {
   if (ev.n_without_image > 0) msg += ", " + std::to_string(ev.n_without_image) + " without an image";
   if (ev.has_tearing) {
     std::snprintf(line, sizeof(line), ", tearing %.2f %%", 100 * ev.tearing);
+    msg += line;
+  }
+  if (ev.has_isometry) {
+    std::snprintf(line, sizeof(line), "; the truth itself changes distances by %.4g d_g (%.1f %%)",
+                  ev.isometry.mean_distortion, 100 * ev.isometry.mean_relative);
     msg += line;
   }
   return msg;

@@ -21,6 +21,16 @@
 // vertices of S without one are not evaluated (n_without_image counts those of
 // the subset), coverage counts only S~'s vertices that have an image themselves
 // (the kept part), and tearing only the edges of S whose two ends have one.
+//
+// How isometric the ground truth itself is (with S~ and a truth): an
+// intrinsic map can only place a point where distances put it, so where the
+// truth stretches the surface the best map is off by about the stretch.
+// From a few farthest-point samples s of S~ with truth, every vertex v of S~
+// with truth: the change |d_S(truth s, truth v) - r d_S~(s, v)| of the
+// geodesic distance (r = sqrt(area S / area S~): a uniform scale is not a
+// distortion). `mean_distortion` is its mean / d_g (the unit of C),
+// `mean_relative` its mean relative to d_S over the pairs farther apart
+// than a tenth of d_g.
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,7 +51,23 @@ struct DenseEvaluationParams {
   int samples = 2000;              // this many geodesic farthest-point samples of S (geometry/sample.h;
                                    // 0 = every vertex, whatever #V(S))
   int threads = 0;                 // threads for the geodesics; 0 = all cores (same result)
+  int isometry_sources = 16;       // farthest-point samples of S~ for the truth's isometry (0: not measured)
 };
+
+// The truth's isometry (above).
+struct TruthIsometry {
+  int n_sources = 0;          // samples of S~ used (with truth)
+  long n_pairs = 0;           // (source, vertex) pairs measured
+  double mean_distortion = 0;  // mean |d_S - r d_S~| / d_g
+  double mean_relative = 0;    // mean |d_S - r d_S~| / d_S over pairs with d_S > d_g / 10
+};
+
+// The truth's isometry from `sources_b` (vertices of S~; those without truth
+// skipped): solver_a on S, solver_b on S~, truth #V(S~) vertices of S or -1,
+// scale r, diameter d_g of S. Unreachable distances are skipped.
+TruthIsometry truth_isometry(const GeodesicSolver& solver_a, const GeodesicSolver& solver_b,
+                             const std::vector<int>& truth, const std::vector<int>& sources_b, double scale,
+                             double diameter, int threads);
 
 // Which vertices of S were evaluated.
 struct DenseSubset {
@@ -71,6 +97,8 @@ struct DenseEvaluation {
   double tear_threshold = 0.05;     // fraction of d_g
   int n_edges = 0;                  // edges of S (with tearing: those whose two ends have an image)
   int n_torn = 0;                   // of them torn
+  bool has_isometry = false;        // S~ and a truth were given: the truth's isometry measured
+  TruthIsometry isometry;
 };
 
 // The subset of S evaluated: every vertex when #V(S) <= all_up_to or samples

@@ -50,6 +50,11 @@ json dense_evaluation_json(const DenseEvaluation& ev, const DenseEvaluationParam
   if (ev.has_tearing)
     d["tearing"] = json{{"share", ev.tearing}, {"n_torn", ev.n_torn}, {"n_edges", ev.n_edges},
                         {"threshold", ev.tear_threshold}};
+  if (ev.has_isometry)
+    d["truth_isometry"] = json{{"mean_distortion", ev.isometry.mean_distortion},
+                               {"mean_relative", ev.isometry.mean_relative},
+                               {"n_sources", ev.isometry.n_sources},
+                               {"n_pairs", ev.isometry.n_pairs}};
   return d;
 }
 

@@ -106,6 +106,10 @@ void describe_dense_evaluation(const json& d, std::ostringstream& os) {
   if (d.contains("tearing") && d["tearing"].is_object() && d["tearing"].contains("share") &&
       d["tearing"]["share"].is_number())
     os << ", tearing " << std::setprecision(4) << d["tearing"]["share"].get<double>();
+  if (d.contains("truth_isometry") && d["truth_isometry"].is_object() &&
+      d["truth_isometry"].contains("mean_distortion") && d["truth_isometry"]["mean_distortion"].is_number())
+    os << ", the truth changes distances by " << std::setprecision(4)
+       << d["truth_isometry"]["mean_distortion"].get<double>() << " d_g";
   os << "; " << d.value("n_evaluated", 0) << " vertices evaluated";
   if (d.contains("subset") && d["subset"].is_object())
     os << " (" << d["subset"].value("method", std::string("?")) << ")";

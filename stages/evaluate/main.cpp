@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
   stage.app().add_option("--tear-threshold", dense.tear_threshold,
                          "REAL > 0, fraction of d_g: an edge tears when its images are this far apart")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  stage.app().add_option("--isometry-sources", dense.isometry_sources,
+                         "INT >= 0: with --map and --mesh-b, how isometric the truth itself is, from this many "
+                         "farthest-point samples of S~ (the change of geodesic distances; 0 = not measured)")
+      ->capture_default_str()->check(CLI::Range(0, 1 << 20));
   return stage.run([&] {
     params.geodesic = pfc::parse_geodesic_method(method);
     const pfc::Matches m = pfc::read_matches(input);

@@ -253,3 +253,55 @@ TEST_CASE("dense evaluation: vertices without an image are skipped, coverage cou
   CHECK(pfc::dense_coverage({0, -1}, 4, {1, 1, 1, 0}) == Approx(1.0 / 3));
   CHECK_THROWS_AS(pfc::dense_coverage({-2}, 4), pfc::Error);
 }
+
+TEST_CASE("dense evaluation: how isometric the truth is, scale aside", "[dense]") {
+  const Surface s;
+  pfc::DenseEvaluationParams p;
+  p.samples = 0;
+  const std::vector<int> id = identity(s.n());
+  // One surface against itself, and against a copy twice its size: no change of distances.
+  pfc::Mesh twice = s.mesh;
+  for (auto vh : twice.vertices()) twice.set_point(vh, 2.0 * twice.point(vh));
+  for (const pfc::Mesh* b : {&s.mesh, static_cast<const pfc::Mesh*>(&twice)}) {
+    const pfc::DenseEvaluation ev = pfc::run_dense_evaluate(map_of(s.mesh, *b, id), "m.json", s.mesh, b, {}, {},
+                                                            4.0, pfc::GeodesicMethod::FastMarching, p);
+    REQUIRE(ev.has_isometry);
+    CHECK(ev.isometry.n_sources == p.isometry_sources);
+    CHECK(ev.isometry.n_pairs == static_cast<long>(p.isometry_sources) * (s.n() - 1));
+    CHECK(ev.isometry.mean_distortion < 1e-9);
+    CHECK(ev.isometry.mean_relative < 1e-9);
+  }
+  // Stretched along x by 1.3 (area-normalised): distances change by a few per cent.
+  pfc::Mesh stretched = s.mesh;
+  for (auto vh : stretched.vertices()) {
+    pfc::Mesh::Point q = stretched.point(vh);
+    q[0] *= 1.3;
+    stretched.set_point(vh, q);
+  }
+  const pfc::DenseEvaluation st = pfc::run_dense_evaluate(map_of(s.mesh, stretched, id), "m.json", s.mesh,
+                                                          &stretched, {}, {}, 4.0, pfc::GeodesicMethod::FastMarching, p);
+  REQUIRE(st.has_isometry);
+  CHECK(st.isometry.mean_relative > 0.03);
+  CHECK(st.isometry.mean_relative < 0.3);
+  CHECK(st.isometry.mean_distortion > 0.005);
+  // Direct: the change of every pair, from the definition.
+  pfc::GeodesicParams gp;
+  const pfc::GeodesicSolver sa(s.mesh, gp), sb(stretched, gp);
+  const double r = std::sqrt(pfc::surface_area(s.mesh) / pfc::surface_area(stretched));
+  const pfc::TruthIsometry one = pfc::truth_isometry(sa, sb, id, {7}, r, 4.0, 1);
+  const std::vector<double> da = sa.distances({7}), db = sb.distances({7});
+  double sum = 0;
+  for (int v = 0; v < s.n(); ++v)
+    if (v != 7) sum += std::abs(da[v] - r * db[v]);
+  CHECK(one.n_sources == 1);
+  CHECK(one.mean_distortion == Approx(sum / (s.n() - 1) / 4.0));
+  // Sources without truth are skipped; off when asked; a truth of the wrong size is refused.
+  std::vector<int> partial = id;
+  partial[7] = -1;
+  CHECK(pfc::truth_isometry(sa, sb, partial, {7}, r, 4.0, 1).n_sources == 0);
+  p.isometry_sources = 0;
+  CHECK_FALSE(pfc::run_dense_evaluate(map_of(s.mesh, stretched, id), "m.json", s.mesh, &stretched, {}, {}, 4.0,
+                                      pfc::GeodesicMethod::FastMarching, p)
+                  .has_isometry);
+  CHECK_THROWS_AS(pfc::truth_isometry(sa, sb, {0, 1}, {0}, r, 4.0, 1), pfc::Error);
+}
