@@ -107,9 +107,12 @@ void describe_dense_evaluation(const json& d, std::ostringstream& os) {
       d["tearing"]["share"].is_number())
     os << ", tearing " << std::setprecision(4) << d["tearing"]["share"].get<double>();
   if (d.contains("truth_isometry") && d["truth_isometry"].is_object() &&
-      d["truth_isometry"].contains("mean_distortion") && d["truth_isometry"]["mean_distortion"].is_number())
-    os << ", the truth changes distances by " << std::setprecision(4)
-       << d["truth_isometry"]["mean_distortion"].get<double>() << " d_g";
+      d["truth_isometry"].contains("mean_distortion") && d["truth_isometry"]["mean_distortion"].is_number()) {
+    const json& t = d["truth_isometry"];
+    os << ", the truth changes distances by " << std::setprecision(4) << t["mean_distortion"].get<double>() << " d_g";
+    if (t.contains("mean_relative") && t["mean_relative"].is_number())
+      os << " (" << std::setprecision(3) << 100 * t["mean_relative"].get<double>() << " %)";
+  }
   os << "; " << d.value("n_evaluated", 0) << " vertices evaluated";
   if (d.contains("subset") && d["subset"].is_object())
     os << " (" << d["subset"].value("method", std::string("?")) << ")";

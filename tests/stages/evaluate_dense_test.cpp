@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/info.h"
 #include "io/map.h"
 #include "io/mesh_io.h"
 #include "test_support.h"
@@ -106,7 +107,15 @@ TEST_CASE("pfc-evaluate --map: the dense block of the identity map", "[evaluate]
   // (162 vertices: edges are up to ~0.2 d_g long, so the threshold is 0.5 d_g here)
   CHECK(d["tearing"]["n_torn"].get<int>() == 0);
   CHECK(d["tearing"]["threshold"].get<double>() == 0.5);
+  // Two poses of one creature, one vertex order: the identity truth, which
+  // bends limbs and so changes some distances a little.
+  REQUIRE(d.contains("truth_isometry"));
+  CHECK(d["truth_isometry"]["n_sources"].get<int>() == 16);
+  CHECK(d["truth_isometry"]["mean_relative"].get<double>() > 0);
+  CHECK(d["truth_isometry"]["mean_relative"].get<double>() < 0.2);
   CHECK(doc["producer"]["params"]["map"] == p.path("map.json"));
+  // pfc-info says it.
+  CHECK(pfc::describe_file(p.path("out.json")).find("the truth changes distances by ") != std::string::npos);
   fs::remove(p.path("out.json"));
 }
 
