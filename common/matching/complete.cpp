@@ -415,7 +415,7 @@ Matches run_complete(Matches m, const CompleteStageParams& params) {
   // 3 of those C > 0.5.)
   if (best.unverified) {
     if (!m.warnings.is_array()) m.warnings = json::array();
-    const int floor = std::max(verify.min_pairs, 2);
+    const int floor = verification_floor(verify);
     m.warnings.push_back(json{
         {"code", "sigma3_unverified"},
         {"severity", "untrusted"},

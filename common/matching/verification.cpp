@@ -74,7 +74,7 @@ VerificationResult verify_correspondences(const std::vector<FeaturePair>& pairs,
     }
     return worst_pos;
   };
-  const int floor = std::max(params.min_pairs, 2);
+  const int floor = verification_floor(params);
   while (static_cast<int>(live.size()) > floor) {
     double worst = -1;
     const int worst_pos = most_contradicted(worst);

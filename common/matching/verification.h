@@ -47,6 +47,9 @@ struct VerificationResult {
   bool floor_reached = false;
 };
 
+// The fewest pairs the verification leaves: min_pairs, but never below 2.
+inline int verification_floor(const VerificationParams& params) { return params.min_pairs > 2 ? params.min_pairs : 2; }
+
 // `geo_a`/`geo_b`: |X| x |X| and |X̃| x |X̃| geodesics (mesh units, inf =
 // unreachable); `types_*` one entry per feature; `scale_*` > 0.
 // Throws pfc::Error on an index out of range or a scale not > 0.
