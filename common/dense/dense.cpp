@@ -1004,25 +1004,32 @@ namespace {
 // only source, so such a map has parts exchanged or mirrored.
 void add_map_warnings(const Matches& m, DenseMap& out) {
   out.warnings = m.warnings;
+  const json* rec = m.summary.is_object() && m.summary.contains("orientation") ? &m.summary["orientation"] : nullptr;
+  const bool recorded = rec && rec->is_object() && rec->contains("kept") && (*rec)["kept"].is_string();
+  const std::string kept = recorded ? (*rec)["kept"].get<std::string>() : std::string();
   // The map contradicted half of Σ3 or more and was made without them: it
   // outvoted Σ3 by area (a map turns as most of the surface does), and the
-  // two disagree on most of Σ3.
+  // two disagree on most of Σ3. The orientation record then describes
+  // mostly the pairs the map left out, not those it was made from, so a
+  // map that turns otherwise is not flagged for it (map_orientation_differs
+  // below); the record's orientation is given here instead.
   const json* turned = out.method.contains("contradicted_pairs") ? &out.method["contradicted_pairs"] : nullptr;
+  bool dropped_most = false;
   if (turned && (*turned)["dropped"].get<bool>()) {
     const size_t n = (*turned)["pairs"].size(), of = out.method["n_landmarks"].get<size_t>();
-    if (2 * n >= of)
+    dropped_most = 2 * n >= of;
+    if (dropped_most)
       out.warnings.push_back(json{{"code", "map_dropped_most"},
                                   {"severity", "untrusted"},
                                   {"n_sigma3", of},
                                   {"n_dropped", n},
+                                  {"orientation_record", recorded ? json(kept) : json(nullptr)},
+                                  {"map_orientation", out.orientation},
                                   {"message", "the dense map contradicted " + std::to_string(n) + " of Σ3's " +
                                                   std::to_string(of) + " pairs and was made without them: the map "
                                                   "and Σ3 disagree on most of it, either may not be trusted"}});
   }
-  const json* rec = m.summary.is_object() && m.summary.contains("orientation") ? &m.summary["orientation"] : nullptr;
-  if (rec && rec->is_object() && rec->contains("kept") && (*rec)["kept"].is_string() &&
-      (*rec)["kept"].get<std::string>() != out.orientation) {
-    const std::string kept = (*rec)["kept"].get<std::string>();
+  if (recorded && !dropped_most && kept != out.orientation)
     out.warnings.push_back(json{{"code", "map_orientation_differs"},
                                 {"severity", "untrusted"},
                                 {"kept", kept},
@@ -1030,7 +1037,6 @@ void add_map_warnings(const Matches& m, DenseMap& out) {
                                 {"message", "the dense map turns " + out.orientation + " as a whole while Σ3 was kept " +
                                                 kept + ": parts of the map are exchanged or mirrored, it may not "
                                                 "be trusted"}});
-  }
 }
 
 // method.contradicted_pairs.pairs as Σ3's pairs: map_meshes numbered them in the

@@ -340,11 +340,11 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   // read off the map would add the wrong one's errors to Σ3. It disagrees
   // when most of the Σ3 it was made from lies where it turns over
   // (map_turns_over, below), or when it turns the other way than Σ3 was kept
-  // (pfc-dense's map_orientation_differs), unless it was made without most
-  // of Σ3 (map_dropped_most): pfc-complete's orientation record then
-  // describes the pairs the map left out, not those it was made from. The
-  // pairs such a map makes are withheld (counted and listed, with why) and
-  // Σ3 goes out as it came, less the pairs the map was made without.
+  // (pfc-dense's map_orientation_differs; pfc-dense does not say so of a
+  // map made without most of Σ3, whose orientation record then describes
+  // the pairs the map left out). The pairs such a map makes are withheld
+  // (counted and listed, with why) and Σ3 goes out as it came, less the
+  // pairs the map was made without.
   const int n3 = static_cast<int>(kept.size());
   const bool turns_over = n3 > 0 && 2 * out.n_sigma3_reversed > n3;
   auto map_warns = [&](const char* code) {
@@ -354,8 +354,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
     });
   };
   json withheld_because = json::array();
-  if (map_warns("map_orientation_differs") && !map_warns("map_dropped_most"))
-    withheld_because.push_back("map_orientation_differs");
+  if (map_warns("map_orientation_differs")) withheld_because.push_back("map_orientation_differs");
   if (turns_over) withheld_because.push_back("map_turns_over");
   json withheld = json::array();
   if (!withheld_because.empty()) {

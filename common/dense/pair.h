@@ -113,7 +113,7 @@ struct PairResult {
 // for a direct map, above a half for a mirrored one). Nothing is added when
 // the map disagrees with Σ3 as a whole: most of the kept Σ3 where it turns
 // over (map_turns_over, warned here), or pfc-dense's map_orientation_differs
-// unless the map was also made without most of Σ3 (map_dropped_most: the
+// (which pfc-dense leaves out when the map was made without most of Σ3: the
 // orientation record is then that of the pairs it left out); those pairs are
 // withheld (summary.map_pairs.n_withheld, withheld, withheld_because).
 // history["pair"] = to_json(params), summary gains "map_pairs" (n_sigma3,

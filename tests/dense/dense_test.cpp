@@ -580,5 +580,15 @@ TEST_CASE("dense: Σ3 pairs the map contradicts are dropped and the map made aga
   CHECK(outvoted.warnings[0]["severity"] == "untrusted");
   CHECK(outvoted.warnings[0]["n_dropped"] == 8);
   CHECK(outvoted.warnings[0]["n_sigma3"] == 14);
+  CHECK(outvoted.warnings[0]["orientation_record"] == nullptr);
+  // Σ3 recorded as kept mirrored (as most of its pairs, the dropped ones,
+  // turn): the record describes those, so the map is not flagged for
+  // turning otherwise; the warning above says what the record was.
+  most.summary = pfc::json{{"orientation", {{"kept", "mirrored"}}}};
+  const pfc::DenseMap recorded = pfc::run_dense(most, a, b, params);
+  REQUIRE(recorded.warnings.size() == 1);
+  CHECK(recorded.warnings[0]["code"] == "map_dropped_most");
+  CHECK(recorded.warnings[0]["orientation_record"] == "mirrored");
+  CHECK(recorded.warnings[0]["map_orientation"] == "direct");
   CHECK(map.warnings.empty());  // 5 or 6 of 16: a minority
 }

@@ -236,14 +236,16 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
   CHECK(out.n_added == 0);
   CHECK(out.n_withheld == 2);
   CHECK(out.matches.summary["map_pairs"]["withheld_because"] == pfc::json::array({"map_orientation_differs"}));
-  // Not when the map was made without most of Σ3 (the orientation record is
-  // then that of the pairs it left out), nor for another stage's warning.
-  for (const char* code : {"map_dropped_most", "large_component_ignored"}) {
+  // Another stage's warning changes nothing (pfc-dense itself leaves
+  // map_orientation_differs out when the map was made without most of Σ3).
+  {
     pfc::DenseMap other = map;
-    other.warnings.push_back({{"code", code}, {"severity", "untrusted"}, {"message", "x"}});
+    other.warnings.push_back({{"code", "large_component_ignored"}, {"severity", "untrusted"}, {"message", "x"}});
     const pfc::PairResult r = pfc::run_pair(m, other, g, g, params);
-    CHECK(r.n_added == (std::string(code) == "map_dropped_most" ? 2 : 0));
-    CHECK(r.n_withheld == 2 - r.n_added);
+    CHECK(r.n_added == 0);
+    CHECK(r.n_withheld == 2);
+    other.warnings = pfc::json::array({other.warnings[1]});
+    CHECK(pfc::run_pair(m, other, g, g, params).n_added == 2);
   }
   {
     pfc::DenseMap other = map;
