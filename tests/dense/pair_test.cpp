@@ -244,7 +244,7 @@ TEST_CASE("feature pairs: pairs read off a mirrored region left out", "[dense][p
     const pfc::PairResult r = pfc::run_pair(m, other, g, g, params);
     CHECK(r.n_added == 0);
     CHECK(r.n_withheld == 2);
-    other.warnings = pfc::json::array({other.warnings[1]});
+    other.warnings = pfc::json::array({other.warnings.back()});  // that warning alone
     CHECK(pfc::run_pair(m, other, g, g, params).n_added == 2);
   }
   {
