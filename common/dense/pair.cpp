@@ -214,7 +214,7 @@ Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::
 }
 
 json to_json(const PairParams& params) {
-  return json{{"radius", params.radius}, {"orientation_radius", params.orientation_radius}};
+  return json{{"radius", params.radius}, {"orientation_radius", params.orientation_radius}, {"replace", params.repair}};
 }
 
 namespace {
@@ -287,23 +287,69 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
     }
     return out;
   };
-  const std::vector<PairingPoint> fa = points(sigma3.a, used_a, pa, map.a_to_b, pb, tb);
-  const std::vector<PairingPoint> fb = points(sigma3.b, used_b, pb, map.b_to_a, pa, ta);
+  std::vector<PairingPoint> fa = points(sigma3.a, used_a, pa, map.a_to_b, pb, tb);
+  std::vector<PairingPoint> fb = points(sigma3.b, used_b, pb, map.b_to_a, pa, ta);
   const double sa = std::sqrt(surface_area(a)), sb = std::sqrt(surface_area(b));
-  const std::vector<std::pair<int, int>> mutual = mutual_nearest_features(fa, fb, params.radius * sa, params.radius * sb);
+  const double ra = params.radius * sa, rb = params.radius * sb;
+  // The pairs the map makes of all features, paired or not (each feature in
+  // at most one: each is the other's nearest).
+  std::vector<std::pair<int, int>> all_mutual;
+  {
+    std::vector<PairingPoint> oa = fa, ob = fb;
+    for (PairingPoint& q : oa) q.open = true;
+    for (PairingPoint& q : ob) q.open = true;
+    all_mutual = mutual_nearest_features(oa, ob, ra, rb);
+  }
+  // A kept Σ3 pair the map does not confirm (neither point is the other's
+  // nearest feature through the map, within the radius) while it pairs one of
+  // its points with an open feature: that map pair replaces it, and the
+  // other point is open (docs/DESIGN.md, "Σ3's pairs the map places better").
+  // Candidates here; they face the orientation check with the added pairs.
+  struct Repair {
+    size_t kept_index;
+    std::pair<int, int> to;
+  };
+  std::vector<Repair> repairs;
+  if (params.repair) {
+    std::vector<int> mutual_of_a(fa.size(), -1), mutual_of_b(fb.size(), -1);
+    for (size_t m = 0; m < all_mutual.size(); ++m)
+      mutual_of_a[static_cast<size_t>(all_mutual[m].first)] = mutual_of_b[static_cast<size_t>(all_mutual[m].second)] =
+          static_cast<int>(m);
+    for (size_t k = 0; k < kept.size(); ++k) {
+      const int x = kept[k].pair.a, y = kept[k].pair.b;
+      const PairingPoint& px = fa[static_cast<size_t>(x)];
+      const PairingPoint& py = fb[static_cast<size_t>(y)];
+      const bool confirmed = (px.has_image && nearest_of_type(fb, px.image, px.type, rb) == y) ||
+                             (py.has_image && nearest_of_type(fa, py.image, py.type, ra) == x);
+      if (confirmed) continue;
+      // The map pair through x (to an open y') or through y (from an open x'),
+      // the nearer one if both.
+      int best = -1;
+      double best_cost = std::numeric_limits<double>::infinity();
+      for (int m : {mutual_of_a[static_cast<size_t>(x)], mutual_of_b[static_cast<size_t>(y)]}) {
+        if (m < 0) continue;
+        const auto [i, j] = all_mutual[static_cast<size_t>(m)];
+        if ((i != x && !fa[static_cast<size_t>(i)].open) || (j != y && !fb[static_cast<size_t>(j)].open)) continue;
+        const double cost = std::max((fa[static_cast<size_t>(i)].image - fb[static_cast<size_t>(j)].at).norm() / sb,
+                                     (fb[static_cast<size_t>(j)].image - fa[static_cast<size_t>(i)].at).norm() / sa);
+        if (cost < best_cost) best_cost = cost, best = m;
+      }
+      if (best >= 0) repairs.push_back({k, all_mutual[static_cast<size_t>(best)]});
+    }
+  }
   PairResult out;
   out.matches = sigma3;
-  out.matches.pairs = kept;
   out.n_dropped = static_cast<int>(dropped.size());
   // Where the map turns against its own orientation it mirrors a region (a
   // leg sent to the other side's leg, turned over): pairs read off it there
-  // are mirrored too. Checked at the added pairs and, for the record, at Σ3's.
-  std::vector<std::pair<int, int>> added;
-  json reversed = json::array(), sigma3_reversed = json::array();
+  // are mirrored too. Checked at the map's pairs (those that would replace a
+  // Σ3 pair or be added) and, for the record, at Σ3's.
+  const size_t nm = all_mutual.size();
+  std::vector<double> share_a(nm + kept.size(), 0.5), share_b(nm + kept.size(), 0.5);
+  const bool direct = map.orientation != "mirrored";
   if (params.orientation_radius > 0) {
-    const bool direct = map.orientation != "mirrored";
     std::vector<int> ca, cb;
-    for (const auto& [i, j] : mutual) {
+    for (const auto& [i, j] : all_mutual) {
       ca.push_back(sigma3.a.features[static_cast<size_t>(i)].vertex);
       cb.push_back(sigma3.b.features[static_cast<size_t>(j)].vertex);
     }
@@ -311,29 +357,41 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
       ca.push_back(sigma3.a.features[static_cast<size_t>(p.pair.a)].vertex);
       cb.push_back(sigma3.b.features[static_cast<size_t>(p.pair.b)].vertex);
     }
-    const std::vector<double> share_a =
-        local_direct_share(pa, ta, map.a_to_b, pb, tb, ca, params.orientation_radius * sa);
-    const std::vector<double> share_b =
-        local_direct_share(pb, tb, map.b_to_a, pa, ta, cb, params.orientation_radius * sb);
-    for (size_t k = 0; k < ca.size(); ++k) {
-      const bool bad = turns_against(share_a[k], direct) || turns_against(share_b[k], direct);
-      if (k < mutual.size()) {
-        if (!bad) {
-          added.push_back(mutual[k]);
-          continue;
-        }
-        ++out.n_reversed;
-        reversed.push_back(json{{"a", mutual[k].first}, {"b", mutual[k].second},
-                                {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
-      } else if (bad) {
-        ++out.n_sigma3_reversed;
-        const MatchPair& p = kept[k - mutual.size()];
-        sigma3_reversed.push_back(json{{"a", p.pair.a}, {"b", p.pair.b},
-                                       {"direct_share_a", share_a[k]}, {"direct_share_b", share_b[k]}});
-      }
+    share_a = local_direct_share(pa, ta, map.a_to_b, pb, tb, ca, params.orientation_radius * sa);
+    share_b = local_direct_share(pb, tb, map.b_to_a, pa, ta, cb, params.orientation_radius * sb);
+  }
+  auto turned = [&](size_t k) {
+    return params.orientation_radius > 0 && (turns_against(share_a[k], direct) || turns_against(share_b[k], direct));
+  };
+  json sigma3_reversed = json::array();
+  for (size_t k = 0; k < kept.size(); ++k)
+    if (turned(nm + k)) {
+      ++out.n_sigma3_reversed;
+      sigma3_reversed.push_back(json{{"a", kept[k].pair.a}, {"b", kept[k].pair.b},
+                                     {"direct_share_a", share_a[nm + k]}, {"direct_share_b", share_b[nm + k]}});
     }
-  } else {
-    added = mutual;
+  // The replacements where the map turns as it does as a whole; the features
+  // they free are open for the added pairs, those they take are not.
+  std::vector<int> mutual_index(fa.size(), -1);
+  for (size_t m = 0; m < nm; ++m) mutual_index[static_cast<size_t>(all_mutual[m].first)] = static_cast<int>(m);
+  std::vector<Repair> repaired;
+  for (const Repair& r : repairs)
+    if (!turned(static_cast<size_t>(mutual_index[static_cast<size_t>(r.to.first)]))) repaired.push_back(r);
+  for (const Repair& r : repaired)
+    fa[static_cast<size_t>(kept[r.kept_index].pair.a)].open = fb[static_cast<size_t>(kept[r.kept_index].pair.b)].open = true;
+  for (const Repair& r : repaired) fa[static_cast<size_t>(r.to.first)].open = fb[static_cast<size_t>(r.to.second)].open = false;
+  // The pairs of open features; left out where the map turns the other way.
+  std::vector<std::pair<int, int>> added;
+  json reversed = json::array();
+  for (size_t m = 0; m < nm; ++m) {
+    const auto [i, j] = all_mutual[m];
+    if (!fa[static_cast<size_t>(i)].open || !fb[static_cast<size_t>(j)].open) continue;
+    if (!turned(m)) {
+      added.emplace_back(i, j);
+      continue;
+    }
+    ++out.n_reversed;
+    reversed.push_back(json{{"a", i}, {"b", j}, {"direct_share_a", share_a[m]}, {"direct_share_b", share_b[m]}});
   }
   // A map that disagrees with Σ3 as a whole is not a source of further
   // pairs: one of the two is wrong and nothing here tells which, so what is
@@ -342,9 +400,9 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   // (map_turns_over, below), or when it turns the other way than Σ3 was kept
   // (pfc-dense's map_orientation_differs; pfc-dense does not say so of a
   // map made without most of Σ3, whose orientation record then describes
-  // the pairs the map left out). The pairs such a map makes are withheld
-  // (counted and listed, with why) and Σ3 goes out as it came, less the
-  // pairs the map was made without.
+  // the pairs the map left out). The pairs such a map makes, added or
+  // replacing, are withheld (counted and listed, with why) and Σ3 goes out
+  // as it came, less the pairs the map was made without.
   const int n3 = static_cast<int>(kept.size());
   const bool turns_over = n3 > 0 && 2 * out.n_sigma3_reversed > n3;
   auto map_warns = [&](const char* code) {
@@ -358,19 +416,37 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   if (turns_over) withheld_because.push_back("map_turns_over");
   json withheld = json::array();
   if (!withheld_because.empty()) {
-    for (const auto& [i, j] : added) withheld.push_back(json{{"a", i}, {"b", j}});
-    out.n_withheld = static_cast<int>(added.size());
+    // What the map alone would have paired (before any replacement).
+    for (size_t m = 0; m < nm; ++m) {
+      const auto [i, j] = all_mutual[m];
+      const bool was_open = !used_a[static_cast<size_t>(i)] && !used_b[static_cast<size_t>(j)];
+      if (was_open && !turned(m)) withheld.push_back(json{{"a", i}, {"b", j}});
+    }
+    for (const Repair& r : repaired)
+      withheld.push_back(json{{"a", r.to.first}, {"b", r.to.second},
+                              {"replacing", json{{"a", kept[r.kept_index].pair.a}, {"b", kept[r.kept_index].pair.b}}}});
+    out.n_withheld = static_cast<int>(withheld.size());
     added.clear();
+    repaired.clear();
   }
-  for (const auto& [i, j] : added) {
+  auto map_pair = [&](int i, int j) {
     const PairingPoint& x = fa[static_cast<size_t>(i)];
     const PairingPoint& y = fb[static_cast<size_t>(j)];
     MatchPair p;
     p.pair = {i, j};
     p.origin = PairOrigin::Dense;
     p.cost = std::max((x.image - y.at).norm() / sb, (y.image - x.at).norm() / sa);
-    out.matches.pairs.push_back(p);
+    return p;
+  };
+  json replaced = json::array();
+  out.matches.pairs = kept;
+  for (const Repair& r : repaired) {
+    MatchPair& p = out.matches.pairs[r.kept_index];
+    replaced.push_back(json{{"a", p.pair.a}, {"b", p.pair.b}, {"by", json{{"a", r.to.first}, {"b", r.to.second}}}});
+    p = map_pair(r.to.first, r.to.second);
   }
+  out.n_replaced = static_cast<int>(repaired.size());
+  for (const auto& [i, j] : added) out.matches.pairs.push_back(map_pair(i, j));
   out.n_added = static_cast<int>(added.size());
   // The map's own warnings (pfc-dense's, not those it copied from Σ3) join
   // the result's, where users look.
@@ -401,6 +477,8 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
                         {"n_dropped", out.n_dropped},
                         {"dropped", dropped},
                         {"n_added", out.n_added},
+                        {"n_replaced", out.n_replaced},
+                        {"replaced", replaced},
                         {"n_withheld", out.n_withheld},
                         {"withheld", withheld},
                         {"withheld_because", withheld_because},

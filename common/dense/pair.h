@@ -92,12 +92,16 @@ struct PairParams {
   // than half the area within this distance (x sqrt(area)) of both features;
   // 0: no check.
   double orientation_radius = 0.1;
+  // A kept Σ3 pair the map does not confirm is replaced by the pair the map
+  // makes of one of its points and an open feature (run_pair).
+  bool repair = true;
 };
 
 // What run_pair added.
 struct PairResult {
   Matches matches;  // Σ3 with the added pairs (origin "dense") at the end
   int n_added = 0;
+  int n_replaced = 0;         // Σ3 pairs replaced by the map's pair of one of their points
   int n_reversed = 0;         // mutual pairs left out where the map turns the other way
   int n_sigma3_reversed = 0;  // Σ3 pairs (kept) in such a region
   int n_dropped = 0;          // Σ3 pairs left out because the map was made without them

@@ -183,6 +183,9 @@ std::string describe_json(const std::string& path, const std::string& bytes) {
          << " (radius " << mp.value("radius", 0.0) << " sqrt(area), origin \"dense\")";
       if (mp.value("n_dropped", 0) > 0)
         os << "; " << mp.value("n_dropped", 0) << " of Σ3's left out (the map contradicted them and was made without them)";
+      if (mp.value("n_replaced", 0) > 0)
+        os << "; " << mp.value("n_replaced", 0)
+           << " of Σ3's replaced by the map's pair of one of their points (the map did not confirm them)";
       if (mp.value("n_withheld", 0) > 0 || (mp.contains("withheld_because") && mp["withheld_because"].is_array() &&
                                              !mp["withheld_because"].empty())) {
         os << "; " << mp.value("n_withheld", 0) << " withheld (the map disagrees with Σ3 as a whole:";

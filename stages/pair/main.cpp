@@ -37,6 +37,11 @@ int main(int argc, char** argv) {
                          "REAL >= 0: add a pair only where the map turns as it does as a whole on more than\n"
                          "half the area within this distance (x sqrt(area)) of both features; 0: no check")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  stage.app().add_flag("--replace,!--no-replace", params.repair,
+                       "replace a Σ3 pair the map does not confirm (neither point the other's nearest\n"
+                       "feature through it, within --radius) by the pair the map makes of one of its\n"
+                       "points and an unpaired feature")
+      ->capture_default_str();
   return stage.run([&] {
     const pfc::Matches m = pfc::read_matches(input, "sigma3");
     const pfc::DenseMap map = pfc::read_map(map_path);
@@ -49,7 +54,8 @@ int main(int argc, char** argv) {
     if (out.n_dropped > 0)
       stage.log(std::to_string(out.n_dropped) + " Σ3 pairs left out: the map contradicted them and was made without them");
     stage.log(std::to_string(m.pairs.size() - out.n_dropped) + " + " + std::to_string(out.n_added) + " pairs through the map" +
-              (out.n_reversed > 0 ? ", " + std::to_string(out.n_reversed) + " left out where it turns over" : ""));
+              (out.n_reversed > 0 ? ", " + std::to_string(out.n_reversed) + " left out where it turns over" : "") +
+              (out.n_replaced > 0 ? "; " + std::to_string(out.n_replaced) + " Σ3 pairs replaced by the map's" : ""));
     // Its own warnings and the map's (Σ3's were told by pfc-complete).
     for (size_t k = m.warnings.size(); k < out.matches.warnings.size(); ++k) stage.warn(out.matches.warnings[k]);
   });

@@ -397,7 +397,19 @@ TEST_CASE("feature pairs: the Σ3 pairs the map was made without are left out, t
   map.method["contradicted_pairs"]["dropped"] = false;
   const pfc::PairResult kept = pfc::run_pair(m, map, a, b, params, "m.json");
   CHECK(kept.n_dropped == 0);
-  CHECK(kept.matches.pairs.size() == 8 + 3);  // 8-8, 10-10, 11-11 (a's 9 and b's 2 nearest to each other's taken)
+  // The map does not confirm the wrong pair 2-9: it is replaced by the map's
+  // 2-2 (the first of the two equally near), and b's 9 then pairs with a's 9.
+  CHECK(kept.n_replaced == 1);
+  CHECK(kept.matches.pairs.size() == 8 + 4);  // 8-8, 9-9, 10-10, 11-11 added
+  CHECK(kept.matches.pairs[2].pair.a == 2);
+  CHECK(kept.matches.pairs[2].pair.b == 2);
+  {
+    pfc::PairParams no_replace = params;
+    no_replace.repair = false;
+    const pfc::PairResult r = pfc::run_pair(m, map, a, b, no_replace, "m.json");
+    CHECK(r.matches.pairs.size() == 8 + 3);  // 8-8, 10-10, 11-11 (a's 9 and b's 2 nearest to each other's taken)
+    CHECK(r.matches.pairs[2].pair.b == 9);
+  }
   // No record (another tool's map): nothing left out.
   map.method = pfc::json::object();
   CHECK(pfc::run_pair(m, map, a, b, params, "m.json").n_dropped == 0);
@@ -415,4 +427,113 @@ TEST_CASE("feature pairs: the Σ3 pairs the map was made without are left out, t
   const pfc::json twice{{"pair", 2}, {"a", 2}, {"b", 9}};
   map.method = pfc::json{{"contradicted_pairs", record(true, pfc::json::array({twice, twice}))}};
   CHECK_THROWS_AS(pfc::run_pair(m, map, a, b, params, "m.json"), pfc::Error);
+}
+
+TEST_CASE("feature pairs: a Σ3 pair the map does not confirm is replaced by the map's pair", "[dense][pair]") {
+  // The identity map of a flat grid (spacing 0.025). A: x0 (0.3, 0.3), x1
+  // (0.7, 0.7), x2 (0.2, 0.75); B: y0 (0.35, 0.3), y1 (0.3, 0.3), y2 (0.7, 0.7),
+  // y3 (0.2, 0.75). Σ3: (x0, y0), two grid steps off, and (x2, y3), exact.
+  const double size = 1;
+  const int n = 41;
+  const pfc::Mesh g = pfc::make_grid(size, n);
+  pfc::DenseMap map;
+  map.a = map.b = pfc::mesh_info(g);
+  map.orientation = "direct";
+  map.a_to_b = map.b_to_a = identity_map(g);
+  auto id = [n](int i, int j) { return i * n + j; };
+  const pfc::FeatureType t = pfc::FeatureType::Max;
+  pfc::Matches m;
+  m.stage = "sigma3";
+  m.a.mesh = m.b.mesh = map.a;
+  m.a.features = {{id(12, 12), t, 0, 0}, {id(28, 28), t, 0, 0}, {id(8, 30), t, 0, 0}};
+  m.b.features = {{id(14, 12), t, 0, 0}, {id(12, 12), t, 0, 0}, {id(28, 28), t, 0, 0}, {id(8, 30), t, 0, 0}};
+  m.pairs.push_back({{0, 0}, 0, pfc::PairOrigin::Completion, -1});
+  m.pairs.push_back({{2, 3}, 0, pfc::PairOrigin::Alternative, -1});
+  pfc::PairParams params;
+  params.radius = 0.01;
+  const pfc::PairResult out = pfc::run_pair(m, map, g, g, params);
+  // (x0, y0) becomes (x0, y1) in its place, origin dense; (x2, y3) stays;
+  // (x1, y2) is added; y0 is open again, with no partner.
+  CHECK(out.n_replaced == 1);
+  CHECK(out.n_added == 1);
+  REQUIRE(out.matches.pairs.size() == 3);
+  CHECK(out.matches.pairs[0].pair.a == 0);
+  CHECK(out.matches.pairs[0].pair.b == 1);
+  CHECK(out.matches.pairs[0].origin == pfc::PairOrigin::Dense);
+  CHECK(out.matches.pairs[0].cost < 1e-9);
+  CHECK(out.matches.pairs[1].pair.a == 2);
+  CHECK(out.matches.pairs[1].pair.b == 3);
+  CHECK(out.matches.pairs[1].origin == pfc::PairOrigin::Alternative);
+  CHECK(out.matches.pairs[2].pair.a == 1);
+  CHECK(out.matches.pairs[2].pair.b == 2);
+  const pfc::json& rec = out.matches.summary["map_pairs"];
+  CHECK(rec["n_replaced"] == 1);
+  REQUIRE(rec["replaced"].size() == 1);
+  CHECK(rec["replaced"][0] == pfc::json({{"a", 0}, {"b", 0}, {"by", {{"a", 0}, {"b", 1}}}}));
+  CHECK(out.matches.history["pair"]["replace"] == true);
+  CHECK(out.matches.summary["n_pairs"] == 3);
+  {
+    pfc_test::TempDir dir;  // pfc-info says so
+    const std::string path = dir.path + "/c.json";
+    pfc::write_matches(path, out.matches, pfc::Producer{"test", {}, pfc::json::object()});
+    CHECK_THAT(pfc::describe_file(path), Catch::Contains("1 of Σ3's replaced"));
+  }
+  // One direction confirming is enough: with y0 one step off (0.325, 0.3)
+  // and the radius 0.03, x0 is y0's nearest feature through the map (y0 is
+  // not x0's: y1 is), so the pair stands.
+  {
+    pfc::Matches near = m;
+    near.b.features[0].vertex = id(13, 12);
+    pfc::PairParams wide = params;
+    wide.radius = 0.03;
+    const pfc::PairResult r = pfc::run_pair(near, map, g, g, wide);
+    CHECK(r.n_replaced == 0);
+    CHECK(r.matches.pairs[0].pair.b == 0);
+  }
+  // Without --replace, or when the map's partner is not open (y1 in another
+  // Σ3 pair), the pair stays.
+  {
+    pfc::PairParams off = params;
+    off.repair = false;
+    const pfc::PairResult r = pfc::run_pair(m, map, g, g, off);
+    CHECK(r.n_replaced == 0);
+    CHECK(r.matches.pairs[0].pair.b == 0);
+    CHECK(r.n_added == 1);  // (x1, y2); (x0, y1) is not open: x0 is in Σ3
+  }
+  {
+    pfc::Matches taken = m;
+    taken.a.features.push_back({id(36, 4), t, 0, 0});  // x3 (0.9, 0.1), in Σ3 with y1
+    taken.pairs.push_back({{3, 1}, 0, pfc::PairOrigin::Completion, -1});
+    const pfc::PairResult r = pfc::run_pair(taken, map, g, g, params);
+    CHECK(r.n_replaced == 0);
+    CHECK(r.matches.pairs[0].pair.b == 0);
+    CHECK(r.matches.pairs[2].pair.a == 3);
+  }
+  // A map that disagrees with Σ3 as a whole replaces nothing: the
+  // replacement is withheld with what it would have replaced.
+  {
+    pfc::DenseMap other = map;
+    other.warnings = pfc::json::array({{{"code", "map_orientation_differs"}, {"severity", "untrusted"}, {"message", "x"}}});
+    const pfc::PairResult r = pfc::run_pair(m, other, g, g, params);
+    CHECK(r.n_replaced == 0);
+    CHECK(r.n_added == 0);
+    CHECK(r.matches.pairs.size() == 2);
+    CHECK(r.matches.pairs[0].pair.b == 0);
+    const pfc::json& w = r.matches.summary["map_pairs"]["withheld"];
+    CHECK(std::count_if(w.begin(), w.end(), [](const pfc::json& e) {
+            return e.contains("replacing") && e["replacing"] == pfc::json({{"a", 0}, {"b", 0}});
+          }) == 1);
+  }
+  // Where the map turns over at the replacement, it is not made.
+  {
+    pfc::DenseMap mirrored = map;
+    auto disc = [](const pfc::Mesh::Point& p) {
+      const double dx = p[0] - 0.3, dy = p[1] - 0.3;
+      return dx * dx + dy * dy < 0.15 * 0.15 ? pfc::Mesh::Point(0.6 - p[0], p[1], 0) : p;
+    };
+    mirrored.a_to_b = mirrored.b_to_a = grid_map(g, size, n, disc);
+    const pfc::PairResult r = pfc::run_pair(m, mirrored, g, g, params);
+    CHECK(r.n_replaced == 0);
+    CHECK(r.matches.pairs[0].pair.b == 0);
+  }
 }
