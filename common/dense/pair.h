@@ -12,7 +12,9 @@
 // pfc-pair adds such pairs, of the features Σ3 left unmatched, to Σ3: the
 // dense map places a feature far from every Σ3 pair about as well as one near
 // them, which distances to the Σ3 points do not (docs/DESIGN.md, "Pairs read
-// off the dense map").
+// off the dense map"). It also replaces the Σ3 pairs the map does not
+// confirm where it pairs one of their points otherwise ("Σ3's pairs the map
+// places better").
 #include <string>
 #include <utility>
 #include <vector>
@@ -109,7 +111,13 @@ struct PairResult {
 };
 
 // Σ3, less the pairs the map was made without (pfc-dense's contradicted_pairs,
-// whose features are then open), plus the pairs the map makes of the features Σ3 left unmatched
+// whose features are then open), each kept pair the map does not confirm
+// replaced (with `repair`) by the pair the map makes of one of its points and
+// an open feature (confirmed: y is the nearest feature of its type to x's
+// image, or x to y's, within the radius; the map's pair: mutual_nearest_features
+// among all features, the other point open; the nearer of the two when both;
+// in the pair's place, origin dense, its other point then open; listed in
+// summary.map_pairs.replaced), plus the pairs the map makes of the features Σ3 left unmatched
 // (mutual_nearest_features among all of each mesh's features, the map's
 // surface points as images, features without an image skipped), except
 // those around which the map turns against its own orientation

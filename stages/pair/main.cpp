@@ -1,5 +1,6 @@
 // pfc-pair: Σ3 plus the feature pairs its dense map makes, of the features Σ3
-// left unmatched (common/dense/pair.h). Output: pfc.matches, stage
+// left unmatched, and Σ3's pairs the map does not confirm replaced by the
+// map's (common/dense/pair.h). Output: pfc.matches, stage
 // sigma3, the added pairs with origin "dense".
 #include <string>
 
@@ -17,7 +18,10 @@ int main(int argc, char** argv) {
                    "--radius x sqrt(area) of the other's image. The nearest feature is searched among\n"
                    "all features, so a feature whose nearest is already paired stays unmatched. Pairs\n"
                    "where the map turns against its own orientation (a mirrored region) are left out\n"
-                   "(--orientation-radius). The map must be of the matches' meshes (pfc-dense).\n"
+                   "(--orientation-radius). A kept Σ3 pair the map does not confirm (neither point\n"
+                   "the other's nearest through it, within the radius) is replaced by the pair the\n"
+                   "map makes of one of its points and an unmatched feature (--replace). The map\n"
+                   "must be of the matches' meshes (pfc-dense).\n"
                    "Output: pfc.matches (stage sigma3) with the added pairs at the end, origin\n"
                    "\"dense\" (FORMATS.md).",
                    argc, argv);
