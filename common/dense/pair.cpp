@@ -370,29 +370,6 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
       sigma3_reversed.push_back(json{{"a", kept[k].pair.a}, {"b", kept[k].pair.b},
                                      {"direct_share_a", share_a[nm + k]}, {"direct_share_b", share_b[nm + k]}});
     }
-  // The replacements where the map turns as it does as a whole; the features
-  // they free are open for the added pairs, those they take are not.
-  std::vector<int> mutual_index(fa.size(), -1);
-  for (size_t m = 0; m < nm; ++m) mutual_index[static_cast<size_t>(all_mutual[m].first)] = static_cast<int>(m);
-  std::vector<Repair> repaired;
-  for (const Repair& r : repairs)
-    if (!turned(static_cast<size_t>(mutual_index[static_cast<size_t>(r.to.first)]))) repaired.push_back(r);
-  for (const Repair& r : repaired)
-    fa[static_cast<size_t>(kept[r.kept_index].pair.a)].open = fb[static_cast<size_t>(kept[r.kept_index].pair.b)].open = true;
-  for (const Repair& r : repaired) fa[static_cast<size_t>(r.to.first)].open = fb[static_cast<size_t>(r.to.second)].open = false;
-  // The pairs of open features; left out where the map turns the other way.
-  std::vector<std::pair<int, int>> added;
-  json reversed = json::array();
-  for (size_t m = 0; m < nm; ++m) {
-    const auto [i, j] = all_mutual[m];
-    if (!fa[static_cast<size_t>(i)].open || !fb[static_cast<size_t>(j)].open) continue;
-    if (!turned(m)) {
-      added.emplace_back(i, j);
-      continue;
-    }
-    ++out.n_reversed;
-    reversed.push_back(json{{"a", i}, {"b", j}, {"direct_share_a", share_a[m]}, {"direct_share_b", share_b[m]}});
-  }
   // A map that disagrees with Σ3 as a whole is not a source of further
   // pairs: one of the two is wrong and nothing here tells which, so what is
   // read off the map would add the wrong one's errors to Σ3. It disagrees
@@ -414,21 +391,41 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   json withheld_because = json::array();
   if (map_warns("map_orientation_differs")) withheld_because.push_back("map_orientation_differs");
   if (turns_over) withheld_because.push_back("map_turns_over");
+  const bool withhold = !withheld_because.empty();
+  // The replacements where the map turns as it does as a whole; the features
+  // they free are open for the added pairs, those they take are not.
+  std::vector<int> mutual_index(fa.size(), -1);
+  for (size_t m = 0; m < nm; ++m) mutual_index[static_cast<size_t>(all_mutual[m].first)] = static_cast<int>(m);
+  std::vector<Repair> repaired;
+  for (const Repair& r : repairs)
+    if (!turned(static_cast<size_t>(mutual_index[static_cast<size_t>(r.to.first)]))) repaired.push_back(r);
   json withheld = json::array();
-  if (!withheld_because.empty()) {
-    // What the map alone would have paired (before any replacement).
-    for (size_t m = 0; m < nm; ++m) {
-      const auto [i, j] = all_mutual[m];
-      const bool was_open = !used_a[static_cast<size_t>(i)] && !used_b[static_cast<size_t>(j)];
-      if (was_open && !turned(m)) withheld.push_back(json{{"a", i}, {"b", j}});
-    }
+  if (withhold) {
     for (const Repair& r : repaired)
       withheld.push_back(json{{"a", r.to.first}, {"b", r.to.second},
                               {"replacing", json{{"a", kept[r.kept_index].pair.a}, {"b", kept[r.kept_index].pair.b}}}});
-    out.n_withheld = static_cast<int>(withheld.size());
-    added.clear();
     repaired.clear();
   }
+  for (const Repair& r : repaired)
+    fa[static_cast<size_t>(kept[r.kept_index].pair.a)].open = fb[static_cast<size_t>(kept[r.kept_index].pair.b)].open = true;
+  for (const Repair& r : repaired) fa[static_cast<size_t>(r.to.first)].open = fb[static_cast<size_t>(r.to.second)].open = false;
+  // The pairs of open features; left out where the map turns the other way,
+  // withheld when the map disagrees with Σ3.
+  std::vector<std::pair<int, int>> added;
+  json reversed = json::array();
+  for (size_t m = 0; m < nm; ++m) {
+    const auto [i, j] = all_mutual[m];
+    if (!fa[static_cast<size_t>(i)].open || !fb[static_cast<size_t>(j)].open) continue;
+    if (turned(m)) {
+      ++out.n_reversed;
+      reversed.push_back(json{{"a", i}, {"b", j}, {"direct_share_a", share_a[m]}, {"direct_share_b", share_b[m]}});
+    } else if (withhold) {
+      withheld.push_back(json{{"a", i}, {"b", j}});
+    } else {
+      added.emplace_back(i, j);
+    }
+  }
+  out.n_withheld = static_cast<int>(withheld.size());
   auto map_pair = [&](int i, int j) {
     const PairingPoint& x = fa[static_cast<size_t>(i)];
     const PairingPoint& y = fb[static_cast<size_t>(j)];
