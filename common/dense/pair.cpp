@@ -344,21 +344,35 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   // leg sent to the other side's leg, turned over): pairs read off it there
   // are mirrored too. Checked at the map's pairs (those that would replace a
   // Σ3 pair or be added) and, for the record, at Σ3's.
+  // Only the map's pairs that can replace or be added need it: each feature
+  // open, or in a Σ3 pair that may be replaced (a map pair of two features
+  // of confirmed Σ3 pairs is one of them).
   const size_t nm = all_mutual.size();
   std::vector<double> share_a(nm + kept.size(), 0.5), share_b(nm + kept.size(), 0.5);
   const bool direct = map.orientation != "mirrored";
   if (params.orientation_radius > 0) {
+    std::vector<char> free_a(fa.size(), 0), free_b(fb.size(), 0);
+    for (size_t i = 0; i < fa.size(); ++i) free_a[i] = fa[i].open;
+    for (size_t j = 0; j < fb.size(); ++j) free_b[j] = fb[j].open;
+    for (const Repair& r : repairs)
+      free_a[static_cast<size_t>(kept[r.kept_index].pair.a)] = free_b[static_cast<size_t>(kept[r.kept_index].pair.b)] = 1;
     std::vector<int> ca, cb;
-    for (const auto& [i, j] : all_mutual) {
+    std::vector<size_t> at;  // the share's index of each centre
+    for (size_t m = 0; m < nm; ++m) {
+      const auto [i, j] = all_mutual[m];
+      if (!free_a[static_cast<size_t>(i)] || !free_b[static_cast<size_t>(j)]) continue;
       ca.push_back(sigma3.a.features[static_cast<size_t>(i)].vertex);
       cb.push_back(sigma3.b.features[static_cast<size_t>(j)].vertex);
+      at.push_back(m);
     }
-    for (const MatchPair& p : kept) {
-      ca.push_back(sigma3.a.features[static_cast<size_t>(p.pair.a)].vertex);
-      cb.push_back(sigma3.b.features[static_cast<size_t>(p.pair.b)].vertex);
+    for (size_t k = 0; k < kept.size(); ++k) {
+      ca.push_back(sigma3.a.features[static_cast<size_t>(kept[k].pair.a)].vertex);
+      cb.push_back(sigma3.b.features[static_cast<size_t>(kept[k].pair.b)].vertex);
+      at.push_back(nm + k);
     }
-    share_a = local_direct_share(pa, ta, map.a_to_b, pb, tb, ca, params.orientation_radius * sa);
-    share_b = local_direct_share(pb, tb, map.b_to_a, pa, ta, cb, params.orientation_radius * sb);
+    const std::vector<double> la = local_direct_share(pa, ta, map.a_to_b, pb, tb, ca, params.orientation_radius * sa);
+    const std::vector<double> lb = local_direct_share(pb, tb, map.b_to_a, pa, ta, cb, params.orientation_radius * sb);
+    for (size_t c = 0; c < at.size(); ++c) share_a[at[c]] = la[c], share_b[at[c]] = lb[c];
   }
   auto turned = [&](size_t k) {
     return params.orientation_radius > 0 && (turns_against(share_a[k], direct) || turns_against(share_b[k], direct));
