@@ -214,7 +214,7 @@ Mesh::Point surface_position(const std::vector<Mesh::Point>& points, const std::
 }
 
 json to_json(const PairParams& params) {
-  return json{{"radius", params.radius}, {"orientation_radius", params.orientation_radius}, {"replace", params.repair}};
+  return json{{"radius", params.radius}, {"orientation_radius", params.orientation_radius}, {"replace", params.replace}};
 }
 
 namespace {
@@ -300,21 +300,27 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
     for (PairingPoint& q : ob) q.open = true;
     all_mutual = mutual_nearest_features(oa, ob, ra, rb);
   }
+  // Each feature's pair among them (index into all_mutual), -1 if none.
+  std::vector<int> mutual_of_a(fa.size(), -1), mutual_of_b(fb.size(), -1);
+  for (size_t m = 0; m < all_mutual.size(); ++m)
+    mutual_of_a[static_cast<size_t>(all_mutual[m].first)] = mutual_of_b[static_cast<size_t>(all_mutual[m].second)] =
+        static_cast<int>(m);
+  // A map pair's cost: the larger of its two distances to the other's image, / sqrt(area).
+  auto pair_cost = [&](int i, int j) {
+    return std::max((fa[static_cast<size_t>(i)].image - fb[static_cast<size_t>(j)].at).norm() / sb,
+                    (fb[static_cast<size_t>(j)].image - fa[static_cast<size_t>(i)].at).norm() / sa);
+  };
   // A kept Σ3 pair the map does not confirm (neither point is the other's
   // nearest feature through the map, within the radius) while it pairs one of
   // its points with an open feature: that map pair replaces it, and the
   // other point is open (docs/DESIGN.md, "Σ3's pairs the map places better").
   // Candidates here; they face the orientation check with the added pairs.
-  struct Repair {
-    size_t kept_index;
-    std::pair<int, int> to;
+  struct Replacement {
+    size_t kept_index;  // into kept
+    size_t mutual;      // into all_mutual
   };
-  std::vector<Repair> repairs;
-  if (params.repair) {
-    std::vector<int> mutual_of_a(fa.size(), -1), mutual_of_b(fb.size(), -1);
-    for (size_t m = 0; m < all_mutual.size(); ++m)
-      mutual_of_a[static_cast<size_t>(all_mutual[m].first)] = mutual_of_b[static_cast<size_t>(all_mutual[m].second)] =
-          static_cast<int>(m);
+  std::vector<Replacement> candidates;
+  if (params.replace) {
     for (size_t k = 0; k < kept.size(); ++k) {
       const int x = kept[k].pair.a, y = kept[k].pair.b;
       const PairingPoint& px = fa[static_cast<size_t>(x)];
@@ -330,11 +336,10 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
         if (m < 0) continue;
         const auto [i, j] = all_mutual[static_cast<size_t>(m)];
         if ((i != x && !fa[static_cast<size_t>(i)].open) || (j != y && !fb[static_cast<size_t>(j)].open)) continue;
-        const double cost = std::max((fa[static_cast<size_t>(i)].image - fb[static_cast<size_t>(j)].at).norm() / sb,
-                                     (fb[static_cast<size_t>(j)].image - fa[static_cast<size_t>(i)].at).norm() / sa);
+        const double cost = pair_cost(i, j);
         if (cost < best_cost) best_cost = cost, best = m;
       }
-      if (best >= 0) repairs.push_back({k, all_mutual[static_cast<size_t>(best)]});
+      if (best >= 0) candidates.push_back({k, static_cast<size_t>(best)});
     }
   }
   PairResult out;
@@ -342,11 +347,9 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   out.n_dropped = static_cast<int>(dropped.size());
   // Where the map turns against its own orientation it mirrors a region (a
   // leg sent to the other side's leg, turned over): pairs read off it there
-  // are mirrored too. Checked at the map's pairs (those that would replace a
-  // Σ3 pair or be added) and, for the record, at Σ3's.
-  // Only the map's pairs that can replace or be added need it: each feature
-  // open, or in a Σ3 pair that may be replaced (a map pair of two features
-  // of confirmed Σ3 pairs is one of them).
+  // are mirrored too. Checked at the map's pairs that can replace a Σ3 pair
+  // or be added (each feature open, or in a Σ3 pair that may be replaced)
+  // and, for the record, at Σ3's.
   const size_t nm = all_mutual.size();
   std::vector<double> share_a(nm + kept.size(), 0.5), share_b(nm + kept.size(), 0.5);
   const bool direct = map.orientation != "mirrored";
@@ -354,7 +357,7 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
     std::vector<char> free_a(fa.size(), 0), free_b(fb.size(), 0);
     for (size_t i = 0; i < fa.size(); ++i) free_a[i] = fa[i].open;
     for (size_t j = 0; j < fb.size(); ++j) free_b[j] = fb[j].open;
-    for (const Repair& r : repairs)
+    for (const Replacement& r : candidates)
       free_a[static_cast<size_t>(kept[r.kept_index].pair.a)] = free_b[static_cast<size_t>(kept[r.kept_index].pair.b)] = 1;
     std::vector<int> ca, cb;
     std::vector<size_t> at;  // the share's index of each centre
@@ -408,21 +411,20 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   const bool withhold = !withheld_because.empty();
   // The replacements where the map turns as it does as a whole; the features
   // they free are open for the added pairs, those they take are not.
-  std::vector<int> mutual_index(fa.size(), -1);
-  for (size_t m = 0; m < nm; ++m) mutual_index[static_cast<size_t>(all_mutual[m].first)] = static_cast<int>(m);
-  std::vector<Repair> repaired;
-  for (const Repair& r : repairs)
-    if (!turned(static_cast<size_t>(mutual_index[static_cast<size_t>(r.to.first)]))) repaired.push_back(r);
+  std::vector<Replacement> replacements;
+  for (const Replacement& r : candidates)
+    if (!turned(r.mutual)) replacements.push_back(r);
   json withheld = json::array();
   if (withhold) {
-    for (const Repair& r : repaired)
-      withheld.push_back(json{{"a", r.to.first}, {"b", r.to.second},
+    for (const Replacement& r : replacements)
+      withheld.push_back(json{{"a", all_mutual[r.mutual].first}, {"b", all_mutual[r.mutual].second},
                               {"replacing", json{{"a", kept[r.kept_index].pair.a}, {"b", kept[r.kept_index].pair.b}}}});
-    repaired.clear();
+    replacements.clear();
   }
-  for (const Repair& r : repaired)
+  for (const Replacement& r : replacements)
     fa[static_cast<size_t>(kept[r.kept_index].pair.a)].open = fb[static_cast<size_t>(kept[r.kept_index].pair.b)].open = true;
-  for (const Repair& r : repaired) fa[static_cast<size_t>(r.to.first)].open = fb[static_cast<size_t>(r.to.second)].open = false;
+  for (const Replacement& r : replacements)
+    fa[static_cast<size_t>(all_mutual[r.mutual].first)].open = fb[static_cast<size_t>(all_mutual[r.mutual].second)].open = false;
   // The pairs of open features; left out where the map turns the other way,
   // withheld when the map disagrees with Σ3.
   std::vector<std::pair<int, int>> added;
@@ -441,22 +443,21 @@ PairResult run_pair(const Matches& sigma3, const DenseMap& map, const Mesh& a, c
   }
   out.n_withheld = static_cast<int>(withheld.size());
   auto map_pair = [&](int i, int j) {
-    const PairingPoint& x = fa[static_cast<size_t>(i)];
-    const PairingPoint& y = fb[static_cast<size_t>(j)];
     MatchPair p;
     p.pair = {i, j};
     p.origin = PairOrigin::Dense;
-    p.cost = std::max((x.image - y.at).norm() / sb, (y.image - x.at).norm() / sa);
+    p.cost = pair_cost(i, j);
     return p;
   };
   json replaced = json::array();
   out.matches.pairs = kept;
-  for (const Repair& r : repaired) {
+  for (const Replacement& r : replacements) {
     MatchPair& p = out.matches.pairs[r.kept_index];
-    replaced.push_back(json{{"a", p.pair.a}, {"b", p.pair.b}, {"by", json{{"a", r.to.first}, {"b", r.to.second}}}});
-    p = map_pair(r.to.first, r.to.second);
+    const auto [i, j] = all_mutual[r.mutual];
+    replaced.push_back(json{{"a", p.pair.a}, {"b", p.pair.b}, {"by", json{{"a", i}, {"b", j}}}});
+    p = map_pair(i, j);
   }
-  out.n_replaced = static_cast<int>(repaired.size());
+  out.n_replaced = static_cast<int>(replacements.size());
   for (const auto& [i, j] : added) out.matches.pairs.push_back(map_pair(i, j));
   out.n_added = static_cast<int>(added.size());
   // The map's own warnings (pfc-dense's, not those it copied from Σ3) join

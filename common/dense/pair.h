@@ -96,7 +96,7 @@ struct PairParams {
   double orientation_radius = 0.1;
   // A kept Σ3 pair the map does not confirm is replaced by the pair the map
   // makes of one of its points and an open feature (run_pair).
-  bool repair = true;
+  bool replace = true;
 };
 
 // What run_pair added.
@@ -112,7 +112,7 @@ struct PairResult {
 
 // Σ3, less the pairs the map was made without (pfc-dense's contradicted_pairs,
 // whose features are then open), each kept pair the map does not confirm
-// replaced (with `repair`) by the pair the map makes of one of its points and
+// replaced (with `replace`) by the pair the map makes of one of its points and
 // an open feature (confirmed: y is the nearest feature of its type to x's
 // image, or x to y's, within the radius; the map's pair: mutual_nearest_features
 // among all features, the other point open; the nearer of the two when both;

@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
                          "REAL >= 0: add a pair only where the map turns as it does as a whole on more than\n"
                          "half the area within this distance (x sqrt(area)) of both features; 0: no check")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
-  stage.app().add_flag("--replace,!--no-replace", params.repair,
+  stage.app().add_flag("--replace,!--no-replace", params.replace,
                        "replace a Σ3 pair the map does not confirm (neither point the other's nearest\n"
                        "feature through it, within --radius) by the pair the map makes of one of its\n"
                        "points and an unpaired feature")

@@ -405,7 +405,7 @@ TEST_CASE("feature pairs: the Σ3 pairs the map was made without are left out, t
   CHECK(kept.matches.pairs[2].pair.b == 2);
   {
     pfc::PairParams no_replace = params;
-    no_replace.repair = false;
+    no_replace.replace = false;
     const pfc::PairResult r = pfc::run_pair(m, map, a, b, no_replace, "m.json");
     CHECK(r.matches.pairs.size() == 8 + 3);  // 8-8, 10-10, 11-11 (a's 9 and b's 2 nearest to each other's taken)
     CHECK(r.matches.pairs[2].pair.b == 9);
@@ -494,7 +494,7 @@ TEST_CASE("feature pairs: a Σ3 pair the map does not confirm is replaced by the
   // Σ3 pair), the pair stays.
   {
     pfc::PairParams off = params;
-    off.repair = false;
+    off.replace = false;
     const pfc::PairResult r = pfc::run_pair(m, map, g, g, off);
     CHECK(r.n_replaced == 0);
     CHECK(r.matches.pairs[0].pair.b == 0);
