@@ -11,4 +11,9 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+// How a message names the file it is about: 'path' in quotes, or stdin for "-".
+inline std::string file_name(const std::string& path) {
+  return path == "-" ? std::string("stdin") : "'" + path + "'";
+}
+
 }  // namespace pfc

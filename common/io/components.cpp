@@ -21,7 +21,7 @@ std::optional<ComponentSummary> components_from_document(const json& doc, const 
   if (!doc.is_object() || !doc.contains("mesh_components")) return std::nullopt;
   const json& c = doc["mesh_components"];
   auto bad = [&](const std::string& what) -> Error {
-    return Error((path == "-" ? std::string("stdin") : "'" + path + "'") + ": bad \"mesh_components\": " + what);
+    return Error(file_name(path) + ": bad \"mesh_components\": " + what);
   };
   if (!c.is_object()) throw bad("not an object");
   auto integer = [&](const char* key) {

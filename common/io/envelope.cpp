@@ -139,7 +139,7 @@ json make_envelope(const std::string& format, int major, const Producer& produce
 }
 
 json read_document(const std::string& path, const std::string& format, int major) {
-  const std::string name = path == "-" ? std::string("stdin") : "'" + path + "'";
+  const std::string name = file_name(path);
   const std::string bytes = read_file(path);
   if (bytes.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error(name + " is empty (expected a " + format + " JSON file)");
@@ -163,7 +163,7 @@ json read_document(const std::string& path, const std::string& format, int major
 }
 
 void check_mesh(const json& doc, const MeshInfo& mesh, const std::string& path) {
-  const std::string name = path == "-" ? std::string("stdin") : "'" + path + "'";
+  const std::string name = file_name(path);
   if (!doc.contains("mesh") || !doc["mesh"].is_object())
     throw Error(name + " has no \"mesh\" block to check against the mesh");
   const json& m = doc["mesh"];
@@ -196,11 +196,32 @@ void write_document(const std::string& path, const json& doc) {
 }
 
 const json& require(const json& obj, const std::string& key, const std::string& path) {
-  if (!obj.is_object() || !obj.contains(key)) {
-    const std::string name = path == "-" ? std::string("stdin") : "'" + path + "'";
-    throw Error(name + " lacks the key \"" + key + "\"");
-  }
+  if (!obj.is_object() || !obj.contains(key)) throw Error(file_name(path) + " lacks the key \"" + key + "\"");
   return obj[key];
+}
+
+MeshInfo mesh_info_from_json(const json& m, const std::string& path) {
+  if (!m.is_object()) refuse(path, "mesh block is not an object");
+  MeshInfo info;
+  info.n_vertices = integer_of(require(m, "n_vertices", path), "n_vertices", path);
+  info.n_faces = integer_of(require(m, "n_faces", path), "n_faces", path);
+  if (info.n_vertices < 0 || info.n_faces < 0) refuse(path, "negative mesh counts");
+  const json& fp = require(m, "fingerprint", path);
+  if (!fp.is_string()) refuse(path, "\"fingerprint\" is not a string");
+  info.fingerprint = fp.get<std::string>();
+  return info;
+}
+
+void refuse(const std::string& path, const std::string& what) { throw Error(file_name(path) + ": " + what); }
+
+double number_of(const json& v, const std::string& key, const std::string& path) {
+  if (!v.is_number()) refuse(path, "\"" + key + "\" is not a number");
+  return v.get<double>();
+}
+
+int integer_of(const json& v, const std::string& key, const std::string& path) {
+  if (!v.is_number_integer()) refuse(path, "\"" + key + "\" is not an integer");
+  return v.get<int>();
 }
 
 }  // namespace pfc

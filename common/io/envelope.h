@@ -27,6 +27,9 @@ struct MeshInfo {
 };
 MeshInfo mesh_info(const Mesh& mesh);
 json to_json(const MeshInfo& info);
+// A mesh block read back (to_json's inverse), refused (pfc::Error, naming
+// the file at `path`) when a key is missing or of the wrong type.
+MeshInfo mesh_info_from_json(const json& block, const std::string& path);
 
 // Who wrote a file: tool name ("pfc-critical"), the command line, the parameters.
 struct Producer {
@@ -55,5 +58,10 @@ void write_document(const std::string& path, const json& doc);
 
 // Typed access with a clear error naming the file and the key.
 const json& require(const json& obj, const std::string& key, const std::string& path);
+// Refuses (pfc::Error) the file: "<file name>: <what>".
+[[noreturn]] void refuse(const std::string& path, const std::string& what);
+// `v` (the value of `key`) as a number / an integer, or refused naming the key.
+double number_of(const json& v, const std::string& key, const std::string& path);
+int integer_of(const json& v, const std::string& key, const std::string& path);
 
 }  // namespace pfc

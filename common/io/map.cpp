@@ -7,31 +7,6 @@
 namespace pfc {
 namespace {
 
-std::string file_name(const std::string& path) {
-  return path == "-" ? std::string("stdin") : "'" + path + "'";
-}
-
-[[noreturn]] void bad(const std::string& path, const std::string& what) {
-  throw Error(file_name(path) + ": " + what);
-}
-
-int integer(const json& v, const std::string& key, const std::string& path) {
-  if (!v.is_number_integer()) bad(path, "\"" + key + "\" is not an integer");
-  return v.get<int>();
-}
-
-MeshInfo mesh_info_from_json(const json& m, const std::string& path) {
-  if (!m.is_object()) bad(path, "mesh block is not an object");
-  MeshInfo info;
-  info.n_vertices = integer(require(m, "n_vertices", path), "n_vertices", path);
-  info.n_faces = integer(require(m, "n_faces", path), "n_faces", path);
-  if (info.n_vertices < 0 || info.n_faces < 0) bad(path, "negative mesh counts");
-  const json& fp = require(m, "fingerprint", path);
-  if (!fp.is_string()) bad(path, "\"fingerprint\" is not a string");
-  info.fingerprint = fp.get<std::string>();
-  return info;
-}
-
 json direction_to_json(const std::vector<SurfacePoint>& points) {
   json vertex = json::array(), face = json::array(), bary = json::array();
   for (const SurfacePoint& p : points) {
@@ -45,43 +20,43 @@ json direction_to_json(const std::vector<SurfacePoint>& points) {
 // One direction: `n` points on the target mesh `target`.
 std::vector<SurfacePoint> direction_from_json(const json& d, const std::string& key, int n,
                                               const MeshInfo& target, const std::string& path) {
-  if (!d.is_object()) bad(path, "\"" + key + "\" is not an object");
+  if (!d.is_object()) refuse(path, "\"" + key + "\" is not an object");
   const json& vertex = require(d, "vertex", path);
   const json& face = require(d, "face", path);
   const json& bary = require(d, "barycentric", path);
   const size_t un = static_cast<size_t>(n);
   if (!vertex.is_array() || vertex.size() != un || !face.is_array() || face.size() != un ||
       !bary.is_array() || bary.size() != un)
-    bad(path, "\"" + key + "\" must hold " + std::to_string(n) +
+    refuse(path, "\"" + key + "\" must hold " + std::to_string(n) +
                   " entries in \"vertex\", \"face\" and \"barycentric\" (one per vertex of the source mesh)");
   std::vector<SurfacePoint> points(un);
   for (size_t i = 0; i < un; ++i) {
     SurfacePoint& p = points[i];
     const std::string at = key + "[" + std::to_string(i) + "]";
-    p.vertex = integer(vertex[i], key + ".vertex", path);
-    p.face = integer(face[i], key + ".face", path);
+    p.vertex = integer_of(vertex[i], key + ".vertex", path);
+    p.face = integer_of(face[i], key + ".face", path);
     const json& b = bary[i];
     if (p.vertex == -1 || p.face == -1) {  // no image: only as the triple -1, -1, [0, 0, 0]
       if (p.vertex != -1 || p.face != -1 || b != json::array({0, 0, 0}))
-        bad(path, at + ": a point without an image must be vertex -1, face -1, barycentric [0, 0, 0]");
+        refuse(path, at + ": a point without an image must be vertex -1, face -1, barycentric [0, 0, 0]");
       p.bary = {0, 0, 0};
       continue;
     }
     if (p.vertex < 0 || p.vertex >= target.n_vertices)
-      bad(path, at + ": vertex " + std::to_string(p.vertex) + " out of range [0, " +
+      refuse(path, at + ": vertex " + std::to_string(p.vertex) + " out of range [0, " +
                     std::to_string(target.n_vertices) + ")");
     if (p.face < 0 || p.face >= target.n_faces)
-      bad(path, at + ": face " + std::to_string(p.face) + " out of range [0, " + std::to_string(target.n_faces) +
+      refuse(path, at + ": face " + std::to_string(p.face) + " out of range [0, " + std::to_string(target.n_faces) +
                     ")");
-    if (!b.is_array() || b.size() != 3) bad(path, at + ": \"barycentric\" must be [u, v, w]");
+    if (!b.is_array() || b.size() != 3) refuse(path, at + ": \"barycentric\" must be [u, v, w]");
     double sum = 0;
     for (int k = 0; k < 3; ++k) {
-      if (!b[k].is_number()) bad(path, at + ": barycentric coordinate is not a number");
+      if (!b[k].is_number()) refuse(path, at + ": barycentric coordinate is not a number");
       p.bary[k] = b[k].get<double>();
-      if (!std::isfinite(p.bary[k])) bad(path, at + ": barycentric coordinate is not finite");
+      if (!std::isfinite(p.bary[k])) refuse(path, at + ": barycentric coordinate is not finite");
       sum += p.bary[k];
     }
-    if (std::abs(sum - 1) > 1e-6) bad(path, at + ": barycentric coordinates sum to " + std::to_string(sum) + ", not 1");
+    if (std::abs(sum - 1) > 1e-6) refuse(path, at + ": barycentric coordinates sum to " + std::to_string(sum) + ", not 1");
   }
   return points;
 }
@@ -115,15 +90,15 @@ DenseMap read_map(const std::string& path) {
   map.a = mesh_info_from_json(require(meshes, "a", path), path);
   map.b = mesh_info_from_json(require(meshes, "b", path), path);
   const json& o = require(doc, "orientation", path);
-  if (!o.is_string()) bad(path, "\"orientation\" is not a string");
+  if (!o.is_string()) refuse(path, "\"orientation\" is not a string");
   map.orientation = o.get<std::string>();
   if (map.orientation != "direct" && map.orientation != "mirrored")
-    bad(path, "unknown \"orientation\" \"" + map.orientation + "\" (expected direct or mirrored)");
+    refuse(path, "unknown \"orientation\" \"" + map.orientation + "\" (expected direct or mirrored)");
   if (doc.contains("method")) map.method = doc["method"];
   map.a_to_b = direction_from_json(require(doc, "a_to_b", path), "a_to_b", map.a.n_vertices, map.b, path);
   map.b_to_a = direction_from_json(require(doc, "b_to_a", path), "b_to_a", map.b.n_vertices, map.a, path);
   if (doc.contains("warnings")) {
-    if (!doc["warnings"].is_array()) bad(path, "\"warnings\" is not an array");
+    if (!doc["warnings"].is_array()) refuse(path, "\"warnings\" is not an array");
     map.warnings = doc["warnings"];
   }
   return map;

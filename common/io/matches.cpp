@@ -9,47 +9,18 @@ namespace pfc {
 
 namespace {
 
-std::string file_name(const std::string& path) {
-  return path == "-" ? std::string("stdin") : "'" + path + "'";
-}
-
-[[noreturn]] void bad(const std::string& path, const std::string& what) {
-  throw Error(file_name(path) + ": " + what);
-}
-
-double number(const json& v, const std::string& key, const std::string& path) {
-  if (!v.is_number()) bad(path, "\"" + key + "\" is not a number");
-  return v.get<double>();
-}
-
-int integer(const json& v, const std::string& key, const std::string& path) {
-  if (!v.is_number_integer()) bad(path, "\"" + key + "\" is not an integer");
-  return v.get<int>();
-}
-
-MeshInfo mesh_info_from_json(const json& m, const std::string& path) {
-  if (!m.is_object()) bad(path, "mesh block is not an object");
-  MeshInfo info;
-  info.n_vertices = integer(require(m, "n_vertices", path), "n_vertices", path);
-  info.n_faces = integer(require(m, "n_faces", path), "n_faces", path);
-  const json& fp = require(m, "fingerprint", path);
-  if (!fp.is_string()) bad(path, "\"fingerprint\" is not a string");
-  info.fingerprint = fp.get<std::string>();
-  return info;
-}
-
 std::vector<Feature> features_from_json(const json& arr, const std::string& path) {
-  if (!arr.is_array()) bad(path, "\"features\" is not an array");
+  if (!arr.is_array()) refuse(path, "\"features\" is not an array");
   std::vector<Feature> features;
   for (const json& f : arr) {
     Feature x;
-    x.vertex = integer(require(f, "vertex", path), "vertex", path);
+    x.vertex = integer_of(require(f, "vertex", path), "vertex", path);
     const json& t = require(f, "type", path);
-    if (!t.is_string()) bad(path, "feature \"type\" is not a string");
+    if (!t.is_string()) refuse(path, "feature \"type\" is not a string");
     try {
       x.type = parse_feature_type(t.get<std::string>());
     } catch (const Error& e) {
-      bad(path, e.what());
+      refuse(path, e.what());
     }
     if (f.contains("value") && f["value"].is_number()) x.value = f["value"].get<double>();
     if (f.contains("persistence") && f["persistence"].is_number())
@@ -73,15 +44,15 @@ json features_to_json(const std::vector<Feature>& features) {
 Eigen::MatrixXd square_from_json(const json& arr, size_t n, const std::string& key,
                                  const std::string& path) {
   if (!arr.is_array() || arr.size() != n)
-    bad(path, "\"" + key + "\" must be an array of " + std::to_string(n) + " rows");
+    refuse(path, "\"" + key + "\" must be an array of " + std::to_string(n) + " rows");
   Eigen::MatrixXd m(n, n);
   for (size_t i = 0; i < n; ++i) {
     if (!arr[i].is_array() || arr[i].size() != n)
-      bad(path, "\"" + key + "\" row " + std::to_string(i) + " must have " + std::to_string(n) +
+      refuse(path, "\"" + key + "\" row " + std::to_string(i) + " must have " + std::to_string(n) +
                     " entries");
     for (size_t j = 0; j < n; ++j)
       m(i, j) = arr[i][j].is_null() ? std::numeric_limits<double>::infinity()
-                                    : number(arr[i][j], key, path);
+                                    : number_of(arr[i][j], key, path);
   }
   return m;
 }
@@ -90,16 +61,16 @@ Eigen::MatrixXd square_from_json(const json& arr, size_t n, const std::string& k
 Eigen::MatrixXd rows_from_json(const json& arr, size_t rows, const std::string& key,
                                const std::string& path) {
   if (!arr.is_array() || arr.size() != rows)
-    bad(path, "\"" + key + "\" must be an array of " + std::to_string(rows) + " rows");
+    refuse(path, "\"" + key + "\" must be an array of " + std::to_string(rows) + " rows");
   const size_t cols = rows == 0 || !arr[0].is_array() ? 0 : arr[0].size();
   Eigen::MatrixXd m(rows, cols);
   for (size_t i = 0; i < rows; ++i) {
     if (!arr[i].is_array() || arr[i].size() != cols)
-      bad(path, "\"" + key + "\" row " + std::to_string(i) + " must have " + std::to_string(cols) +
+      refuse(path, "\"" + key + "\" row " + std::to_string(i) + " must have " + std::to_string(cols) +
                     " entries");
     for (size_t j = 0; j < cols; ++j)
       m(i, j) = arr[i][j].is_null() ? std::numeric_limits<double>::infinity()
-                                    : number(arr[i][j], key, path);
+                                    : number_of(arr[i][j], key, path);
   }
   return m;
 }
@@ -108,12 +79,12 @@ Eigen::MatrixXd rows_from_json(const json& arr, size_t rows, const std::string& 
 void observers_from_json(const json& doc, FeatureSide& side, const std::string& path) {
   const bool has_d = doc.contains("observer_distances"), has_b = doc.contains("observer_bearings");
   if (!has_d && !has_b) return;
-  if (has_d != has_b) bad(path, "\"observer_distances\" and \"observer_bearings\" come together");
+  if (has_d != has_b) refuse(path, "\"observer_distances\" and \"observer_bearings\" come together");
   const size_t n = side.features.size();
   side.observer_distances = rows_from_json(doc["observer_distances"], n, "observer_distances", path);
   side.observer_bearings = rows_from_json(doc["observer_bearings"], n, "observer_bearings", path);
   if (side.observer_distances.cols() != side.observer_bearings.cols())
-    bad(path, "\"observer_distances\" and \"observer_bearings\" have different numbers of observers");
+    refuse(path, "\"observer_distances\" and \"observer_bearings\" have different numbers of observers");
 }
 
 json square_to_json(const Eigen::MatrixXd& m) {
@@ -144,7 +115,7 @@ FeatureSide side_from_json(const json& s, const MeshInfo& mesh, const std::strin
   FeatureSide side;
   side.mesh = mesh;
   if (s.contains("source") && s["source"].is_string()) side.source = s["source"].get<std::string>();
-  side.scale = number(require(s, "scale", path), "scale", path);
+  side.scale = number_of(require(s, "scale", path), "scale", path);
   side.features = features_from_json(require(s, "features", path), path);
   side.geodesics = square_from_json(require(s, "geodesics", path), side.features.size(),
                                     "geodesics", path);
@@ -184,15 +155,15 @@ json pairs_to_json(const std::vector<MatchPair>& pairs, const Matches& m) {
 }
 
 std::vector<MatchPair> pairs_from_json(const json& arr, const Matches& m, const std::string& path) {
-  if (!arr.is_array()) bad(path, "\"pairs\" is not an array");
+  if (!arr.is_array()) refuse(path, "\"pairs\" is not an array");
   std::vector<MatchPair> pairs;
   for (const json& j : arr) {
     MatchPair p;
-    p.pair.a = integer(require(j, "a", path), "a", path);
-    p.pair.b = integer(require(j, "b", path), "b", path);
+    p.pair.a = integer_of(require(j, "a", path), "a", path);
+    p.pair.b = integer_of(require(j, "b", path), "b", path);
     if (p.pair.a < 0 || p.pair.a >= static_cast<int>(m.a.features.size()) || p.pair.b < 0 ||
         p.pair.b >= static_cast<int>(m.b.features.size()))
-      bad(path, "pair (" + std::to_string(p.pair.a) + ", " + std::to_string(p.pair.b) +
+      refuse(path, "pair (" + std::to_string(p.pair.a) + ", " + std::to_string(p.pair.b) +
                     ") indexes outside the feature lists");
     if (j.contains("cost") && j["cost"].is_number()) p.cost = j["cost"].get<double>();
     if (j.contains("score") && j["score"].is_number()) p.score = j["score"].get<double>();
@@ -207,7 +178,7 @@ std::vector<MatchPair> pairs_from_json(const json& arr, const Matches& m, const 
       else if (o == "dense")
         p.origin = PairOrigin::Dense;
       else
-        bad(path, "unknown pair origin \"" + o + "\"");
+        refuse(path, "unknown pair origin \"" + o + "\"");
     }
     pairs.push_back(p);
   }
@@ -230,8 +201,8 @@ Descriptors read_descriptors(const std::string& path) {
   d.side.mesh = mesh_info_from_json(require(doc, "mesh", path), path);
   d.side.source = path;
   d.side.features = features_from_json(require(doc, "features", path), path);
-  d.side.scale = number(require(doc, "scale", path), "scale", path);
-  if (!(d.side.scale > 0)) bad(path, "\"scale\" must be > 0");
+  d.side.scale = number_of(require(doc, "scale", path), "scale", path);
+  if (!(d.side.scale > 0)) refuse(path, "\"scale\" must be > 0");
   const size_t n = d.side.features.size();
   d.side.geodesics = square_from_json(require(doc, "geodesics", path), n, "geodesics", path);
   if (doc.contains("bearings")) d.side.bearings = square_from_json(doc["bearings"], n, "bearings", path);
@@ -242,21 +213,21 @@ Descriptors read_descriptors(const std::string& path) {
   if (unit == "scale")
     d.side.geodesics *= d.side.scale;
   else if (unit != "mesh")
-    bad(path, "unknown \"geodesics_unit\" \"" + unit + "\" (expected mesh or scale)");
+    refuse(path, "unknown \"geodesics_unit\" \"" + unit + "\" (expected mesh or scale)");
   const json& vectors = require(doc, "vectors", path);
   if (!vectors.is_array() || vectors.size() != n)
-    bad(path, "\"vectors\" must hold one vector per feature (" + std::to_string(n) + ")");
+    refuse(path, "\"vectors\" must hold one vector per feature (" + std::to_string(n) + ")");
   for (const json& v : vectors) {
-    if (!v.is_array()) bad(path, "a feature vector is not an array");
+    if (!v.is_array()) refuse(path, "a feature vector is not an array");
     std::vector<double> f;
-    for (const json& x : v) f.push_back(number(x, "vectors", path));
+    for (const json& x : v) f.push_back(number_of(x, "vectors", path));
     if (!d.vectors.empty() && f.size() != d.vectors.front().size())
-      bad(path, "feature vectors of different lengths");
+      refuse(path, "feature vectors of different lengths");
     d.vectors.push_back(std::move(f));
   }
   for (const Feature& x : d.side.features)
     if (x.vertex < 0 || x.vertex >= d.side.mesh.n_vertices)
-      bad(path, "feature vertex " + std::to_string(x.vertex) + " out of range");
+      refuse(path, "feature vertex " + std::to_string(x.vertex) + " out of range");
   d.components = components_from_document(doc, path);
   return d;
 }
@@ -346,12 +317,12 @@ Matches read_matches(const std::string& path, const std::string& stage) {
   const json doc = read_document(path, "pfc.matches", 1);
   Matches m;
   const json& st = require(doc, "stage", path);
-  if (!st.is_string()) bad(path, "\"stage\" is not a string");
+  if (!st.is_string()) refuse(path, "\"stage\" is not a string");
   m.stage = st.get<std::string>();
   if (m.stage != "sigma1" && m.stage != "sigma2" && m.stage != "sigma3")
-    bad(path, "unknown \"stage\" \"" + m.stage + "\" (expected sigma1, sigma2 or sigma3)");
+    refuse(path, "unknown \"stage\" \"" + m.stage + "\" (expected sigma1, sigma2 or sigma3)");
   if (!stage.empty() && m.stage != stage)
-    bad(path, "holds " + m.stage + ", expected " + stage);
+    refuse(path, "holds " + m.stage + ", expected " + stage);
   const json& meshes = require(doc, "meshes", path);
   const json& sides = require(doc, "sides", path);
   m.a = side_from_json(require(sides, "a", path),
@@ -363,12 +334,12 @@ Matches read_matches(const std::string& path, const std::string& stage) {
   if (doc.contains("alternatives")) m.alternatives = pairs_from_json(doc["alternatives"], m, path);
   if (doc.contains("proposals")) {
     const json& arr = doc["proposals"];
-    if (!arr.is_array()) bad(path, "\"proposals\" is not an array");
+    if (!arr.is_array()) refuse(path, "\"proposals\" is not an array");
     for (const json& k : arr) {
       m.proposals.push_back(pairs_from_json(k, m, path));
       std::vector<char> ua(m.a.features.size(), 0), ub(m.b.features.size(), 0);
       for (const MatchPair& p : m.proposals.back()) {
-        if (ua[p.pair.a] || ub[p.pair.b]) bad(path, "a proposal uses a feature point twice");
+        if (ua[p.pair.a] || ub[p.pair.b]) refuse(path, "a proposal uses a feature point twice");
         ua[p.pair.a] = ub[p.pair.b] = 1;
       }
     }
@@ -378,16 +349,16 @@ Matches read_matches(const std::string& path, const std::string& stage) {
   if (doc.contains("summary") && doc["summary"].is_object()) m.summary = doc["summary"];
   if (doc.contains("warnings")) {
     const json& w = doc["warnings"];
-    if (!w.is_array()) bad(path, "\"warnings\" is not an array");
+    if (!w.is_array()) refuse(path, "\"warnings\" is not an array");
     for (const json& x : w)
       if (!x.is_object() || !x.contains("message") || !x["message"].is_string())
-        bad(path, "a warning is not an object with a \"message\"");
+        refuse(path, "a warning is not an object with a \"message\"");
     m.warnings = w;
   }
   std::vector<char> used_a(m.a.features.size(), 0), used_b(m.b.features.size(), 0);
   for (const MatchPair& p : m.pairs) {
     if (used_a[p.pair.a] || used_b[p.pair.b])
-      bad(path, "a feature point is in two pairs (" + std::to_string(p.pair.a) + ", " +
+      refuse(path, "a feature point is in two pairs (" + std::to_string(p.pair.a) + ", " +
                     std::to_string(p.pair.b) + ")");
     used_a[p.pair.a] = used_b[p.pair.b] = 1;
   }

@@ -732,7 +732,7 @@ std::string written_mesh_format(const std::string& path) {
 }
 
 MeshFile parse_mesh(const std::string& bytes, const std::string& path) {
-  const std::string name = path == "-" ? std::string("stdin") : "'" + path + "'";
+  const std::string name = file_name(path);
   if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(name + " is empty");
   const std::string ext = mesh_format(bytes, path);
 
@@ -845,7 +845,7 @@ const std::vector<double>& require_field(const MeshFile& file, const std::string
   if (it == file.fields.end()) {
     std::string have;
     for (const auto& kv : file.fields) have += (have.empty() ? "" : ", ") + kv.first;
-    throw Error((path == "-" ? std::string("stdin") : "'" + path + "'") + " has no vertex field '" +
+    throw Error(file_name(path) + " has no vertex field '" +
                 name + "' (fields: " + (have.empty() ? std::string("none") : have) + ")");
   }
   return it->second;

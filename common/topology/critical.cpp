@@ -452,10 +452,6 @@ namespace {
 
 const char* type_name(int dim) { return dim == 0 ? "min" : dim == 1 ? "saddle" : "max"; }
 
-std::string file_name(const std::string& path) {
-  return path == "-" ? std::string("stdin") : "'" + path + "'";
-}
-
 [[noreturn]] void bad_key(const std::string& path, const std::string& what) {
   throw Error(file_name(path) + ": bad pfc.critical data: " + what);
 }
