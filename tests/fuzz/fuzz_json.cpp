@@ -56,5 +56,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch (const pfc::Error&) {
   }
+  std::remove(path.c_str());  // none left in /tmp when the run ends
   return 0;
 }
