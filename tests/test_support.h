@@ -238,4 +238,44 @@ inline bool data_available(std::initializer_list<std::string> paths) {
 }
 inline bool data_available(const std::string& path) { return data_available({path}); }
 
+// ---- stages' results --------------------------------------------------------
+
+// A stage's refusal: exit code 1, no signal, one stderr line
+// "pfc-<stage>: error: ..." containing `what` (when not empty).
+inline void one_error_line(const RunResult& r, const std::string& stage, const std::string& what) {
+  INFO("stderr: " << r.err);
+  REQUIRE_FALSE(r.timed_out);
+  REQUIRE(r.signal == 0);
+  CHECK(r.code == 1);
+  const auto lines = lines_of(r.err);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].rfind("pfc-" + stage + ": error: ", 0) == 0);
+  if (!what.empty()) CHECK(lines[0].find(what) != std::string::npos);
+}
+
+// The stages from two generated creature poses (same vertex ids: the truth
+// is the identity) to Σ3, in `dir`: a.off, b.off, their per-mesh files
+// (<s>.curv.ply ... <s>.desc.json, 40 samples), sigma1.json, sigma2.json and
+// sigma3.json. FAILs at the first stage that fails.
+inline void make_creature_sigma3(const std::string& dir) {
+  auto step = [&](std::vector<std::string> argv) {
+    argv[0] = bin(argv[0]);
+    const RunResult r = run(argv, dir, 300);
+    if (r.code != 0) FAIL("step failed: " << argv[0] << ": " << r.err);
+  };
+  step({"shape", "creature", "--subdivisions", "2", "--pose", "0", "-o", "a.off"});
+  step({"shape", "creature", "--subdivisions", "2", "--pose", "1", "-o", "b.off"});
+  for (const std::string s : {"a", "b"}) {
+    step({"curvature", "-q", s + ".off", "-o", s + ".curv.ply"});
+    step({"critical", "-q", s + ".curv.ply", "-o", s + ".crit.json"});
+    step({"persistence", "-q", s + ".crit.json", "-o", s + ".pers.json"});
+    step({"sample", "-q", "--count", "40", s + ".off", "-o", s + ".samples.json"});
+    step({"features", "-q", s + ".pers.json", "--mesh", s + ".off", "--samples", s + ".samples.json", "-o",
+          s + ".desc.json"});
+  }
+  step({"assign", "-q", "a.desc.json", "b.desc.json", "-o", "sigma1.json"});
+  step({"kernel", "-q", "sigma1.json", "-o", "sigma2.json"});
+  step({"complete", "-q", "sigma2.json", "-o", "sigma3.json"});
+}
+
 }  // namespace pfc_test

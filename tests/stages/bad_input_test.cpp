@@ -46,14 +46,7 @@ using namespace pfc_test;
 // The refusal contract. `where` (if not empty) must appear in the message.
 void check_refused(const RunResult& r, const std::string& stage, const std::string& out,
                    const std::string& dir, const std::string& where) {
-  INFO("stderr: " << r.err);
-  REQUIRE_FALSE(r.timed_out);
-  REQUIRE(r.signal == 0);
-  CHECK(r.code == 1);
-  const auto lines = lines_of(r.err);
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].rfind("pfc-" + stage + ": error: ", 0) == 0);
-  if (!where.empty()) CHECK(lines[0].find(where) != std::string::npos);
+  one_error_line(r, stage, where);
   CHECK_FALSE(fs::exists(dir + "/" + out));
   CHECK_FALSE(tmp_left(dir));
 }
@@ -300,26 +293,11 @@ const Chain& chain() {
     Chain ch;
     static TempDir keep;
     ch.dir = keep.path;
-    auto step = [&](std::vector<std::string> argv) {
-      argv[0] = bin(argv[0]);
-      const RunResult r = run(argv, ch.dir, 300);
-      if (r.code != 0) FAIL("chain step failed: " << argv[0] << ": " << r.err);
-    };
-    step({"shape", "creature", "--subdivisions", "2", "--pose", "0", "-o", "a.off"});
-    step({"shape", "creature", "--subdivisions", "2", "--pose", "1", "-o", "b.off"});
-    for (const std::string s : {"a", "b"}) {
-      step({"curvature", "-q", s + ".off", "-o", s + ".curv.ply"});
-      step({"critical", "-q", s + ".curv.ply", "-o", s + ".crit.json"});
-      step({"persistence", "-q", s + ".crit.json", "-o", s + ".pers.json"});
-      step({"sample", "-q", "--count", "40", s + ".off", "-o", s + ".samples.json"});
-      step({"features", "-q", s + ".pers.json", "--mesh", s + ".off", "--samples",
-            s + ".samples.json", "-o", s + ".desc.json"});
-    }
-    step({"assign", "-q", "a.desc.json", "b.desc.json", "-o", "sigma1.json"});
-    step({"kernel", "-q", "sigma1.json", "-o", "sigma2.json"});
-    step({"complete", "-q", "sigma2.json", "-o", "sigma3.json"});
-    step({"dense", "-q", "sigma3.json", "--mesh-a", "a.off", "--mesh-b", "b.off", "--k-end", "40", "-o",
-          "map.json"});
+    make_creature_sigma3(ch.dir);
+    const RunResult r = run({bin("dense"), "-q", "sigma3.json", "--mesh-a", "a.off", "--mesh-b", "b.off", "--k-end",
+                             "40", "-o", "map.json"},
+                            ch.dir, 300);
+    if (r.code != 0) FAIL("chain step failed: pfc-dense: " << r.err);
     ch.ok = true;
     return ch;
   }();

@@ -20,24 +20,7 @@ struct Pair {
   TempDir dir;
   bool ok = false;
   Pair() {
-    auto step = [&](std::vector<std::string> argv) {
-      argv[0] = bin(argv[0]);
-      const RunResult r = run(argv, dir.path, 300);
-      if (r.code != 0) FAIL("step failed: " << argv[0] << ": " << r.err);
-    };
-    step({"shape", "creature", "--subdivisions", "2", "--pose", "0", "-o", "a.off"});
-    step({"shape", "creature", "--subdivisions", "2", "--pose", "1", "-o", "b.off"});
-    for (const std::string s : {"a", "b"}) {
-      step({"curvature", "-q", s + ".off", "-o", s + ".curv.ply"});
-      step({"critical", "-q", s + ".curv.ply", "-o", s + ".crit.json"});
-      step({"persistence", "-q", s + ".crit.json", "-o", s + ".pers.json"});
-      step({"sample", "-q", "--count", "40", s + ".off", "-o", s + ".samples.json"});
-      step({"features", "-q", s + ".pers.json", "--mesh", s + ".off", "--samples", s + ".samples.json", "-o",
-            s + ".desc.json"});
-    }
-    step({"assign", "-q", "a.desc.json", "b.desc.json", "-o", "sigma1.json"});
-    step({"kernel", "-q", "sigma1.json", "-o", "sigma2.json"});
-    step({"complete", "-q", "sigma2.json", "-o", "sigma3.json"});
+    make_creature_sigma3(dir.path);
     ok = true;
   }
   std::string path(const std::string& name) const { return dir.path + "/" + name; }

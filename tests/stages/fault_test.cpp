@@ -58,16 +58,6 @@ std::string data_mesh(const std::string& name) {
   return data_path("tosca/" + name);
 }
 
-void one_error_line(const RunResult& r, const std::string& stage, const std::string& what) {
-  INFO("stderr: " << r.err);
-  REQUIRE_FALSE(r.timed_out);
-  REQUIRE(r.signal == 0);
-  CHECK(r.code == 1);
-  const auto lines = lines_of(r.err);
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].rfind("pfc-" + stage + ": error: ", 0) == 0);
-  CHECK(lines[0].find(what) != std::string::npos);
-}
 
 std::map<std::string, fs::file_time_type> mtimes(const std::string& dir) {
   std::map<std::string, fs::file_time_type> m;
