@@ -28,7 +28,7 @@ std::vector<SurfacePoint> direction_from_json(const json& d, const std::string& 
   if (!vertex.is_array() || vertex.size() != un || !face.is_array() || face.size() != un ||
       !bary.is_array() || bary.size() != un)
     refuse(path, "\"" + key + "\" must hold " + std::to_string(n) +
-                  " entries in \"vertex\", \"face\" and \"barycentric\" (one per vertex of the source mesh)");
+           " entries in \"vertex\", \"face\" and \"barycentric\" (one per vertex of the source mesh)");
   std::vector<SurfacePoint> points(un);
   for (size_t i = 0; i < un; ++i) {
     SurfacePoint& p = points[i];
@@ -44,10 +44,10 @@ std::vector<SurfacePoint> direction_from_json(const json& d, const std::string& 
     }
     if (p.vertex < 0 || p.vertex >= target.n_vertices)
       refuse(path, at + ": vertex " + std::to_string(p.vertex) + " out of range [0, " +
-                    std::to_string(target.n_vertices) + ")");
+             std::to_string(target.n_vertices) + ")");
     if (p.face < 0 || p.face >= target.n_faces)
       refuse(path, at + ": face " + std::to_string(p.face) + " out of range [0, " + std::to_string(target.n_faces) +
-                    ")");
+             ")");
     if (!b.is_array() || b.size() != 3) refuse(path, at + ": \"barycentric\" must be [u, v, w]");
     double sum = 0;
     for (int k = 0; k < 3; ++k) {
@@ -56,7 +56,8 @@ std::vector<SurfacePoint> direction_from_json(const json& d, const std::string& 
       if (!std::isfinite(p.bary[k])) refuse(path, at + ": barycentric coordinate is not finite");
       sum += p.bary[k];
     }
-    if (std::abs(sum - 1) > 1e-6) refuse(path, at + ": barycentric coordinates sum to " + std::to_string(sum) + ", not 1");
+    if (std::abs(sum - 1) > 1e-6)
+      refuse(path, at + ": barycentric coordinates sum to " + std::to_string(sum) + ", not 1");
   }
   return points;
 }

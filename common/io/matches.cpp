@@ -49,7 +49,7 @@ Eigen::MatrixXd square_from_json(const json& arr, size_t n, const std::string& k
   for (size_t i = 0; i < n; ++i) {
     if (!arr[i].is_array() || arr[i].size() != n)
       refuse(path, "\"" + key + "\" row " + std::to_string(i) + " must have " + std::to_string(n) +
-                    " entries");
+             " entries");
     for (size_t j = 0; j < n; ++j)
       m(i, j) = arr[i][j].is_null() ? std::numeric_limits<double>::infinity()
                                     : number_of(arr[i][j], key, path);
@@ -67,7 +67,7 @@ Eigen::MatrixXd rows_from_json(const json& arr, size_t rows, const std::string& 
   for (size_t i = 0; i < rows; ++i) {
     if (!arr[i].is_array() || arr[i].size() != cols)
       refuse(path, "\"" + key + "\" row " + std::to_string(i) + " must have " + std::to_string(cols) +
-                    " entries");
+             " entries");
     for (size_t j = 0; j < cols; ++j)
       m(i, j) = arr[i][j].is_null() ? std::numeric_limits<double>::infinity()
                                     : number_of(arr[i][j], key, path);
@@ -164,7 +164,7 @@ std::vector<MatchPair> pairs_from_json(const json& arr, const Matches& m, const 
     if (p.pair.a < 0 || p.pair.a >= static_cast<int>(m.a.features.size()) || p.pair.b < 0 ||
         p.pair.b >= static_cast<int>(m.b.features.size()))
       refuse(path, "pair (" + std::to_string(p.pair.a) + ", " + std::to_string(p.pair.b) +
-                    ") indexes outside the feature lists");
+             ") indexes outside the feature lists");
     if (j.contains("cost") && j["cost"].is_number()) p.cost = j["cost"].get<double>();
     if (j.contains("score") && j["score"].is_number()) p.score = j["score"].get<double>();
     if (j.contains("origin") && j["origin"].is_string()) {
@@ -359,7 +359,7 @@ Matches read_matches(const std::string& path, const std::string& stage) {
   for (const MatchPair& p : m.pairs) {
     if (used_a[p.pair.a] || used_b[p.pair.b])
       refuse(path, "a feature point is in two pairs (" + std::to_string(p.pair.a) + ", " +
-                    std::to_string(p.pair.b) + ")");
+             std::to_string(p.pair.b) + ")");
     used_a[p.pair.a] = used_b[p.pair.b] = 1;
   }
   return m;
